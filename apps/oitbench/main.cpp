@@ -1,0 +1,25 @@
+// oitbench: a benchmark suite of order-independent transparency techniques on Vulkan.
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/oitbench/options.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"oitbench: order-independent transparency techniques, benchmarked on Vulkan"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("oitbench ") + OITBENCH_GIT_REVISION);
+  oit::cli::setup_list(app);
+  oit::cli::setup_render(app);
+  oit::cli::setup_info(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "oitbench: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,45 @@
+#include "apps/oitbench/options.hpp"
+
+#include <charconv>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace oit::cli {
+
+void add_device_options(CLI::App& app, DeviceOptions& o) {
+  app.add_option("--device", o.device,
+                 "pick the Vulkan device whose name contains this (default: a discrete GPU, "
+                 "else the first usable device, e.g. lavapipe)");
+  app.add_flag("--validate", o.validate,
+               "enable the Khronos validation layer with synchronization validation");
+}
+
+void add_extent_options(CLI::App& app, ExtentOptions& o) {
+  app.add_option("--width", o.width, "image width in pixels")
+      ->check(CLI::Range(1u, 16384u))
+      ->capture_default_str();
+  app.add_option("--height", o.height, "image height in pixels")
+      ->check(CLI::Range(1u, 16384u))
+      ->capture_default_str();
+  app.add_option("--samples", o.samples, "samples per pixel (only 1 so far)")
+      ->check(CLI::IsMember({1u}))
+      ->capture_default_str();
+}
+
+Knobs parse_knobs(const std::vector<std::string>& pairs) {
+  Knobs knobs;
+  for (const std::string& p : pairs) {
+    const size_t eq = p.find('=');
+    int value = 0;
+    const char* begin = eq == std::string::npos ? nullptr : p.data() + eq + 1;
+    const char* end = p.data() + p.size();
+    if (eq == std::string::npos || eq == 0 ||
+        std::from_chars(begin, end, value).ptr != end || begin == end)
+      throw std::invalid_argument(fmt::format("--knob '{}' is not name=integer", p));
+    knobs[p.substr(0, eq)] = value;
+  }
+  return knobs;
+}
+
+}  // namespace oit::cli

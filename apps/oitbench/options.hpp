@@ -1,0 +1,35 @@
+// Command-line options shared by the oitbench subcommands.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "harness/frame.hpp"
+#include "harness/gpu.hpp"
+#include "techniques/technique.hpp"
+
+namespace oit::cli {
+
+struct DeviceOptions {
+  std::string device;
+  bool validate = false;
+  GpuOptions gpu() const { return {.device = device, .validation = validate}; }
+};
+void add_device_options(CLI::App& app, DeviceOptions& options);
+
+struct ExtentOptions {
+  uint32_t width = 1024, height = 768, samples = 1;
+  Extent extent() const { return {width, height, samples}; }
+};
+void add_extent_options(CLI::App& app, ExtentOptions& options);
+
+// "name=value" pairs from --knob, as integers; throws std::invalid_argument on bad syntax.
+Knobs parse_knobs(const std::vector<std::string>& pairs);
+
+void setup_list(CLI::App& app);
+void setup_render(CLI::App& app);
+void setup_info(CLI::App& app);
+
+}  // namespace oit::cli

@@ -1,0 +1,75 @@
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "apps/oitbench/options.hpp"
+#include "harness/results.hpp"
+
+namespace oit::cli {
+namespace {
+
+struct RenderOptions {
+  DeviceOptions device;
+  ExtentOptions extent;
+  std::string scene = "quads";
+  std::string technique = "linked-list";
+  std::vector<std::string> knobs;
+  std::string out;
+  bool json = false, reverse = false, no_compare = false;
+  int frames = 3, warmup = 1;
+};
+
+void render(const RenderOptions& o) {
+  Gpu gpu(o.device.gpu());
+  Runner runner(gpu);
+  const Result r = runner.run({.scene = o.scene,
+                               .technique = o.technique,
+                               .knobs = parse_knobs(o.knobs),
+                               .extent = o.extent.extent(),
+                               .warmup = o.warmup,
+                               .frames = o.frames,
+                               .reverse_order = o.reverse,
+                               .compare = !o.no_compare});
+  if (!o.out.empty()) write_image(r.image, o.out);
+  if (o.json) {
+    std::cout << to_json(r).dump() << "\n";
+  } else {
+    fmt::print("{} / {} / {} on {}\n", r.scene, r.technique, r.extent.str(), r.device.name);
+    for (const PassTime& p : r.passes) fmt::print("  {:<12} {:9.3f} ms\n", p.name, p.ms);
+    fmt::print("  {:<12} {:9.3f} ms (GPU frame), {:.3f} ms CPU\n", "total", r.gpu_ms, r.cpu_ms);
+    fmt::print("  memory {} ; fragments {} stored, {} dropped\n", format_bytes(r.memory.total()),
+               r.stats.stored, r.stats.dropped);
+    if (r.error)
+      fmt::print("  error vs reference: rmse {:.5f}, max {:.4f}, {:.3f}% pixels over 2/255\n",
+                 r.error->rms, r.error->max, 100 * r.error->fraction_over);
+  }
+  if (gpu.validation_messages())
+    throw std::runtime_error(fmt::format("{} validation messages", gpu.validation_messages()));
+}
+
+}  // namespace
+
+void setup_render(CLI::App& app) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand("render", "render one frame of a scene with a technique");
+  cmd->add_option("--scene", o->scene, "scene spec, e.g. quads or layers:n=64")->capture_default_str();
+  cmd->add_option("--technique", o->technique, "technique name (see 'oitbench list')")
+      ->capture_default_str();
+  cmd->add_option("--knob", o->knobs, "technique knob as name=value; repeatable");
+  cmd->add_option("--out", o->out, "write the image (.png, .exr, ...)");
+  cmd->add_flag("--json", o->json, "print one JSON object with timings, memory, stats and error");
+  cmd->add_option("--frames", o->frames, "timed frames (medians are reported)")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  cmd->add_option("--warmup", o->warmup, "frames rendered before timing")
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
+  cmd->add_flag("--reverse", o->reverse, "submit transparent draws and triangles in reverse order");
+  cmd->add_flag("--no-compare", o->no_compare, "skip the reference image and error metrics");
+  add_extent_options(*cmd, o->extent);
+  add_device_options(*cmd, o->device);
+  cmd->callback([o] { render(*o); });
+}
+
+}  // namespace oit::cli

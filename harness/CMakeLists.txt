@@ -1,0 +1,10 @@
+# The harness core: everything a technique records with. Compiled once, used by techniques.
+add_library(oit_harness STATIC gpu.cpp memory.cpp sync.cpp pipeline.cpp pass_timer.cpp
+            frame.cpp complexity.cpp image.cpp)
+target_link_libraries(oit_harness PUBLIC Vulkan::Vulkan fmt::fmt oit_scenes oit_shaders
+                      PRIVATE OpenImageIO::OpenImageIO)
+target_precompile_headers(oit_harness PUBLIC <vulkan/vulkan_raii.hpp>)
+
+# The run loop and results: it drives techniques through their interface, so it sits above them.
+add_library(oit_run STATIC run.cpp results.cpp)
+target_link_libraries(oit_run PUBLIC oit_harness oit_techniques nlohmann_json::nlohmann_json)

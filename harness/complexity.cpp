@@ -1,0 +1,86 @@
+#include "harness/complexity.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "harness/sync.hpp"
+
+namespace oit {
+
+uint64_t DepthComplexity::excess_over(uint32_t k) const {
+  uint64_t sum = 0;
+  for (uint32_t c : counts) sum += c > k ? c - k : 0;
+  return sum;
+}
+
+std::vector<uint64_t> DepthComplexity::histogram() const {
+  std::vector<uint64_t> h(size_t(max) + 1, 0);
+  for (uint32_t c : counts) h[c]++;
+  return h;
+}
+
+DepthComplexity measure_depth_complexity(const Gpu& gpu, const SceneGpu& scene,
+                                         const FrameTargets& targets, const OpaquePass& opaque,
+                                         Extent extent) {
+  Image counts = make_image(gpu, vk::Format::eR32Uint, extent.size(),
+                            vk::ImageUsageFlagBits::eStorage |
+                                vk::ImageUsageFlagBits::eTransferDst |
+                                vk::ImageUsageFlagBits::eTransferSrc,
+                            "depth complexity counts");
+  Buffer readback = make_buffer(gpu, extent.pixels() * sizeof(uint32_t),
+                                vk::BufferUsageFlagBits::eTransferDst, "depth complexity readback",
+                                MemoryUse::kReadback);
+  DescriptorSet set(gpu, {binding(OIT_BINDING_COMPLEXITY_COUNTS, vk::DescriptorType::eStorageImage,
+                                  vk::ShaderStageFlagBits::eFragment)});
+  set.write(OIT_BINDING_COMPLEXITY_COUNTS, counts, vk::ImageLayout::eGeneral);
+  const Pipeline count = make_graphics_pipeline(
+      gpu, {.fragment = "harness/complexity.frag",
+            .set_layouts = {scene.frame_layout(), set.layout()},
+            .depth_format = kDepthFormat,
+            .depth_test = true});
+  PassTimer timer(gpu, 4);
+
+  gpu.submit_and_wait([&](vk::CommandBuffer cmd) {
+    timer.reset(cmd);
+    const FrameContext ctx{cmd, gpu, scene, targets, extent};
+    opaque.record(ctx, timer);
+    image_barrier(cmd, counts, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral,
+                  vk::PipelineStageFlagBits2::eNone, {}, vk::PipelineStageFlagBits2::eTransfer,
+                  vk::AccessFlagBits2::eTransferWrite);
+    cmd.clearColorImage(*counts, vk::ImageLayout::eGeneral,
+                        vk::ClearColorValue{std::array<uint32_t, 4>{0, 0, 0, 0}},
+                        vk::ImageSubresourceRange{vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1});
+    image_barrier(cmd, counts, vk::ImageLayout::eGeneral, vk::ImageLayout::eGeneral,
+                  vk::PipelineStageFlagBits2::eTransfer, vk::AccessFlagBits2::eTransferWrite,
+                  vk::PipelineStageFlagBits2::eFragmentShader,
+                  vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite);
+    begin_rendering(cmd, extent.size(), {}, DepthTarget{.image = &targets.depth});
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *count);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *count.layout, OIT_SET_TECHNIQUE,
+                           set.set(), nullptr);
+    scene.draw(cmd, *count.layout, true);
+    cmd.endRendering();
+    image_barrier(cmd, counts, vk::ImageLayout::eGeneral, vk::ImageLayout::eTransferSrcOptimal,
+                  vk::PipelineStageFlagBits2::eFragmentShader,
+                  vk::AccessFlagBits2::eShaderStorageWrite, vk::PipelineStageFlagBits2::eCopy,
+                  vk::AccessFlagBits2::eTransferRead);
+    cmd.copyImageToBuffer(*counts, vk::ImageLayout::eTransferSrcOptimal, *readback,
+                          vk::BufferImageCopy{
+                              .imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
+                              .imageExtent = {extent.width, extent.height, 1}});
+    memory_barrier(cmd, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,
+                   vk::PipelineStageFlagBits2::eHost, vk::AccessFlagBits2::eHostRead);
+  });
+
+  DepthComplexity dc{.extent = extent};
+  dc.counts.resize(extent.pixels());
+  std::memcpy(dc.counts.data(), readback.mapped, dc.counts.size() * sizeof(uint32_t));
+  for (uint32_t c : dc.counts) {
+    dc.total += c;
+    dc.max = std::max(dc.max, c);
+    dc.covered += c > 0;
+  }
+  return dc;
+}
+
+}  // namespace oit

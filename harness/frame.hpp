@@ -1,0 +1,91 @@
+// What every technique renders into: the scene on the GPU, the shared opaque color and depth
+// targets, and the context a technique records its passes with.
+//
+// Contract with Technique::record: on entry `targets.color` holds the opaque image in
+// COLOR_ATTACHMENT_OPTIMAL and `targets.depth` the opaque depth in DEPTH_ATTACHMENT_OPTIMAL, both
+// visible to fragment tests, fragment shaders and color attachment access. On exit the
+// technique's composite is in `targets.color`, still COLOR_ATTACHMENT_OPTIMAL, and depth is left
+// in DEPTH_ATTACHMENT_OPTIMAL.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan_raii.hpp>
+
+#include "harness/gpu.hpp"
+#include "harness/memory.hpp"
+#include "harness/pass_timer.hpp"
+#include "harness/pipeline.hpp"
+#include "scenes/scene.hpp"
+#include "shaders/common/interface.h"
+
+namespace oit {
+
+inline constexpr vk::Format kColorFormat = vk::Format::eR8G8B8A8Unorm;
+inline constexpr vk::Format kDepthFormat = vk::Format::eD32Sfloat;
+
+// The frame description: anti-aliasing is part of it from the start (samples), even while only
+// one sample per pixel is supported.
+struct Extent {
+  uint32_t width = 1024, height = 768, samples = 1;
+  vk::Extent2D size() const { return {width, height}; }
+  uint64_t pixels() const { return uint64_t(width) * height; }
+  std::string str() const;  // "1024x768", or "1024x768x4" with samples
+  friend auto operator<=>(const Extent&, const Extent&) = default;
+};
+
+struct Draw {
+  uint32_t first_index = 0, index_count = 0;
+  int32_t vertex_offset = 0;
+  shaderio::DrawPush push{};
+  bool transparent = false;
+};
+
+// A scene uploaded for one extent: geometry, the draw list, and the set-0 frame data.
+class SceneGpu {
+ public:
+  SceneGpu(const Gpu& gpu, const Scene& scene, Extent extent);
+  // Binds geometry and set 0 on `layout`, then issues the opaque or the transparent draws.
+  void draw(vk::CommandBuffer cmd, vk::PipelineLayout layout, bool transparent) const;
+  vk::DescriptorSetLayout frame_layout() const { return frame_set_.layout(); }
+  vk::DescriptorSet frame_set() const { return frame_set_.set(); }
+  const shaderio::FrameData& frame_data() const { return data_; }
+  MemoryReport memory() const;
+  size_t draw_count(bool transparent) const;
+
+ private:
+  Buffer vertices_, indices_, frame_;
+  DescriptorSet frame_set_;
+  std::vector<Draw> draws_;
+  shaderio::FrameData data_{};
+};
+
+struct FrameTargets {
+  FrameTargets(const Gpu& gpu, Extent extent);
+  Image color;  // opaque color, then the final composite
+  Image depth;  // opaque depth, read-only for transparent passes
+  MemoryReport memory() const;
+};
+
+struct FrameContext {
+  vk::CommandBuffer cmd;
+  const Gpu& gpu;
+  const SceneGpu& scene;
+  const FrameTargets& targets;
+  Extent extent;
+};
+
+// The opaque pass shared by every technique: clears to the background, draws opaque geometry
+// with depth writes, and leaves the targets as the record contract above says.
+class OpaquePass {
+ public:
+  OpaquePass(const Gpu& gpu, const SceneGpu& scene);
+  void record(const FrameContext& ctx, PassTimer& timer) const;
+
+ private:
+  Pipeline pipeline_;
+};
+
+}  // namespace oit

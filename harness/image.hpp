@@ -1,0 +1,41 @@
+// CPU-side images: readback results, files written through OpenImageIO, and image error
+// measured with OpenImageIO's ImageBufAlgo::compare.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace oit {
+
+struct ImageRGBA8 {
+  uint32_t width = 0, height = 0;
+  std::vector<uint8_t> pixels;  // row-major RGBA
+  friend bool operator==(const ImageRGBA8&, const ImageRGBA8&) = default;
+};
+
+// Writes PNG, EXR, or any format OpenImageIO knows by the file's extension. Written to a
+// temporary name and renamed, so an interrupted run never leaves a truncated file.
+void write_image(const ImageRGBA8& image, const std::string& path);
+// Single-channel 32-bit counts (e.g. depth complexity), as EXR/TIFF float or normalized PNG.
+void write_counts(const std::vector<uint32_t>& counts, uint32_t width, uint32_t height,
+                  const std::string& path);
+ImageRGBA8 read_image(const std::string& path);
+
+struct ImageError {
+  double mean = 0, rms = 0, psnr = 0, max = 0;  // channel values in [0, 1]
+  uint64_t pixels_over = 0;  // pixels with any channel off by more than the threshold
+  double fraction_over = 0;
+  int max_x = 0, max_y = 0;  // where the largest error is
+  double threshold = 0;
+};
+
+// Compares `image` with `reference` (same size); `threshold` counts pixels over it (2/255 by
+// default, the tolerance oitbench reports).
+ImageError compare_images(const ImageRGBA8& image, const ImageRGBA8& reference,
+                          double threshold = 2.0 / 255.0);
+
+// Per-pixel absolute difference, scaled to full range, as a heat map for galleries.
+ImageRGBA8 difference_heatmap(const ImageRGBA8& image, const ImageRGBA8& reference);
+
+}  // namespace oit

@@ -1,0 +1,102 @@
+#include "harness/memory.hpp"
+
+#include <fmt/format.h>
+
+namespace oit {
+namespace {
+
+vk::raii::DeviceMemory allocate(const Gpu& gpu, const vk::MemoryRequirements& req,
+                                vk::MemoryPropertyFlags props, const std::string& purpose) {
+  vk::PhysicalDeviceMaintenance3Properties m3 =
+      gpu.physical()
+          .getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceMaintenance3Properties>()
+          .get<vk::PhysicalDeviceMaintenance3Properties>();
+  if (req.size > m3.maxMemoryAllocationSize)
+    throw DeviceError(fmt::format("{} needs {}, past the device's maxMemoryAllocationSize of {}",
+                                  purpose, format_bytes(req.size),
+                                  format_bytes(m3.maxMemoryAllocationSize)));
+  try {
+    return vk::raii::DeviceMemory(
+        gpu.device(), {.allocationSize = req.size,
+                       .memoryTypeIndex = gpu.memory_type(req.memoryTypeBits, props)});
+  } catch (const vk::OutOfDeviceMemoryError&) {
+    throw DeviceError(fmt::format("out of device memory allocating {} for {}",
+                                  format_bytes(req.size), purpose));
+  }
+}
+
+}  // namespace
+
+vk::DeviceSize MemoryReport::total() const {
+  vk::DeviceSize sum = 0;
+  for (const auto& [purpose, bytes] : items) sum += bytes;
+  return sum;
+}
+
+std::string format_bytes(vk::DeviceSize b) {
+  if (b >= (1ull << 30)) return fmt::format("{:.2f} GiB", double(b) / (1ull << 30));
+  if (b >= (1ull << 20)) return fmt::format("{:.2f} MiB", double(b) / (1ull << 20));
+  if (b >= (1ull << 10)) return fmt::format("{:.1f} KiB", double(b) / (1ull << 10));
+  return fmt::format("{} B", b);
+}
+
+Buffer make_buffer(const Gpu& gpu, vk::DeviceSize size, vk::BufferUsageFlags usage,
+                   std::string purpose, MemoryUse use) {
+  size = std::max<vk::DeviceSize>(size, 16);  // Vulkan forbids empty buffers
+  if ((usage & vk::BufferUsageFlagBits::eStorageBuffer) &&
+      size > gpu.limits().maxStorageBufferRange)
+    throw DeviceError(fmt::format("{} needs {}, past the device's maxStorageBufferRange of {}",
+                                  purpose, format_bytes(size),
+                                  format_bytes(gpu.limits().maxStorageBufferRange)));
+  Buffer b;
+  b.size = size;
+  b.purpose = std::move(purpose);
+  b.buffer = vk::raii::Buffer(gpu.device(), {.size = size, .usage = usage});
+  const auto req = b.buffer.getMemoryRequirements();
+  b.bytes = req.size;
+  const vk::MemoryPropertyFlags props =
+      use == MemoryUse::kDevice
+          ? vk::MemoryPropertyFlagBits::eDeviceLocal
+          : vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent;
+  b.memory = allocate(gpu, req, props, b.purpose);
+  b.buffer.bindMemory(*b.memory, 0);
+  if (use != MemoryUse::kDevice) b.mapped = b.memory.mapMemory(0, VK_WHOLE_SIZE);
+  return b;
+}
+
+Image make_image(const Gpu& gpu, vk::Format format, vk::Extent2D extent, vk::ImageUsageFlags usage,
+                 std::string purpose) {
+  const auto& limits = gpu.limits();
+  if (extent.width == 0 || extent.height == 0 || extent.width > limits.maxImageDimension2D ||
+      extent.height > limits.maxImageDimension2D)
+    throw DeviceError(fmt::format("{} of {}x{} is outside the device's 1..{} pixels", purpose,
+                                  extent.width, extent.height, limits.maxImageDimension2D));
+  Image img;
+  img.format = format;
+  img.extent = extent;
+  img.purpose = std::move(purpose);
+  const bool depth = format == vk::Format::eD32Sfloat || format == vk::Format::eD24UnormS8Uint ||
+                     format == vk::Format::eD16Unorm;
+  img.aspect = depth ? vk::ImageAspectFlagBits::eDepth : vk::ImageAspectFlagBits::eColor;
+  img.image = vk::raii::Image(gpu.device(), {.imageType = vk::ImageType::e2D,
+                                             .format = format,
+                                             .extent = {extent.width, extent.height, 1},
+                                             .mipLevels = 1,
+                                             .arrayLayers = 1,
+                                             .samples = vk::SampleCountFlagBits::e1,
+                                             .tiling = vk::ImageTiling::eOptimal,
+                                             .usage = usage,
+                                             .initialLayout = vk::ImageLayout::eUndefined});
+  const auto req = img.image.getMemoryRequirements();
+  img.bytes = req.size;
+  img.memory = allocate(gpu, req, vk::MemoryPropertyFlagBits::eDeviceLocal, img.purpose);
+  img.image.bindMemory(*img.memory, 0);
+  img.view = vk::raii::ImageView(
+      gpu.device(), {.image = *img.image,
+                     .viewType = vk::ImageViewType::e2D,
+                     .format = format,
+                     .subresourceRange = {img.aspect, 0, 1, 0, 1}});
+  return img;
+}
+
+}  // namespace oit

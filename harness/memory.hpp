@@ -1,0 +1,55 @@
+// Buffers and images that account every byte they hold, by purpose. Each technique owns its
+// resources and reports them in a MemoryReport; nothing is allocated behind its back.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <vulkan/vulkan_raii.hpp>
+
+#include "harness/gpu.hpp"
+
+namespace oit {
+
+struct MemoryReport {
+  std::vector<std::pair<std::string, vk::DeviceSize>> items;  // purpose, bytes allocated
+  vk::DeviceSize total() const;
+  template <class Resource>
+  void add(const Resource& r) { items.emplace_back(r.purpose, r.bytes); }
+};
+
+struct Buffer {
+  vk::raii::Buffer buffer{nullptr};
+  vk::raii::DeviceMemory memory{nullptr};
+  vk::DeviceSize size = 0;   // bytes asked for
+  vk::DeviceSize bytes = 0;  // bytes allocated (the memory requirement)
+  std::string purpose;
+  void* mapped = nullptr;    // host-visible buffers stay mapped
+  vk::Buffer operator*() const { return *buffer; }
+};
+
+struct Image {
+  vk::raii::Image image{nullptr};
+  vk::raii::DeviceMemory memory{nullptr};
+  vk::raii::ImageView view{nullptr};
+  vk::Format format = vk::Format::eUndefined;
+  vk::Extent2D extent;
+  vk::ImageAspectFlags aspect;
+  vk::DeviceSize bytes = 0;
+  std::string purpose;
+  vk::Image operator*() const { return *image; }
+};
+
+enum class MemoryUse { kDevice, kReadback, kUpload };
+
+// Throws DeviceError naming the limit when a storage buffer would exceed maxStorageBufferRange
+// or an allocation maxMemoryAllocationSize.
+Buffer make_buffer(const Gpu& gpu, vk::DeviceSize size, vk::BufferUsageFlags usage,
+                   std::string purpose, MemoryUse use = MemoryUse::kDevice);
+Image make_image(const Gpu& gpu, vk::Format format, vk::Extent2D extent, vk::ImageUsageFlags usage,
+                 std::string purpose);
+
+std::string format_bytes(vk::DeviceSize bytes);
+
+}  // namespace oit

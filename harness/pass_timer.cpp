@@ -1,0 +1,53 @@
+#include "harness/pass_timer.hpp"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace oit {
+
+PassTimer::PassTimer(const Gpu& gpu, uint32_t max_scopes)
+    : gpu_(gpu), capacity_(max_scopes) {
+  pool_ = vk::raii::QueryPool(gpu.device(), {.queryType = vk::QueryType::eTimestamp,
+                                             .queryCount = 2 * max_scopes});
+  const uint32_t bits = gpu.timestamp_valid_bits();
+  mask_ = bits >= 64 ? ~0ull : (1ull << bits) - 1;
+  ns_per_tick_ = gpu.limits().timestampPeriod;
+}
+
+void PassTimer::reset(vk::CommandBuffer cmd) {
+  cmd.resetQueryPool(*pool_, 0, 2 * capacity_);
+  names_.clear();
+}
+
+PassTimer::Scope::Scope(PassTimer& timer, vk::CommandBuffer cmd, std::string name)
+    : timer_(timer), cmd_(cmd), index_(uint32_t(timer.names_.size())) {
+  if (index_ >= timer.capacity_)
+    throw std::length_error(fmt::format("more than {} timed passes in one frame", timer.capacity_));
+  timer.names_.push_back(std::move(name));
+  // ALL_COMMANDS: the stamp is written once every earlier command has finished, so a scope
+  // measures its own work and not the tail of the previous pass.
+  cmd_.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *timer.pool_, 2 * index_);
+}
+
+PassTimer::Scope::~Scope() {
+  cmd_.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *timer_.pool_, 2 * index_ + 1);
+}
+
+std::vector<PassTime> PassTimer::read() const {
+  std::vector<PassTime> out;
+  if (names_.empty()) return out;
+  const uint32_t n = uint32_t(2 * names_.size());
+  const auto [r, ticks] = pool_.getResults<uint64_t>(
+      0, n, n * sizeof(uint64_t), sizeof(uint64_t),
+      vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
+  if (r != vk::Result::eSuccess)
+    throw DeviceError(fmt::format("reading timestamps failed: {}", vk::to_string(r)));
+  for (size_t i = 0; i < names_.size(); ++i) {
+    const uint64_t delta = (ticks[2 * i + 1] - ticks[2 * i]) & mask_;
+    out.push_back({names_[i], double(delta) * ns_per_tick_ * 1e-6});
+  }
+  return out;
+}
+
+}  // namespace oit

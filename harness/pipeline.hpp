@@ -1,0 +1,91 @@
+// Pipelines from the embedded SPIR-V, and descriptor sets, with the defaults every OIT pass
+// shares: scene vertex layout, dynamic viewport, no culling (transparent surfaces are two-sided).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <vulkan/vulkan_raii.hpp>
+
+#include "harness/gpu.hpp"
+#include "harness/memory.hpp"
+
+namespace oit {
+
+// SPIR-V compiled at build time, by "<folder>/<name>.<stage>" under shaders/.
+std::span<const uint32_t> shader_code(const std::string& name);
+
+using SpecConstants = std::vector<std::pair<uint32_t, uint32_t>>;  // constant_id, value
+
+// Blend states for the one blend equation of oitbench: premultiplied-alpha "over".
+vk::PipelineColorBlendAttachmentState blend_over();
+vk::PipelineColorBlendAttachmentState blend_none();
+
+struct GraphicsPipelineDesc {
+  std::string vertex = "common/scene.vert";  // scene geometry; "common/fullscreen.vert" for resolves
+  std::string fragment;
+  std::vector<vk::DescriptorSetLayout> set_layouts;  // set 0 is the harness's frame set
+  std::vector<vk::Format> color_formats;
+  std::vector<vk::PipelineColorBlendAttachmentState> blends;  // one per color format
+  vk::Format depth_format = vk::Format::eUndefined;
+  bool depth_test = false;
+  bool depth_write = false;
+  vk::CompareOp depth_compare = vk::CompareOp::eLess;
+  SpecConstants fragment_constants;
+};
+
+struct Pipeline {
+  vk::raii::PipelineLayout layout{nullptr};
+  vk::raii::Pipeline pipeline{nullptr};
+  vk::Pipeline operator*() const { return *pipeline; }
+};
+
+Pipeline make_graphics_pipeline(const Gpu& gpu, const GraphicsPipelineDesc& desc);
+Pipeline make_compute_pipeline(const Gpu& gpu, const std::string& shader,
+                               const std::vector<vk::DescriptorSetLayout>& set_layouts,
+                               const SpecConstants& constants = {}, uint32_t push_bytes = 0);
+
+// One descriptor set with its own layout and pool.
+class DescriptorSet {
+ public:
+  DescriptorSet(const Gpu& gpu, std::vector<vk::DescriptorSetLayoutBinding> bindings);
+  vk::DescriptorSetLayout layout() const { return *layout_; }
+  vk::DescriptorSet set() const { return *set_; }
+  void write(uint32_t binding, const Buffer& buffer) const;
+  void write(uint32_t binding, const Image& image, vk::ImageLayout layout) const;
+
+ private:
+  const Gpu* gpu_;
+  std::vector<vk::DescriptorSetLayoutBinding> bindings_;
+  vk::raii::DescriptorSetLayout layout_{nullptr};
+  vk::raii::DescriptorPool pool_{nullptr};
+  vk::raii::DescriptorSet set_{nullptr};
+  vk::DescriptorType type_of(uint32_t binding) const;
+};
+
+vk::DescriptorSetLayoutBinding binding(uint32_t index, vk::DescriptorType type,
+                                       vk::ShaderStageFlags stages);
+
+// Dynamic rendering over the given attachments, with viewport and scissor set to the extent.
+struct ColorTarget {
+  const Image* image;
+  vk::AttachmentLoadOp load = vk::AttachmentLoadOp::eLoad;
+  vk::ClearColorValue clear{};
+};
+struct DepthTarget {
+  const Image* image;
+  vk::ImageLayout layout = vk::ImageLayout::eDepthAttachmentOptimal;
+  vk::AttachmentLoadOp load = vk::AttachmentLoadOp::eLoad;
+  // NONE: transparent passes only test against the opaque depth, so they neither write it nor
+  // make synchronization see a store.
+  vk::AttachmentStoreOp store = vk::AttachmentStoreOp::eNone;
+  float clear = 1.0f;
+};
+void begin_rendering(vk::CommandBuffer cmd, vk::Extent2D extent,
+                     std::span<const ColorTarget> colors, std::optional<DepthTarget> depth);
+
+}  // namespace oit

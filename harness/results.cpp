@@ -1,0 +1,74 @@
+#include "harness/results.hpp"
+
+namespace oit {
+
+nlohmann::json to_json(const DeviceInfo& d) {
+  return {{"name", d.name}, {"type", d.type}, {"driver", d.driver},
+          {"vulkan", d.api_version}, {"vendor_id", d.vendor_id}, {"device_id", d.device_id}};
+}
+
+nlohmann::json to_json(const DepthComplexity& c) {
+  return {{"fragments", c.total},
+          {"max", c.max},
+          {"mean_covered", c.mean_covered()},
+          {"covered_pixels", c.covered},
+          {"histogram", c.histogram()}};
+}
+
+namespace {
+
+nlohmann::json to_json(const MemoryReport& m) {
+  nlohmann::json by_purpose = nlohmann::json::object();
+  for (const auto& [purpose, bytes] : m.items) by_purpose[purpose] = by_purpose.value(purpose, 0ull) + bytes;
+  return {{"total", m.total()}, {"by_purpose", by_purpose}};
+}
+
+}  // namespace
+
+nlohmann::json to_json(const Result& r) {
+  nlohmann::json passes = nlohmann::json::array();
+  for (const PassTime& p : r.passes) passes.push_back({{"name", p.name}, {"ms", p.ms}});
+  nlohmann::json counters = nlohmann::json::object();
+  for (const auto& [name, value] : r.stats.counters) counters[name] = value;
+  nlohmann::json j = {
+      {"scene", r.scene},
+      {"technique", r.technique},
+      {"knobs", r.knobs},
+      {"extent", {{"width", r.extent.width}, {"height", r.extent.height},
+                  {"samples", r.extent.samples}}},
+      {"device", to_json(r.device)},
+      {"frames", r.frames},
+      {"gpu_ms", r.gpu_ms},
+      {"technique_ms", r.technique_ms},
+      {"cpu_ms", r.cpu_ms},
+      {"passes", passes},
+      {"memory", to_json(r.memory)},
+      {"shared_memory", to_json(r.shared_memory)},
+      {"bytes_per_stored_fragment",
+       r.stats.stored ? double(r.memory.total()) / double(r.stats.stored) : 0.0},
+      {"fragments", {{"seen", r.stats.fragments}, {"stored", r.stats.stored},
+                     {"dropped", r.stats.dropped}}},
+      {"passes_over_scene", r.stats.passes},
+      {"counters", counters},
+      {"scene_stats",
+       {{"triangles_opaque", r.scene_stats.triangles_opaque},
+        {"triangles_transparent", r.scene_stats.triangles_transparent},
+        {"draws_opaque", r.scene_stats.draws_opaque},
+        {"draws_transparent", r.scene_stats.draws_transparent},
+        {"fragments", r.scene_stats.fragments},
+        {"max_depth_complexity", r.scene_stats.max_depth_complexity},
+        {"mean_depth_complexity", r.scene_stats.mean_depth_complexity},
+        {"covered_pixels", r.scene_stats.covered_pixels}}},
+  };
+  if (r.error)
+    j["error"] = {{"reference", kReferenceTechnique}, {"rmse", r.error->rms},
+                  {"psnr", r.error->psnr}, {"max", r.error->max}, {"mean", r.error->mean},
+                  {"pixels_over", r.error->pixels_over},
+                  {"fraction_over", r.error->fraction_over},
+                  {"threshold", r.error->threshold}};
+  else
+    j["error"] = nullptr;
+  return j;
+}
+
+}  // namespace oit

@@ -1,0 +1,15 @@
+// Results as JSON: one object per run, the fields `render --json` prints and the benchmark
+// runner turns into Google Benchmark counters.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "harness/run.hpp"
+
+namespace oit {
+
+nlohmann::json to_json(const Result& result);
+nlohmann::json to_json(const DeviceInfo& device);
+nlohmann::json to_json(const DepthComplexity& complexity);
+
+}  // namespace oit

@@ -1,0 +1,76 @@
+// The run loop: one (scene, technique, knobs, extent) in, one Result out. Scenes are uploaded
+// and their depth complexity and reference image computed once per (scene, extent), then reused
+// by every technique that runs on them.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "harness/complexity.hpp"
+#include "harness/frame.hpp"
+#include "harness/image.hpp"
+#include "techniques/technique.hpp"
+
+namespace oit {
+
+// The reference: linked-list sized from the exact fragment count, full sort.
+inline constexpr const char* kReferenceTechnique = "linked-list";
+Knobs reference_knobs();
+
+struct RunRequest {
+  std::string scene;      // catalog spec, e.g. "layers:n=64"
+  std::string technique;  // registered name
+  Knobs knobs;            // missing knobs take their defaults
+  Extent extent;
+  int warmup = 1;         // frames rendered and discarded before timing
+  int frames = 3;         // timed frames; timings are their medians
+  bool reverse_order = false;
+  bool compare = true;    // measure image error against the reference
+};
+
+struct SceneStats {
+  size_t triangles_opaque = 0, triangles_transparent = 0, draws_opaque = 0, draws_transparent = 0;
+  uint64_t fragments = 0;  // transparent fragments passing the opaque depth test
+  uint32_t max_depth_complexity = 0;
+  double mean_depth_complexity = 0;  // over covered pixels
+  uint64_t covered_pixels = 0;
+};
+
+struct Result {
+  std::string scene, technique;
+  Knobs knobs;
+  Extent extent;
+  DeviceInfo device;
+  std::vector<PassTime> passes;  // median GPU ms per pass, recording order ("opaque" first)
+  double gpu_ms = 0;             // the frame: sum of all passes
+  double technique_ms = 0;       // the technique's passes alone
+  double cpu_ms = 0;             // median CPU time from submit to fence
+  int frames = 0;
+  MemoryReport memory;           // the technique's own allocations
+  MemoryReport shared_memory;    // scene and opaque targets, the same for every technique
+  TechniqueStats stats;
+  SceneStats scene_stats;
+  std::optional<ImageError> error;
+  ImageRGBA8 image;
+};
+
+class Runner {
+ public:
+  explicit Runner(const Gpu& gpu);
+  ~Runner();
+  Result run(const RunRequest& request);
+  const DepthComplexity& complexity(const std::string& scene, Extent extent);
+  const ImageRGBA8& reference(const std::string& scene, Extent extent);
+
+ private:
+  struct Prepared;
+  Prepared& prepare(const std::string& scene, Extent extent, bool reverse);
+  const Gpu& gpu_;
+  std::unique_ptr<Prepared> current_;  // the last scene uploaded; suites run scene by scene
+  std::map<std::pair<std::string, Extent>, ImageRGBA8> references_;
+};
+
+}  // namespace oit

@@ -1,0 +1,43 @@
+#include "harness/sync.hpp"
+
+namespace oit {
+
+void memory_barrier(vk::CommandBuffer cmd, vk::PipelineStageFlags2 src_stage,
+                    vk::AccessFlags2 src_access, vk::PipelineStageFlags2 dst_stage,
+                    vk::AccessFlags2 dst_access) {
+  const vk::MemoryBarrier2 barrier{.srcStageMask = src_stage,
+                                   .srcAccessMask = src_access,
+                                   .dstStageMask = dst_stage,
+                                   .dstAccessMask = dst_access};
+  cmd.pipelineBarrier2({.memoryBarrierCount = 1, .pMemoryBarriers = &barrier});
+}
+
+void image_barrier(vk::CommandBuffer cmd, const Image& image, vk::ImageLayout old_layout,
+                   vk::ImageLayout new_layout, vk::PipelineStageFlags2 src_stage,
+                   vk::AccessFlags2 src_access, vk::PipelineStageFlags2 dst_stage,
+                   vk::AccessFlags2 dst_access) {
+  const vk::ImageMemoryBarrier2 barrier{.srcStageMask = src_stage,
+                                        .srcAccessMask = src_access,
+                                        .dstStageMask = dst_stage,
+                                        .dstAccessMask = dst_access,
+                                        .oldLayout = old_layout,
+                                        .newLayout = new_layout,
+                                        .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                        .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                        .image = *image,
+                                        .subresourceRange = {image.aspect, 0, 1, 0, 1}};
+  cmd.pipelineBarrier2({.imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &barrier});
+}
+
+}  // namespace oit
+
+namespace oit {
+void copy_to_host(vk::CommandBuffer cmd, const Buffer& src, const Buffer& dst,
+                  vk::PipelineStageFlags2 src_stage, vk::AccessFlags2 src_access) {
+  memory_barrier(cmd, src_stage, src_access, vk::PipelineStageFlagBits2::eCopy,
+                 vk::AccessFlagBits2::eTransferRead);
+  cmd.copyBuffer(*src, *dst, vk::BufferCopy{.size = std::min(src.size, dst.size)});
+  memory_barrier(cmd, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,
+                 vk::PipelineStageFlagBits2::eHost, vk::AccessFlagBits2::eHostRead);
+}
+}  // namespace oit

@@ -1,0 +1,27 @@
+// Barrier helpers over synchronization2. Every hand-off between passes goes through these, so
+// synchronization validation sees one explicit dependency per hand-off.
+#pragma once
+
+#include <vulkan/vulkan_raii.hpp>
+
+#include "harness/memory.hpp"
+
+namespace oit {
+
+void memory_barrier(vk::CommandBuffer cmd, vk::PipelineStageFlags2 src_stage,
+                    vk::AccessFlags2 src_access, vk::PipelineStageFlags2 dst_stage,
+                    vk::AccessFlags2 dst_access);
+
+void image_barrier(vk::CommandBuffer cmd, const Image& image, vk::ImageLayout old_layout,
+                   vk::ImageLayout new_layout, vk::PipelineStageFlags2 src_stage,
+                   vk::AccessFlags2 src_access, vk::PipelineStageFlags2 dst_stage,
+                   vk::AccessFlags2 dst_access);
+
+}  // namespace oit
+
+namespace oit {
+// Copies a device buffer (last written at src_stage/src_access) into a host-visible one and
+// makes the copy visible to the host once the frame's fence signals.
+void copy_to_host(vk::CommandBuffer cmd, const Buffer& src, const Buffer& dst,
+                  vk::PipelineStageFlags2 src_stage, vk::AccessFlags2 src_access);
+}  // namespace oit

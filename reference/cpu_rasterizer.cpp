@@ -1,0 +1,197 @@
+#include "reference/cpu_rasterizer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+
+namespace oit {
+namespace {
+
+struct ClipVertex {
+  Vec4 clip;
+  Vec3 normal;
+};
+
+struct Fragment {
+  uint32_t depth_bits;
+  uint32_t color;  // packed premultiplied RGBA8, as packUnorm4x8 packs it
+  bool operator<(const Fragment& o) const {
+    return depth_bits != o.depth_bits ? depth_bits < o.depth_bits : color < o.color;
+  }
+};
+
+uint8_t unorm8(float v) {
+  return uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+}
+uint32_t pack_unorm4x8(const float c[4]) {
+  return uint32_t(unorm8(c[0])) | uint32_t(unorm8(c[1])) << 8 | uint32_t(unorm8(c[2])) << 16 |
+         uint32_t(unorm8(c[3])) << 24;
+}
+
+// shaders/common/shading.glsl, in C++: two-sided Lambert plus ambient, premultiplied.
+void shade(const Scene& scene, const Material& m, Vec3 normal, float alpha, float out[4]) {
+  const float ndl = std::fabs(dot(normalize(normal), scene.light.direction));
+  const float a = scene.light.ambient;
+  const float k = a + (1.0f - a) * ndl;
+  out[0] = m.color.x * k * alpha;
+  out[1] = m.color.y * k * alpha;
+  out[2] = m.color.z * k * alpha;
+  out[3] = alpha;
+}
+
+// Clips a triangle against the near (z >= 0) and far (z <= w) planes of Vulkan clip space.
+std::vector<ClipVertex> clip_polygon(std::vector<ClipVertex> poly) {
+  auto clip_plane = [](const std::vector<ClipVertex>& in, auto dist) {
+    std::vector<ClipVertex> out;
+    for (size_t i = 0; i < in.size(); ++i) {
+      const ClipVertex& a = in[i];
+      const ClipVertex& b = in[(i + 1) % in.size()];
+      const float da = dist(a.clip), db = dist(b.clip);
+      if (da >= 0) out.push_back(a);
+      if ((da >= 0) != (db >= 0)) {
+        const float t = da / (da - db);
+        out.push_back({a.clip + (b.clip - a.clip) * t, a.normal + (b.normal - a.normal) * t});
+      }
+    }
+    return out;
+  };
+  poly = clip_plane(poly, [](Vec4 c) { return c.z; });
+  poly = clip_plane(poly, [](Vec4 c) { return c.w - c.z; });
+  return poly;
+}
+
+constexpr int kSubpixelBits = 8;  // Vulkan's minimum subPixelPrecisionBits is 4; llvmpipe uses 8
+constexpr int64_t kOne = 1 << kSubpixelBits;
+
+// Rasterizes one clipped triangle, calling emit(x, y, z, normal) for every covered pixel center.
+template <class Emit>
+void rasterize(const ClipVertex v[3], uint32_t width, uint32_t height, Emit&& emit) {
+  float sx[3], sy[3], sz[3], inv_w[3];
+  int64_t fx[3], fy[3];
+  for (int i = 0; i < 3; ++i) {
+    inv_w[i] = 1.0f / v[i].clip.w;
+    sx[i] = (v[i].clip.x * inv_w[i] * 0.5f + 0.5f) * float(width);
+    sy[i] = (v[i].clip.y * inv_w[i] * 0.5f + 0.5f) * float(height);
+    sz[i] = v[i].clip.z * inv_w[i];
+    fx[i] = std::llround(double(sx[i]) * kOne);
+    fy[i] = std::llround(double(sy[i]) * kOne);
+  }
+  // Signed area in snapped coordinates; orient counter-clockwise (in y-down space) for the
+  // edge tests. No culling: transparent surfaces are two-sided.
+  int64_t area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fy[1] - fy[0]) * (fx[2] - fx[0]);
+  if (area == 0) return;
+  int idx[3] = {0, 1, 2};
+  if (area < 0) std::swap(idx[1], idx[2]), area = -area;
+  int64_t X[3], Y[3];
+  for (int i = 0; i < 3; ++i) X[i] = fx[idx[i]], Y[i] = fy[idx[i]];
+
+  const int64_t min_x = std::max<int64_t>(0, (*std::min_element(X, X + 3)) >> kSubpixelBits);
+  const int64_t max_x = std::min<int64_t>(width - 1, (*std::max_element(X, X + 3)) >> kSubpixelBits);
+  const int64_t min_y = std::max<int64_t>(0, (*std::min_element(Y, Y + 3)) >> kSubpixelBits);
+  const int64_t max_y = std::min<int64_t>(height - 1, (*std::max_element(Y, Y + 3)) >> kSubpixelBits);
+
+  for (int64_t py = min_y; py <= max_y; ++py)
+    for (int64_t px = min_x; px <= max_x; ++px) {
+      const int64_t cx = px * kOne + kOne / 2, cy = py * kOne + kOne / 2;
+      int64_t w[3];
+      bool inside = true;
+      for (int e = 0; e < 3; ++e) {
+        const int a = (e + 1) % 3, b = (e + 2) % 3;  // edge a -> b, opposite vertex e
+        const int64_t dx = X[b] - X[a], dy = Y[b] - Y[a];
+        w[e] = dx * (cy - Y[a]) - dy * (cx - X[a]);
+        // Top-left rule with y pointing down: with this winding a left edge goes down the screen
+        // (dy > 0) and a top edge is horizontal going left (dy == 0, dx < 0). Pixel centers
+        // exactly on other edges are not covered.
+        const bool top_left = dy > 0 || (dy == 0 && dx < 0);
+        if (w[e] < 0 || (w[e] == 0 && !top_left)) inside = false;
+      }
+      if (!inside) continue;
+      // Barycentrics of the original vertex order.
+      float b[3];
+      for (int e = 0; e < 3; ++e) b[idx[e]] = float(double(w[e]) / double(area));
+      const float z = b[0] * sz[0] + b[1] * sz[1] + b[2] * sz[2];
+      const float pw = b[0] * inv_w[0] + b[1] * inv_w[1] + b[2] * inv_w[2];
+      Vec3 n = (v[0].normal * (b[0] * inv_w[0]) + v[1].normal * (b[1] * inv_w[1]) +
+                v[2].normal * (b[2] * inv_w[2])) *
+               (1.0f / pw);
+      emit(uint32_t(px), uint32_t(py), z, n);
+    }
+}
+
+template <class Emit>
+void for_each_fragment(const Mesh& mesh, const Mat4& vp, uint32_t width,
+                       uint32_t height, Emit&& emit) {
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    std::vector<ClipVertex> poly;
+    for (int i = 0; i < 3; ++i) {
+      const Vertex& vx = mesh.vertices[mesh.indices[t + i]];
+      const Vec3 p = vx.position;
+      poly.push_back({vp * Vec4{p.x, p.y, p.z, 1}, vx.normal});
+    }
+    poly = clip_polygon(std::move(poly));
+    for (size_t i = 1; i + 1 < poly.size(); ++i) {
+      const ClipVertex tri[3] = {poly[0], poly[i], poly[i + 1]};
+      rasterize(tri, width, height, emit);
+    }
+  }
+}
+
+}  // namespace
+
+CpuFrame render_cpu_reference(const Scene& scene, uint32_t width, uint32_t height) {
+  const size_t pixels = size_t(width) * height;
+  const Mat4 vp = scene.camera.view_proj(float(width) / float(height));
+  std::vector<float> depth(pixels, 1.0f);
+  std::vector<std::array<float, 4>> opaque(
+      pixels, {scene.background.x, scene.background.y, scene.background.z, scene.background.w});
+  std::vector<std::vector<Fragment>> lists(pixels);
+
+  for (const Mesh& mesh : scene.meshes) {
+    if (scene.is_transparent(mesh)) continue;
+    const Material& m = scene.materials[mesh.material];
+    for_each_fragment(mesh, vp, width, height, [&](uint32_t x, uint32_t y, float z, Vec3 n) {
+      const size_t p = size_t(y) * width + x;
+      if (!(z < depth[p])) return;  // LESS, depth writes on
+      depth[p] = z;
+      float c[4];
+      shade(scene, m, n, 1.0f, c);
+      opaque[p] = {c[0], c[1], c[2], c[3]};
+    });
+  }
+  for (const Mesh& mesh : scene.meshes) {
+    if (!scene.is_transparent(mesh)) continue;
+    const Material& m = scene.materials[mesh.material];
+    for_each_fragment(mesh, vp, width, height, [&](uint32_t x, uint32_t y, float z, Vec3 n) {
+      const size_t p = size_t(y) * width + x;
+      if (!(z < depth[p])) return;  // tested against the opaque depth, no writes
+      float c[4];
+      shade(scene, m, n, m.alpha, c);
+      uint32_t bits;
+      std::memcpy(&bits, &z, sizeof(bits));
+      lists[p].push_back({bits, pack_unorm4x8(c)});
+    });
+  }
+
+  CpuFrame out;
+  out.image = {width, height, std::vector<uint8_t>(pixels * 4)};
+  out.depth_complexity.resize(pixels);
+  for (size_t p = 0; p < pixels; ++p) {
+    std::vector<Fragment>& list = lists[p];
+    out.depth_complexity[p] = uint32_t(list.size());
+    std::sort(list.begin(), list.end());
+    float acc[4] = {0, 0, 0, 0};
+    for (const Fragment& f : list) {
+      const float k = 1.0f - acc[3];
+      for (int c = 0; c < 4; ++c) acc[c] += k * float((f.color >> (8 * c)) & 0xFF) / 255.0f;
+    }
+    // The opaque target is 8-bit: quantize it, then blend "over" as the resolve does.
+    for (int c = 0; c < 4; ++c) {
+      const float dst = float(unorm8(opaque[p][c])) / 255.0f;
+      out.image.pixels[4 * p + c] = unorm8(acc[c] + (1.0f - acc[3]) * dst);
+    }
+  }
+  return out;
+}
+
+}  // namespace oit

@@ -1,0 +1,23 @@
+// An independent software rasterizer for small test scenes. It exists to prove the GPU
+// reference right, so it shares no code with the GPU path beyond the scene model: half-space
+// rasterization at pixel centers with the top-left rule on 8-bit subpixel-snapped vertices,
+// perspective-correct attributes, screen-linear depth, the shading formula of
+// shaders/common/shading.glsl, an exact sort on (depth, color) and the front-to-back composite.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "harness/image.hpp"
+#include "scenes/scene.hpp"
+
+namespace oit {
+
+struct CpuFrame {
+  ImageRGBA8 image;
+  std::vector<uint32_t> depth_complexity;  // transparent fragments per pixel
+};
+
+CpuFrame render_cpu_reference(const Scene& scene, uint32_t width, uint32_t height);
+
+}  // namespace oit

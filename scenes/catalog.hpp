@@ -1,0 +1,42 @@
+// Scenes by name. Each builder registers itself with OIT_REGISTER_SCENE in its own file; a spec
+// on the command line is "name" or "name:param=value,param=value".
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "scenes/scene.hpp"
+
+namespace oit {
+
+struct SceneParam {
+  std::string name;
+  double value, min, max;  // default and inclusive range
+  std::string help;
+};
+using SceneParams = std::map<std::string, double>;
+
+struct SceneInfo {
+  std::string name;
+  std::string summary;
+  std::vector<SceneParam> params;
+  std::function<Scene(const SceneParams&)> build;
+};
+
+const std::vector<SceneInfo>& scene_catalog();  // sorted by name
+bool register_scene(SceneInfo info);
+
+// Builds the scene a spec names; throws std::invalid_argument with a clear message for an
+// unknown name, an unknown parameter or a value out of range. The returned scene's name is the
+// canonical spec (parameters in name order, defaults included).
+Scene make_scene(std::string_view spec);
+
+}  // namespace oit
+
+#define OIT_SCENE_CONCAT2(a, b) a##b
+#define OIT_SCENE_CONCAT(a, b) OIT_SCENE_CONCAT2(a, b)
+#define OIT_REGISTER_SCENE(...) \
+  static const bool OIT_SCENE_CONCAT(oit_scene_registered_, __LINE__) = ::oit::register_scene(__VA_ARGS__)

@@ -1,0 +1,80 @@
+// The one definition of what C++ and GLSL share: descriptor bindings, struct layouts and limits.
+// Included by every shader (GL_GOOGLE_include_directive) and by the harness and techniques.
+#ifndef OIT_INTERFACE_H
+#define OIT_INTERFACE_H
+
+#ifdef __cplusplus
+#include <cstdint>
+namespace oit::shaderio {
+using uint = uint32_t;
+struct vec4 { float x, y, z, w; };
+struct uvec4 { uint x, y, z, w; };
+struct mat4 { float m[16]; };  // column-major, as GLSL reads it
+#define OIT_CONST inline constexpr uint
+#else
+#define OIT_CONST const uint
+#endif
+
+// ---- Descriptor sets -------------------------------------------------------------------------
+// Set 0 belongs to the harness: per-frame scene data, the same for every technique.
+// Set 1 belongs to the technique that records the pass.
+#define OIT_SET_FRAME 0
+#define OIT_SET_TECHNIQUE 1
+#define OIT_BINDING_FRAME_DATA 0
+
+// Read by the scene vertex shader and the shading model.
+struct FrameData {
+  mat4 view_proj;
+  vec4 light_dir;   // xyz: unit direction towards the light; w: ambient term in [0, 1]
+  vec4 background;  // the opaque pass clear color, straight alpha
+  uvec4 extent;     // x: width, y: height, z: samples, w: pixels (width * height)
+};
+
+// Per-draw push constant: the material. Fragment stage only.
+struct DrawPush {
+  vec4 color;  // rgb: base color, a: coverage alpha (straight)
+};
+
+// ---- Per-pixel fragment lists (linked-list family) -------------------------------------------
+// Node of the talk's list: packed RGBA8 premultiplied color, depth as float bits, next index.
+struct ListNode {
+  uint color;
+  uint depth;
+  uint next;
+};
+OIT_CONST kListEnd = 0xFFFFFFFFu;  // head-image clear value and the last node's next
+
+// Counters written on the GPU and read back after the frame.
+struct ListCounters {
+  uint allocated;         // fragments that asked for a node (may exceed capacity)
+  uint resolve_overflow;  // fragments the resolve could not fit in its local array
+  uint pad0, pad1;
+};
+
+#define OIT_BINDING_LIST_HEADS 0
+#define OIT_BINDING_LIST_NODES 1
+#define OIT_BINDING_LIST_COUNTERS 2
+
+// Specialization constants of the resolve passes.
+#define OIT_SPEC_RESOLVE_ARRAY 0  // local array size of the per-pixel sort
+
+// Largest per-pixel count a resolve composites (array_size knob); beyond it fragments are
+// counted as overflow. 0 means no limit (the reference).
+OIT_CONST kMaxResolveArray = 256u;
+// Private sort array of the resolves. Deeper pixels are resolved in chunks of this many
+// nearest fragments, walking the pixel's fragments again for each chunk: private arrays past
+// 30 entries miscompile on llvmpipe (Mesa 22.3) and spill to memory on GPUs.
+OIT_CONST kResolveChunk = 16u;
+
+// ---- Depth complexity (harness) -----------------------------------------------------------------
+#define OIT_BINDING_COMPLEXITY_COUNTS 0
+
+#ifdef __cplusplus
+static_assert(sizeof(FrameData) == 112);
+static_assert(sizeof(DrawPush) == 16);
+static_assert(sizeof(ListNode) == 12, "the talk's node is 12 bytes");
+static_assert(sizeof(ListCounters) == 16);
+}  // namespace oit::shaderio
+#endif
+
+#endif  // OIT_INTERFACE_H

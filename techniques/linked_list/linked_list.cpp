@@ -1,0 +1,129 @@
+#include "techniques/linked_list/linked_list.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "harness/sync.hpp"
+#include "shaders/common/interface.h"
+
+namespace oit {
+
+MemoryReport LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
+  check_device(gpu);
+  const int per_pixel = s.knobs.at("nodes_per_pixel");
+  const int absolute = s.knobs.at("node_capacity");
+  // Capacity: an absolute count wins, else per pixel, else (0) exactly what the frame needs.
+  capacity_ = absolute > 0     ? uint64_t(absolute)
+              : per_pixel > 0 ? uint64_t(per_pixel) * s.extent.pixels()
+                              : std::max<uint64_t>(s.complexity.total, 1);
+  const uint32_t array_size = uint32_t(s.knobs.at("array_size"));  // 0: composite all
+
+  using Usage = vk::BufferUsageFlagBits;
+  heads_ = make_image(gpu, vk::Format::eR32Uint, s.extent.size(),
+                      vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
+                      "head pointers");
+  nodes_ = make_buffer(gpu, capacity_ * sizeof(shaderio::ListNode), Usage::eStorageBuffer,
+                       "nodes");
+  counters_ = make_buffer(gpu, sizeof(shaderio::ListCounters),
+                          Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
+                          "counters");
+  readback_ = make_buffer(gpu, sizeof(shaderio::ListCounters), Usage::eTransferDst,
+                          "counter readback", MemoryUse::kReadback);
+
+  const auto frag = vk::ShaderStageFlagBits::eFragment;
+  set_ = std::make_unique<DescriptorSet>(
+      gpu, std::vector{binding(OIT_BINDING_LIST_HEADS, vk::DescriptorType::eStorageImage, frag),
+                       binding(OIT_BINDING_LIST_NODES, vk::DescriptorType::eStorageBuffer, frag),
+                       binding(OIT_BINDING_LIST_COUNTERS, vk::DescriptorType::eStorageBuffer,
+                               frag)});
+  set_->write(OIT_BINDING_LIST_HEADS, heads_, vk::ImageLayout::eGeneral);
+  set_->write(OIT_BINDING_LIST_NODES, nodes_);
+  set_->write(OIT_BINDING_LIST_COUNTERS, counters_);
+
+  const std::vector layouts{s.scene.frame_layout(), set_->layout()};
+  // Build: tested against the opaque depth, no depth writes, no color attachments at all.
+  build_ = make_graphics_pipeline(gpu, {.fragment = build_shader(),
+                                        .set_layouts = layouts,
+                                        .depth_format = kDepthFormat,
+                                        .depth_test = true});
+  resolve_ = make_graphics_pipeline(
+      gpu, {.vertex = "common/fullscreen.vert",
+            .fragment = "linked_list/resolve.frag",
+            .set_layouts = layouts,
+            .color_formats = {kColorFormat},
+            .blends = {blend_over()},
+            .fragment_constants = {{OIT_SPEC_RESOLVE_ARRAY, array_size}}});
+
+  MemoryReport m;
+  m.add(heads_);
+  m.add(nodes_);
+  m.add(counters_);
+  return m;
+}
+
+void LinkedList::record(const FrameContext& ctx, PassTimer& timer) {
+  const vk::CommandBuffer cmd = ctx.cmd;
+  const auto frag = vk::PipelineStageFlagBits2::eFragmentShader;
+  const auto storage_rw =
+      vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite;
+  {
+    auto scope = timer.scope(cmd, "clear");
+    // The previous frame's resolve read the heads; UNDEFINED discards them before the clear.
+    image_barrier(cmd, heads_, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, frag, {},
+                  vk::PipelineStageFlagBits2::eTransfer, vk::AccessFlagBits2::eTransferWrite);
+    cmd.clearColorImage(*heads_, vk::ImageLayout::eGeneral,
+                        vk::ClearColorValue{std::array<uint32_t, 4>{shaderio::kListEnd, 0, 0, 0}},
+                        vk::ImageSubresourceRange{vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1});
+    memory_barrier(cmd, frag | vk::PipelineStageFlagBits2::eTransfer,
+                   vk::AccessFlagBits2::eShaderStorageWrite, vk::PipelineStageFlagBits2::eTransfer,
+                   vk::AccessFlagBits2::eTransferWrite);
+    cmd.fillBuffer(*counters_, 0, VK_WHOLE_SIZE, 0);
+    memory_barrier(cmd, vk::PipelineStageFlagBits2::eTransfer, vk::AccessFlagBits2::eTransferWrite,
+                   frag, storage_rw);
+  }
+  {
+    auto scope = timer.scope(cmd, "build");
+    begin_rendering(cmd, ctx.extent.size(), {}, DepthTarget{.image = &ctx.targets.depth});
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *build_);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *build_.layout, OIT_SET_TECHNIQUE,
+                           set_->set(), nullptr);
+    ctx.scene.draw(cmd, *build_.layout, true);
+    cmd.endRendering();
+  }
+  memory_barrier(cmd, frag, vk::AccessFlagBits2::eShaderStorageWrite, frag, storage_rw);
+  {
+    auto scope = timer.scope(cmd, "resolve");
+    const ColorTarget color{.image = &ctx.targets.color};
+    begin_rendering(cmd, ctx.extent.size(), {&color, 1}, std::nullopt);
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *resolve_);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *resolve_.layout, OIT_SET_FRAME,
+                           {ctx.scene.frame_set(), set_->set()}, nullptr);
+    cmd.draw(3, 1, 0, 0);
+    cmd.endRendering();
+  }
+  copy_to_host(cmd, counters_, readback_, frag, vk::AccessFlagBits2::eShaderStorageWrite);
+}
+
+TechniqueStats LinkedList::collect(const Gpu&) {
+  shaderio::ListCounters c;
+  std::memcpy(&c, readback_.mapped, sizeof(c));
+  const uint64_t in_nodes = std::min<uint64_t>(c.allocated, capacity_);
+  TechniqueStats s;
+  s.fragments = c.allocated;
+  s.stored = in_nodes - c.resolve_overflow;
+  s.dropped = (c.allocated - in_nodes) + c.resolve_overflow;
+  s.passes = 1;
+  s.counters = {{"node_capacity", capacity_},
+                {"dropped_node_capacity", c.allocated - in_nodes},
+                {"dropped_resolve_array", c.resolve_overflow}};
+  return s;
+}
+
+OIT_REGISTER_TECHNIQUE(
+    "linked-list", LinkedList, "per-pixel linked lists with a global atomic counter (McKee 2011)",
+    {{"nodes_per_pixel", 8, 0, 256, "node buffer size per pixel; 0 = exact (reference mode)"},
+     {"node_capacity", 0, 0, 1 << 30, "absolute node count; overrides nodes_per_pixel when > 0"},
+     {"array_size", 64, 0, int(shaderio::kMaxResolveArray),
+      "most fragments the resolve composites per pixel; 0 = all (reference mode)"}});
+
+}  // namespace oit

@@ -1,0 +1,30 @@
+// linked-list: the talk's per-pixel linked lists (McKee, AMD 2011). A head-pointer image cleared
+// to end-of-list, a node buffer of {color, depth, next}, one global atomic counter; a resolve
+// that walks, sorts and composites each pixel's list. With nodes_per_pixel=0 and array_size=0 it
+// is oitbench's reference: sized from the exact fragment count, nothing dropped.
+#pragma once
+
+#include "techniques/technique.hpp"
+
+namespace oit {
+
+class LinkedList : public Technique {
+ public:
+  MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& setup) override;
+  void record(const FrameContext& ctx, PassTimer& timer) override;
+  TechniqueStats collect(const Gpu& gpu) override;
+
+ protected:
+  // The build shader; linked-list-aggregated swaps in its subgroup-aggregated counter.
+  virtual std::string build_shader() const { return "linked_list/build.frag"; }
+  virtual void check_device(const Gpu&) const {}
+
+ private:
+  Image heads_;
+  Buffer nodes_, counters_, readback_;
+  std::unique_ptr<DescriptorSet> set_;
+  Pipeline build_, resolve_;
+  uint64_t capacity_ = 0;
+};
+
+}  // namespace oit

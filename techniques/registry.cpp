@@ -1,0 +1,62 @@
+#include "techniques/technique.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace oit {
+namespace {
+
+std::vector<TechniqueInfo>& registry() {
+  static std::vector<TechniqueInfo> techniques;
+  return techniques;
+}
+
+}  // namespace
+
+const std::vector<TechniqueInfo>& technique_registry() { return registry(); }
+
+bool register_technique(TechniqueInfo info) {
+  auto& r = registry();
+  auto at = std::lower_bound(r.begin(), r.end(), info.name,
+                             [](const TechniqueInfo& t, const std::string& n) { return t.name < n; });
+  r.insert(at, std::move(info));
+  return true;
+}
+
+const TechniqueInfo& find_technique(const std::string& name) {
+  for (const TechniqueInfo& t : registry())
+    if (t.name == name) return t;
+  std::string known;
+  for (const TechniqueInfo& t : registry()) known += (known.empty() ? "" : ", ") + t.name;
+  throw std::invalid_argument(fmt::format("unknown technique '{}' (known: {})", name, known));
+}
+
+Knobs resolve_knobs(const TechniqueInfo& info, const Knobs& given) {
+  Knobs out;
+  for (const Knob& k : info.knobs) out[k.name] = k.value;
+  for (const auto& [name, value] : given) {
+    auto k = std::find_if(info.knobs.begin(), info.knobs.end(),
+                          [&](const Knob& kn) { return kn.name == name; });
+    if (k == info.knobs.end()) {
+      std::string known;
+      for (const Knob& kn : info.knobs) known += (known.empty() ? "" : ", ") + kn.name;
+      throw std::invalid_argument(fmt::format("technique '{}' has no knob '{}' (knobs: {})",
+                                              info.name, name, known.empty() ? "none" : known));
+    }
+    if (value < k->min || value > k->max)
+      throw std::invalid_argument(fmt::format("knob {}={} is outside [{}, {}] for '{}'", name,
+                                              value, k->min, k->max, info.name));
+    out[name] = value;
+  }
+  return out;
+}
+
+std::string knob_string(const Knobs& knobs) {
+  std::string s;
+  for (const auto& [name, value] : knobs) s += fmt::format("{}{}:{}", s.empty() ? "" : "/", name, value);
+  return s;
+}
+
+}  // namespace oit

@@ -1,0 +1,84 @@
+// The interface every OIT technique implements, and the registry that names them. A technique
+// owns all of its GPU memory, records its passes inside named timer scopes, and reports what it
+// stored and what it lost. Adding one touches its own folder and shaders, nothing else.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "harness/complexity.hpp"
+#include "harness/frame.hpp"
+#include "harness/gpu.hpp"
+#include "harness/memory.hpp"
+#include "harness/pass_timer.hpp"
+
+namespace oit {
+
+// A quality or capacity setting, e.g. nodes_per_pixel, k, max_passes, buckets.
+struct Knob {
+  std::string name;
+  int value, min, max;  // default and inclusive range
+  std::string help;
+};
+using Knobs = std::map<std::string, int>;  // name -> value; ordered, so names are deterministic
+
+struct TechniqueSetup {
+  Extent extent;
+  const SceneGpu& scene;
+  const FrameTargets& targets;
+  // Exact per-pixel fragment counts, measured by the harness. Only the reference mode of a
+  // technique (a knob set to "exact") may size itself from it; a technique's own passes must
+  // discover what they need on the GPU.
+  const DepthComplexity& complexity;
+  Knobs knobs;  // every knob of the technique, defaults filled in
+};
+
+struct TechniqueStats {
+  uint64_t fragments = 0;  // fragments the technique saw (e.g. nodes asked for)
+  uint64_t stored = 0;     // fragments that reached the composite
+  uint64_t dropped = 0;    // fragments lost: overflow, collisions, unpeeled layers
+  uint32_t passes = 0;     // geometry passes over the transparent scene
+  std::vector<std::pair<std::string, uint64_t>> counters;  // technique-specific, by name
+};
+
+class Technique {
+ public:
+  virtual ~Technique() = default;
+  // Creates every buffer, image and pipeline the technique needs for this scene and extent.
+  // Throws DeviceError when the device cannot (missing feature, size past a limit).
+  virtual MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& setup) = 0;
+  // Records the technique's passes for one frame, each inside timer.scope(cmd, "<pass>").
+  virtual void record(const FrameContext& ctx, PassTimer& timer) = 0;
+  // Reads back its counters after the frame completed.
+  virtual TechniqueStats collect(const Gpu& gpu) = 0;
+};
+
+struct TechniqueInfo {
+  std::string name;
+  std::string summary;
+  std::vector<Knob> knobs;
+  std::function<std::unique_ptr<Technique>()> create;
+};
+
+const std::vector<TechniqueInfo>& technique_registry();  // sorted by name
+const TechniqueInfo& find_technique(const std::string& name);  // throws std::invalid_argument
+bool register_technique(TechniqueInfo info);
+// Fills defaults, rejects unknown knobs and values out of range (std::invalid_argument).
+Knobs resolve_knobs(const TechniqueInfo& info, const Knobs& given);
+// "nodes_per_pixel:8/array_size:64", the knob part of benchmark names.
+std::string knob_string(const Knobs& knobs);
+
+}  // namespace oit
+
+#define OIT_TECHNIQUE_CONCAT2(a, b) a##b
+#define OIT_TECHNIQUE_CONCAT(a, b) OIT_TECHNIQUE_CONCAT2(a, b)
+// OIT_REGISTER_TECHNIQUE("linked-list", LinkedList, "summary", {{"nodes_per_pixel", 8, 0, 256, "..."}});
+#define OIT_REGISTER_TECHNIQUE(name, Class, summary, ...)                          \
+  static const bool OIT_TECHNIQUE_CONCAT(oit_technique_registered_, __LINE__) =    \
+      ::oit::register_technique({name, summary, __VA_ARGS__,                        \
+                                 [] { return std::unique_ptr<::oit::Technique>(new Class()); }})

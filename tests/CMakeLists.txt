@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(oitbench_tests
+  test_main.cpp
+  harness_gpu.cpp
+  harness_image.cpp
+  scenes_catalog.cpp
+  reference_cpu.cpp
+  technique_linked_list.cpp
+  technique_unsorted_blend.cpp
+  cli.cpp)
+target_link_libraries(oitbench_tests PRIVATE oit_run oit_techniques oit_scenes oit_reference
+                      GTest::gtest)
+target_compile_definitions(oitbench_tests PRIVATE
+  OITBENCH_EXE="$<TARGET_FILE:oitbench>"
+  OITBENCH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(oitbench_tests oitbench)
+# Each test case runs in its own process under ctest; validation layers are on in all of them.
+gtest_discover_tests(oitbench_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

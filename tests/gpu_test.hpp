@@ -1,0 +1,29 @@
+// Test fixture: one Vulkan device per test process, validation layers with synchronization
+// validation on. Any validation message during a test fails it.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "harness/gpu.hpp"
+#include "harness/run.hpp"
+
+namespace oit::test {
+
+const Gpu& gpu();
+
+class GpuTest : public ::testing::Test {
+ protected:
+  void SetUp() override { messages_before_ = gpu().validation_messages(); }
+  void TearDown() override {
+    EXPECT_EQ(gpu().validation_messages(), messages_before_)
+        << "validation layers reported messages during this test (printed above)";
+  }
+  Runner& runner();
+
+ private:
+  uint32_t messages_before_ = 0;
+};
+
+}  // namespace oit::test
