@@ -28,6 +28,8 @@ void write_buffer(const OIIO::ImageBuf& buf, const std::string& path) {
 
 OIIO::ImageBuf wrap(const ImageRGBA8& image) {
   OIIO::ImageSpec spec(int(image.width), int(image.height), 4, OIIO::TypeDesc::UINT8);
+  // Pixels are written as they are: no (un)premultiplication on the way to the file.
+  spec.attribute("oiio:UnassociatedAlpha", 1);
   return OIIO::ImageBuf(spec, const_cast<uint8_t*>(image.pixels.data()));
 }
 
@@ -57,7 +59,9 @@ void write_counts(const std::vector<uint32_t>& counts, uint32_t width, uint32_t 
 }
 
 ImageRGBA8 read_image(const std::string& path) {
-  OIIO::ImageBuf buf(path);
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  OIIO::ImageBuf buf(path, 0, 0, nullptr, &config);
   if (!buf.read(0, 0, true, OIIO::TypeDesc::UINT8))
     throw std::runtime_error(fmt::format("cannot read {}: {}", path, buf.geterror()));
   const auto& spec = buf.spec();

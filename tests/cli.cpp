@@ -1,1 +1,83 @@
+// The oitbench executable: good input works, bad input exits non-zero with one clear message.
 #include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct Output {
+  int status;
+  std::string text;  // stdout and stderr
+};
+
+Output run(const std::string& args) {
+  const std::string cmd = std::string(OITBENCH_EXE) + " " + args + " 2>&1";
+  Output out{0, ""};
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.text.append(buf.data(), n);
+  const int rc = pclose(pipe);
+  out.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
+  return out;
+}
+
+TEST(CliTest, ListShowsTechniquesScenesAndKnobs) {
+  const Output o = run("list");
+  EXPECT_EQ(o.status, 0) << o.text;
+  for (const char* s : {"linked-list", "unsorted-blend", "nodes_per_pixel", "quads"})
+    EXPECT_NE(o.text.find(s), std::string::npos) << s;
+}
+
+TEST(CliTest, RenderWritesAnImageAndOneJsonLine) {
+  const auto png = std::filesystem::temp_directory_path() / "oitbench_cli_q.png";
+  const Output o = run("render --scene quads --technique linked-list --width 160 --height 120 "
+                       "--validate --json --out " + png.string());
+  ASSERT_EQ(o.status, 0) << o.text;
+  const auto j = nlohmann::json::parse(o.text);
+  EXPECT_EQ(j["scene"], "quads");
+  EXPECT_EQ(j["technique"], "linked-list");
+  EXPECT_EQ(j["knobs"]["nodes_per_pixel"], 8);
+  EXPECT_EQ(j["extent"]["width"], 160);
+  EXPECT_FALSE(j["device"]["name"].get<std::string>().empty());
+  EXPECT_EQ(j["passes"].size(), 4u);
+  EXPECT_GT(j["memory"]["by_purpose"]["nodes"], 0);
+  EXPECT_EQ(j["fragments"]["dropped"], 0);
+  EXPECT_EQ(j["error"]["max"], 0.0);
+  EXPECT_TRUE(std::filesystem::exists(png));
+  std::filesystem::remove(png);
+}
+
+TEST(CliTest, BadInputExitsNonZeroWithAMessage) {
+  struct Case {
+    const char* args;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"render --scene nowhere", "unknown scene 'nowhere'"},
+      {"render --technique magic", "unknown technique 'magic'"},
+      {"render --knob nodes_per_pixel=9999", "outside [0, 256]"},
+      {"render --knob nodes_per_pixel", "not name=integer"},
+      {"render --knob bogus=1", "has no knob 'bogus'"},
+      {"render --width 0", "--width"},
+      {"render --width 100000", "--width"},
+      {"render --samples 3", "--samples"},
+      {"render --device no-such-gpu", "no Vulkan device matches 'no-such-gpu'"},
+      {"render --scene quads:x=1", "has no parameter 'x'"},
+      {"render --width 160 --height 120 --out /nonexistent-dir/q.png", "cannot write"},
+      {"frobnicate", "subcommand"},
+      {"", "subcommand"},
+  };
+  for (const Case& c : cases) {
+    const Output o = run(c.args);
+    EXPECT_NE(o.status, 0) << c.args;
+    EXPECT_NE(o.text.find(c.message), std::string::npos) << c.args << " printed: " << o.text;
+    EXPECT_EQ(o.text.find("terminate called"), std::string::npos) << c.args;
+  }
+}
+
+}  // namespace
