@@ -1,13 +1,38 @@
+#include <iostream>
+
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "apps/oitbench/options.hpp"
 #include "scenes/catalog.hpp"
 
 namespace oit::cli {
 
+void print_json() {
+  nlohmann::json j = {{"techniques", nlohmann::json::array()}, {"scenes", nlohmann::json::array()}};
+  for (const TechniqueInfo& t : technique_registry()) {
+    nlohmann::json knobs = nlohmann::json::array();
+    for (const Knob& k : t.knobs)
+      knobs.push_back({{"name", k.name}, {"default", k.value}, {"min", k.min}, {"max", k.max},
+                       {"help", k.help}});
+    j["techniques"].push_back({{"name", t.name}, {"summary", t.summary}, {"knobs", knobs}});
+  }
+  for (const SceneInfo& s : scene_catalog()) {
+    nlohmann::json params = nlohmann::json::array();
+    for (const SceneParam& p : s.params)
+      params.push_back({{"name", p.name}, {"default", p.value}, {"min", p.min}, {"max", p.max},
+                        {"help", p.help}});
+    j["scenes"].push_back({{"name", s.name}, {"summary", s.summary}, {"params", params}});
+  }
+  std::cout << j.dump(2) << "\n";
+}
+
 void setup_list(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("list", "list techniques (with knobs) and scenes (with parameters)");
+  static bool json = false;
+  cmd->add_flag("--json", json, "print the catalog as JSON");
   cmd->callback([] {
+    if (json) return print_json();
     fmt::print("Techniques:\n");
     for (const TechniqueInfo& t : technique_registry()) {
       fmt::print("  {:<30} {}\n", t.name, t.summary);
