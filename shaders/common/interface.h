@@ -66,6 +66,22 @@ OIT_CONST kMaxResolveArray = 256u;
 // 30 entries miscompile on llvmpipe (Mesa 22.3) and spill to memory on GPUs.
 OIT_CONST kResolveChunk = 16u;
 
+// ---- Fixed per-pixel arrays (FreePipe) --------------------------------------------------------
+// One slot of a pixel's fixed array: packed premultiplied RGBA8 color and depth bits.
+struct FragmentSlot {
+  uint color;
+  uint depth;
+};
+struct ArrayCounters {
+  uint dropped;  // fragments past a pixel's k slots
+  uint arrived;  // fragments that asked for a slot
+  uint pad0, pad1;
+};
+#define OIT_BINDING_ARRAY_COUNTS 0    // r32ui: fragments that arrived at each pixel
+#define OIT_BINDING_ARRAY_SLOTS 1     // FragmentSlot[pixels * k], pixel-major
+#define OIT_BINDING_ARRAY_COUNTERS 2
+#define OIT_SPEC_ARRAY_K 1            // slots per pixel
+
 // ---- Depth complexity (harness) -----------------------------------------------------------------
 #define OIT_BINDING_COMPLEXITY_COUNTS 0
 
@@ -74,6 +90,8 @@ static_assert(sizeof(FrameData) == 112);
 static_assert(sizeof(DrawPush) == 16);
 static_assert(sizeof(ListNode) == 12, "the talk's node is 12 bytes");
 static_assert(sizeof(ListCounters) == 16);
+static_assert(sizeof(FragmentSlot) == 8);
+static_assert(sizeof(ArrayCounters) == 16);
 }  // namespace oit::shaderio
 #endif
 

@@ -119,11 +119,15 @@ TechniqueStats LinkedList::collect(const Gpu&) {
   return s;
 }
 
-OIT_REGISTER_TECHNIQUE(
-    "linked-list", LinkedList, "per-pixel linked lists with a global atomic counter (McKee 2011)",
-    {{"nodes_per_pixel", 8, 0, 256, "node buffer size per pixel; 0 = exact (reference mode)"},
-     {"node_capacity", 0, 0, 1 << 30, "absolute node count; overrides nodes_per_pixel when > 0"},
-     {"array_size", 64, 0, int(shaderio::kMaxResolveArray),
-      "most fragments the resolve composites per pixel; 0 = all (reference mode)"}});
+std::vector<Knob> linked_list_knobs() {
+  return {{"nodes_per_pixel", 8, 0, 256, "node buffer size per pixel; 0 = exact (reference mode)"},
+          {"node_capacity", 0, 0, 1 << 30, "absolute node count; overrides nodes_per_pixel when > 0"},
+          {"array_size", 64, 0, int(shaderio::kMaxResolveArray),
+           "most fragments the resolve composites per pixel; 0 = all (reference mode)"}};
+}
+
+OIT_REGISTER_TECHNIQUE("linked-list", LinkedList,
+                       "per-pixel linked lists with a global atomic counter (McKee 2011)",
+                       linked_list_knobs());
 
 }  // namespace oit

@@ -8,6 +8,9 @@
 
 namespace oit {
 
+// The knobs of the list family: node capacity and the resolve's per-pixel limit.
+std::vector<Knob> linked_list_knobs();
+
 class LinkedList : public Technique {
  public:
   MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& setup) override;

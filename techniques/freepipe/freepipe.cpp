@@ -1,0 +1,126 @@
+// freepipe: FreePipe's fixed per-pixel arrays (Liu, Huang, Liu, Wu; I3D 2010). k slots per pixel
+// and a per-pixel atomic counter; a fragment past k is dropped and counted. Memory is
+// k x 8 bytes x pixels whatever the scene. The paper keeps fragments in arrival order and sorts
+// at the end, as here; it stores (color, depth) per slot, as here, with no next pointer.
+#include <cstring>
+
+#include "harness/sync.hpp"
+#include "shaders/common/interface.h"
+#include "techniques/technique.hpp"
+
+namespace oit {
+namespace {
+
+class FreePipe : public Technique {
+ public:
+  MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& s) override {
+    k_ = uint32_t(s.knobs.at("k"));
+    using Usage = vk::BufferUsageFlagBits;
+    counts_ = make_image(gpu, vk::Format::eR32Uint, s.extent.size(),
+                         vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
+                         "per-pixel counters");
+    slots_ = make_buffer(gpu, s.extent.pixels() * k_ * sizeof(shaderio::FragmentSlot),
+                         Usage::eStorageBuffer, "fragment arrays");
+    counters_ = make_buffer(gpu, sizeof(shaderio::ArrayCounters),
+                            Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
+                            "counters");
+    readback_ = make_buffer(gpu, sizeof(shaderio::ArrayCounters), Usage::eTransferDst,
+                            "counter readback", MemoryUse::kReadback);
+    const auto frag = vk::ShaderStageFlagBits::eFragment;
+    set_ = std::make_unique<DescriptorSet>(
+        gpu, std::vector{binding(OIT_BINDING_ARRAY_COUNTS, vk::DescriptorType::eStorageImage, frag),
+                         binding(OIT_BINDING_ARRAY_SLOTS, vk::DescriptorType::eStorageBuffer, frag),
+                         binding(OIT_BINDING_ARRAY_COUNTERS, vk::DescriptorType::eStorageBuffer,
+                                 frag)});
+    set_->write(OIT_BINDING_ARRAY_COUNTS, counts_, vk::ImageLayout::eGeneral);
+    set_->write(OIT_BINDING_ARRAY_SLOTS, slots_);
+    set_->write(OIT_BINDING_ARRAY_COUNTERS, counters_);
+    const std::vector layouts{s.scene.frame_layout(), set_->layout()};
+    const SpecConstants k{{OIT_SPEC_ARRAY_K, k_}};
+    build_ = make_graphics_pipeline(gpu, {.fragment = "freepipe/build.frag",
+                                          .set_layouts = layouts,
+                                          .depth_format = kDepthFormat,
+                                          .depth_test = true,
+                                          .fragment_constants = k});
+    resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
+                                            .fragment = "freepipe/resolve.frag",
+                                            .set_layouts = layouts,
+                                            .color_formats = {kColorFormat},
+                                            .blends = {blend_over()},
+                                            .fragment_constants = k});
+    MemoryReport m;
+    m.add(counts_);
+    m.add(slots_);
+    m.add(counters_);
+    return m;
+  }
+
+  void record(const FrameContext& ctx, PassTimer& timer) override {
+    const vk::CommandBuffer cmd = ctx.cmd;
+    const auto frag = vk::PipelineStageFlagBits2::eFragmentShader;
+    const auto transfer = vk::PipelineStageFlagBits2::eTransfer;
+    const auto storage_rw =
+        vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite;
+    {
+      auto scope = timer.scope(cmd, "clear");
+      image_barrier(cmd, counts_, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, frag, {},
+                    transfer, vk::AccessFlagBits2::eTransferWrite);
+      cmd.clearColorImage(*counts_, vk::ImageLayout::eGeneral,
+                          vk::ClearColorValue{std::array<uint32_t, 4>{0, 0, 0, 0}},
+                          vk::ImageSubresourceRange{vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1});
+      memory_barrier(cmd, frag | transfer, vk::AccessFlagBits2::eShaderStorageWrite, transfer,
+                     vk::AccessFlagBits2::eTransferWrite);
+      cmd.fillBuffer(*counters_, 0, VK_WHOLE_SIZE, 0);
+      memory_barrier(cmd, transfer, vk::AccessFlagBits2::eTransferWrite, frag, storage_rw);
+    }
+    {
+      auto scope = timer.scope(cmd, "build");
+      begin_rendering(cmd, ctx.extent.size(), {}, DepthTarget{.image = &ctx.targets.depth});
+      cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *build_);
+      cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *build_.layout, OIT_SET_TECHNIQUE,
+                             set_->set(), nullptr);
+      ctx.scene.draw(cmd, *build_.layout, true);
+      cmd.endRendering();
+    }
+    memory_barrier(cmd, frag, vk::AccessFlagBits2::eShaderStorageWrite, frag, storage_rw);
+    {
+      auto scope = timer.scope(cmd, "resolve");
+      const ColorTarget color{.image = &ctx.targets.color};
+      begin_rendering(cmd, ctx.extent.size(), {&color, 1}, std::nullopt);
+      cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *resolve_);
+      cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *resolve_.layout, OIT_SET_FRAME,
+                             {ctx.scene.frame_set(), set_->set()}, nullptr);
+      cmd.draw(3, 1, 0, 0);
+      cmd.endRendering();
+    }
+    copy_to_host(cmd, counters_, readback_, frag, vk::AccessFlagBits2::eShaderStorageWrite);
+  }
+
+  TechniqueStats collect(const Gpu&) override {
+    shaderio::ArrayCounters c;
+    std::memcpy(&c, readback_.mapped, sizeof(c));
+    // The resolve reads every pixel's counter, so it tallies arrivals and drops.
+    TechniqueStats s;
+    s.fragments = c.arrived;
+    s.stored = c.arrived - c.dropped;
+    s.dropped = c.dropped;
+    s.passes = 1;
+    s.counters = {{"slots_per_pixel", k_}};
+    return s;
+  }
+
+ private:
+  uint32_t k_ = 16;
+  Image counts_;
+  Buffer slots_, counters_, readback_;
+  std::unique_ptr<DescriptorSet> set_;
+  Pipeline build_, resolve_;
+};
+
+}  // namespace
+
+OIT_REGISTER_TECHNIQUE("freepipe", FreePipe,
+                       "fixed k-slot array per pixel with a per-pixel counter (Liu et al. 2010)",
+                       {{"k", 16, 1, 64, "slots per pixel; fragments past k are dropped"}});
+
+}  // namespace oit

@@ -1,0 +1,59 @@
+// The array techniques and the aggregated counter against the linked-list reference.
+#include "tests/gpu_test.hpp"
+
+namespace oit::test {
+namespace {
+
+class ArrayTechniqueTest : public GpuTest {};
+
+const Extent kExtent{256, 192};
+
+Result run(Runner& runner, const std::string& technique, Knobs knobs = {}, bool reverse = false) {
+  return runner.run({.scene = "quads", .technique = technique, .knobs = std::move(knobs),
+                     .extent = kExtent, .warmup = 0, .frames = 1, .reverse_order = reverse});
+}
+
+TEST_F(ArrayTechniqueTest, AggregatedCounterMatchesTheReference) {
+  const Result r = run(runner(), "linked-list-aggregated");
+  ASSERT_TRUE(r.error);
+  EXPECT_LE(r.error->max, 1.0 / 255.0);
+  // Exactly the frame's fragments took nodes: no helper lane or lost atomic in the aggregation.
+  EXPECT_EQ(r.stats.fragments, r.scene_stats.fragments);
+  EXPECT_EQ(r.stats.dropped, 0u);
+  EXPECT_TRUE(r.image == run(runner(), "linked-list-aggregated", {}, true).image);
+}
+
+TEST_F(ArrayTechniqueTest, AggregatedCounterDropsExactlyTheExcess) {
+  const uint64_t need = runner().complexity("quads", kExtent).total;
+  const Result r = run(runner(), "linked-list-aggregated", {{"node_capacity", int(need / 10)}});
+  EXPECT_EQ(r.stats.dropped, need - need / 10);
+}
+
+TEST_F(ArrayTechniqueTest, FreePipeWithEnoughSlotsMatchesTheReference) {
+  const DepthComplexity& dc = runner().complexity("quads", kExtent);
+  const Result r = run(runner(), "freepipe", {{"k", int(dc.max)}});
+  ASSERT_TRUE(r.error);
+  EXPECT_LE(r.error->max, 1.0 / 255.0);
+  EXPECT_EQ(r.stats.dropped, 0u);
+  EXPECT_EQ(r.stats.stored, dc.total);
+  EXPECT_TRUE(r.image == run(runner(), "freepipe", {{"k", int(dc.max)}}, true).image);
+  // Memory is k x 8 bytes x pixels, whatever the scene.
+  uint64_t arrays = 0;
+  for (const auto& [purpose, bytes] : r.memory.items)
+    if (purpose == "fragment arrays") arrays = bytes;
+  EXPECT_GE(arrays, uint64_t(dc.max) * 8 * kExtent.pixels());
+}
+
+TEST_F(ArrayTechniqueTest, FreePipeBelowTheMaximumDropsExactlyTheExcess) {
+  const DepthComplexity& dc = runner().complexity("quads", kExtent);
+  ASSERT_GT(dc.max, 2u);
+  const uint32_t k = dc.max - 2;
+  const Result r = run(runner(), "freepipe", {{"k", int(k)}});
+  EXPECT_EQ(r.stats.dropped, dc.excess_over(k));
+  EXPECT_GT(r.stats.dropped, 0u);
+  ASSERT_TRUE(r.error);
+  EXPECT_GT(r.error->max, 0.0);
+}
+
+}  // namespace
+}  // namespace oit::test
