@@ -42,7 +42,8 @@ shaderio::mat4 to_shader(const Mat4& m) {
 SceneGpu::SceneGpu(const Gpu& gpu, const Scene& scene, Extent extent)
     : frame_set_(gpu, {binding(OIT_BINDING_FRAME_DATA, vk::DescriptorType::eUniformBuffer,
                                vk::ShaderStageFlagBits::eVertex |
-                                   vk::ShaderStageFlagBits::eFragment)}) {
+                                   vk::ShaderStageFlagBits::eFragment |
+                                   vk::ShaderStageFlagBits::eCompute)}) {
   std::vector<Vertex> vertices;
   std::vector<uint32_t> indices;
   // Opaque draws first, then transparent ones in scene order (the submission order).
@@ -120,6 +121,27 @@ MemoryReport FrameTargets::memory() const {
   r.add(color);
   r.add(depth);
   return r;
+}
+
+void record_capture_pass(const FrameContext& ctx, const Pipeline& pipeline,
+                         vk::DescriptorSet technique_set) {
+  begin_rendering(ctx.cmd, ctx.extent.size(), {}, DepthTarget{.image = &ctx.targets.depth});
+  ctx.cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline);
+  ctx.cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pipeline.layout,
+                             OIT_SET_TECHNIQUE, technique_set, nullptr);
+  ctx.scene.draw(ctx.cmd, *pipeline.layout, true);
+  ctx.cmd.endRendering();
+}
+
+void record_composite_pass(const FrameContext& ctx, const Pipeline& pipeline,
+                           vk::DescriptorSet technique_set) {
+  const ColorTarget color{.image = &ctx.targets.color};
+  begin_rendering(ctx.cmd, ctx.extent.size(), {&color, 1}, std::nullopt);
+  ctx.cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline);
+  ctx.cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pipeline.layout, OIT_SET_FRAME,
+                             {ctx.scene.frame_set(), technique_set}, nullptr);
+  ctx.cmd.draw(3, 1, 0, 0);
+  ctx.cmd.endRendering();
 }
 
 OpaquePass::OpaquePass(const Gpu& gpu, const SceneGpu& scene)

@@ -77,6 +77,15 @@ struct FrameContext {
   Extent extent;
 };
 
+// The two pass shapes most techniques record (inside their own timer scopes):
+// a capture pass draws the transparent geometry with `pipeline`, depth-tested against the opaque
+// depth, with no color attachments; a composite pass draws one full-screen triangle blending
+// onto the opaque color. `technique_set` is bound as set 1.
+void record_capture_pass(const FrameContext& ctx, const Pipeline& pipeline,
+                         vk::DescriptorSet technique_set);
+void record_composite_pass(const FrameContext& ctx, const Pipeline& pipeline,
+                           vk::DescriptorSet technique_set);
+
 // The opaque pass shared by every technique: clears to the background, draws opaque geometry
 // with depth writes, and leaves the targets as the record contract above says.
 class OpaquePass {

@@ -67,6 +67,7 @@ std::vector<std::string> missing_features(const vk::raii::PhysicalDevice& pd) {
   if (!f10.fragmentStoresAndAtomics) missing.push_back("fragmentStoresAndAtomics");
   if (!f13.dynamicRendering) missing.push_back("dynamicRendering");
   if (!f13.synchronization2) missing.push_back("synchronization2");
+  if (!f13.maintenance4) missing.push_back("maintenance4");
   if (!pd.getProperties().limits.timestampComputeAndGraphics)
     missing.push_back("timestampComputeAndGraphics");
   return missing;
@@ -181,6 +182,7 @@ Gpu::Gpu(const GpuOptions& options) {
                              vk::PhysicalDeviceVulkan13Features>();
   const auto& s10 = supported.get<vk::PhysicalDeviceFeatures2>().features;
   const auto& s12 = supported.get<vk::PhysicalDeviceVulkan12Features>();
+  const auto& s13 = supported.get<vk::PhysicalDeviceVulkan13Features>();
   vk::StructureChain<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features,
                      vk::PhysicalDeviceVulkan13Features>
       enable;
@@ -192,6 +194,8 @@ Gpu::Gpu(const GpuOptions& options) {
   enable.get<vk::PhysicalDeviceVulkan12Features>().bufferDeviceAddress = s12.bufferDeviceAddress;
   enable.get<vk::PhysicalDeviceVulkan13Features>().dynamicRendering = VK_TRUE;
   enable.get<vk::PhysicalDeviceVulkan13Features>().synchronization2 = VK_TRUE;
+  // glslang emits LocalSizeId for SPIR-V 1.6 compute shaders, which needs maintenance4.
+  enable.get<vk::PhysicalDeviceVulkan13Features>().maintenance4 = s13.maintenance4;
 
   const float priority = 1.0f;
   const vk::DeviceQueueCreateInfo queue_info{

@@ -117,7 +117,7 @@ Runner::Prepared& Runner::prepare(const std::string& spec, Extent extent, bool r
   return *current_;
 }
 
-const DepthComplexity& Runner::complexity(const std::string& scene, Extent extent) {
+DepthComplexity Runner::complexity(const std::string& scene, Extent extent) {
   return prepare(scene, extent, false).complexity;
 }
 
@@ -152,7 +152,7 @@ Result Runner::run(const RunRequest& req) {
            .device = gpu_.info(), .frames = req.frames};
   std::unique_ptr<Technique> technique = info.create();
   r.memory = technique->allocate(
-      gpu_, {.extent = req.extent, .scene = p.gpu, .targets = p.targets,
+      gpu_, {.extent = req.extent, .scene = p.gpu, .targets = p.targets, .opaque = p.opaque,
              .complexity = p.complexity, .knobs = knobs});
   r.shared_memory = p.gpu.memory();
   for (const auto& item : p.targets.memory().items) r.shared_memory.items.push_back(item);

@@ -62,7 +62,8 @@ class Runner {
   explicit Runner(const Gpu& gpu);
   ~Runner();
   Result run(const RunRequest& request);
-  const DepthComplexity& complexity(const std::string& scene, Extent extent);
+  // A copy: the cache it comes from is replaced when another scene or extent is prepared.
+  DepthComplexity complexity(const std::string& scene, Extent extent);
   const ImageRGBA8& reference(const std::string& scene, Extent extent);
 
  private:

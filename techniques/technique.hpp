@@ -31,6 +31,9 @@ struct TechniqueSetup {
   Extent extent;
   const SceneGpu& scene;
   const FrameTargets& targets;
+  // The shared opaque pass, for techniques that measure the scene on the GPU before sizing
+  // themselves (precalc's count and scan), recorded into their own submissions.
+  const OpaquePass& opaque;
   // Exact per-pixel fragment counts, measured by the harness. Only the reference mode of a
   // technique (a knob set to "exact") may size itself from it; a technique's own passes must
   // discover what they need on the GPU.

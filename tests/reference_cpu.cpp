@@ -29,7 +29,7 @@ TEST_F(ReferenceTest, LinkedListMatchesCpuRasterizer) {
 TEST_F(ReferenceTest, DepthComplexityMatchesCpuCount) {
   const Extent extent{256, 192};
   const CpuFrame cpu = render_cpu_reference(make_scene("quads"), extent.width, extent.height);
-  const DepthComplexity& dc = runner().complexity("quads", extent);
+  const DepthComplexity dc = runner().complexity("quads", extent);
   uint64_t cpu_total = 0, differing = 0;
   for (size_t i = 0; i < cpu.depth_complexity.size(); ++i) {
     cpu_total += cpu.depth_complexity[i];

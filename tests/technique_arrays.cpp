@@ -30,7 +30,7 @@ TEST_F(ArrayTechniqueTest, AggregatedCounterDropsExactlyTheExcess) {
 }
 
 TEST_F(ArrayTechniqueTest, FreePipeWithEnoughSlotsMatchesTheReference) {
-  const DepthComplexity& dc = runner().complexity("quads", kExtent);
+  const DepthComplexity dc = runner().complexity("quads", kExtent);
   const Result r = run(runner(), "freepipe", {{"k", int(dc.max)}});
   ASSERT_TRUE(r.error);
   EXPECT_LE(r.error->max, 1.0 / 255.0);
@@ -45,7 +45,7 @@ TEST_F(ArrayTechniqueTest, FreePipeWithEnoughSlotsMatchesTheReference) {
 }
 
 TEST_F(ArrayTechniqueTest, FreePipeBelowTheMaximumDropsExactlyTheExcess) {
-  const DepthComplexity& dc = runner().complexity("quads", kExtent);
+  const DepthComplexity dc = runner().complexity("quads", kExtent);
   ASSERT_GT(dc.max, 2u);
   const uint32_t k = dc.max - 2;
   const Result r = run(runner(), "freepipe", {{"k", int(k)}});
@@ -53,6 +53,37 @@ TEST_F(ArrayTechniqueTest, FreePipeBelowTheMaximumDropsExactlyTheExcess) {
   EXPECT_GT(r.stats.dropped, 0u);
   ASSERT_TRUE(r.error);
   EXPECT_GT(r.error->max, 0.0);
+}
+
+}  // namespace
+}  // namespace oit::test
+
+namespace oit::test {
+namespace {
+
+TEST_F(ArrayTechniqueTest, PreCalcIsExactAndOrderIndependent) {
+  const Result r = run(runner(), "precalc");
+  ASSERT_TRUE(r.error);
+  EXPECT_LE(r.error->max, 1.0 / 255.0);
+  EXPECT_EQ(r.stats.fragments, r.scene_stats.fragments);
+  EXPECT_EQ(r.stats.stored, r.scene_stats.fragments);
+  EXPECT_EQ(r.stats.dropped, 0u);
+  EXPECT_TRUE(r.image == run(runner(), "precalc", {}, true).image);
+  // Its three passes are timed separately, and the array is sized exactly.
+  std::vector<std::string> names;
+  for (const PassTime& p : r.passes) names.push_back(p.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"opaque", "count", "scan", "fill", "resolve"}));
+  for (const auto& [purpose, bytes] : r.memory.items)
+    if (purpose == "fragment array") EXPECT_GE(bytes, r.scene_stats.fragments * 8);
+}
+
+TEST_F(ArrayTechniqueTest, PreCalcScanIsRightAcrossManyBlocks) {
+  // 640x480 has 1200 scan blocks: the block-sum phase runs several chunks with a carry.
+  const Result r = runner().run({.scene = "quads", .technique = "precalc",
+                                 .extent = {640, 480}, .warmup = 0, .frames = 1});
+  ASSERT_TRUE(r.error);
+  EXPECT_LE(r.error->max, 1.0 / 255.0);
+  EXPECT_EQ(r.stats.fragments, r.scene_stats.fragments);
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ TEST_F(LinkedListTest, DefaultKnobsMatchTheReference) {
 }
 
 TEST_F(LinkedListTest, TooSmallNodeBufferDropsExactlyTheExcess) {
-  const DepthComplexity& dc = runner().complexity("quads", kExtent);
+  const DepthComplexity dc = runner().complexity("quads", kExtent);
   ASSERT_GT(dc.total, 1000u);
   const uint64_t capacity = dc.total / 10;  // 10% of the need
   const Result r = run_linked_list(runner(), {{"node_capacity", int(capacity)}});
@@ -40,7 +40,7 @@ TEST_F(LinkedListTest, TooSmallNodeBufferDropsExactlyTheExcess) {
 }
 
 TEST_F(LinkedListTest, SmallResolveArrayDropsTheFarthestFragments) {
-  const DepthComplexity& dc = runner().complexity("quads", kExtent);
+  const DepthComplexity dc = runner().complexity("quads", kExtent);
   ASSERT_GT(dc.max, 3u);
   const Result r = run_linked_list(runner(), {{"array_size", 3}});
   // The resolve keeps each pixel's 3 nearest fragments: exactly what a 3-deep array must lose.

@@ -14,7 +14,7 @@ TEST_F(UnsortedBlendTest, DiffersFromTheReferenceWhereFragmentsOverlap) {
   ASSERT_TRUE(r.error);
   EXPECT_GT(r.error->fraction_over, 0.02);
   // And only there: where at most one transparent fragment lands, blending order cannot matter.
-  const DepthComplexity& dc = runner().complexity("quads", extent);
+  const DepthComplexity dc = runner().complexity("quads", extent);
   const ImageRGBA8& ref = runner().reference("quads", extent);
   uint64_t single_layer_diffs = 0;
   for (size_t p = 0; p < dc.counts.size(); ++p)

@@ -23,7 +23,7 @@ void info(const InfoOptions& o) {
   const Scene scene = make_scene(o.scene);
   Gpu gpu(o.device.gpu());
   Runner runner(gpu);
-  const DepthComplexity& c = runner.complexity(o.scene, o.extent.extent());
+  const DepthComplexity c = runner.complexity(o.scene, o.extent.extent());
   if (!o.out.empty()) write_counts(c.counts, c.extent.width, c.extent.height, o.out);
   const Bounds b = scene.bounds();
   if (o.json) {

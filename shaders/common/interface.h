@@ -82,6 +82,26 @@ struct ArrayCounters {
 #define OIT_BINDING_ARRAY_COUNTERS 2
 #define OIT_SPEC_ARRAY_K 1            // slots per pixel
 
+// ---- Prefix-sum arrays (PreCalc) ------------------------------------------------------------
+// Set 1 of precalc. Binding 0 is the per-pixel count image, as in the harness's counting pass,
+// whose shader precalc's count pass reuses.
+#define OIT_BINDING_PRECALC_COUNTS 0     // r32ui: fragments per pixel (count pass)
+#define OIT_BINDING_PRECALC_OFFSETS 1    // uint per pixel: exclusive prefix sum of the counts
+#define OIT_BINDING_PRECALC_BLOCKS 2     // uint per scan block: its sum, then its offset
+#define OIT_BINDING_PRECALC_FRAGMENTS 3  // FragmentSlot[total], pixel after pixel
+#define OIT_BINDING_PRECALC_FILL 4       // r32ui: per-pixel slot counter of the fill pass
+#define OIT_BINDING_PRECALC_COUNTERS 5   // PrecalcCounters
+struct PrecalcCounters {
+  uint total;    // fragments counted in the frame (the scan's total)
+  uint dropped;  // fragments that found the array too small (before it grew)
+  uint pad0, pad1;
+};
+OIT_CONST kScanBlock = 256u;  // elements per workgroup of the scan
+struct ScanPush {
+  uint phase;  // 0: scan pixels per block, 1: scan block sums, 2: add block offsets
+  uint count;  // elements in this phase
+};
+
 // ---- Depth complexity (harness) -----------------------------------------------------------------
 #define OIT_BINDING_COMPLEXITY_COUNTS 0
 
@@ -92,6 +112,9 @@ static_assert(sizeof(ListNode) == 12, "the talk's node is 12 bytes");
 static_assert(sizeof(ListCounters) == 16);
 static_assert(sizeof(FragmentSlot) == 8);
 static_assert(sizeof(ArrayCounters) == 16);
+static_assert(sizeof(PrecalcCounters) == 16);
+static_assert(sizeof(ScanPush) == 8);
+static_assert(OIT_BINDING_PRECALC_COUNTS == OIT_BINDING_COMPLEXITY_COUNTS);
 }  // namespace oit::shaderio
 #endif
 

@@ -14,8 +14,11 @@ void main() {
   vec4 acc;
   uint dropped;
   OIT_RESOLVE_BEGIN(kArraySize)
-    for (uint n = head; n != kListEnd; n = nodes[n].next)
-      OIT_OFFER(make_key(nodes[n].depth, nodes[n].color, n))
+    for (uint n = head; n != kListEnd;) {
+      const ListNode node = nodes[n];  // one load per node, then follow next
+      OIT_OFFER(make_key(node.depth, node.color, n))
+      n = node.next;
+    }
   OIT_RESOLVE_END(acc, dropped)
   if (dropped > 0u) atomicAdd(counters.resolve_overflow, dropped);
   out_color = acc;

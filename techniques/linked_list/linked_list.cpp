@@ -83,23 +83,12 @@ void LinkedList::record(const FrameContext& ctx, PassTimer& timer) {
   }
   {
     auto scope = timer.scope(cmd, "build");
-    begin_rendering(cmd, ctx.extent.size(), {}, DepthTarget{.image = &ctx.targets.depth});
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *build_);
-    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *build_.layout, OIT_SET_TECHNIQUE,
-                           set_->set(), nullptr);
-    ctx.scene.draw(cmd, *build_.layout, true);
-    cmd.endRendering();
+    record_capture_pass(ctx, build_, set_->set());
   }
   memory_barrier(cmd, frag, vk::AccessFlagBits2::eShaderStorageWrite, frag, storage_rw);
   {
     auto scope = timer.scope(cmd, "resolve");
-    const ColorTarget color{.image = &ctx.targets.color};
-    begin_rendering(cmd, ctx.extent.size(), {&color, 1}, std::nullopt);
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *resolve_);
-    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *resolve_.layout, OIT_SET_FRAME,
-                           {ctx.scene.frame_set(), set_->set()}, nullptr);
-    cmd.draw(3, 1, 0, 0);
-    cmd.endRendering();
+    record_composite_pass(ctx, resolve_, set_->set());
   }
   copy_to_host(cmd, counters_, readback_, frag, vk::AccessFlagBits2::eShaderStorageWrite);
 }

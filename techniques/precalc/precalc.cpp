@@ -1,0 +1,192 @@
+// precalc: the DX11 SDK OIT11 sample's PreCalc path. Pass 1 counts fragments per pixel; pass 2
+// is an exclusive prefix sum over the pixels (compute, subgroup arithmetic where the device has
+// it), giving each pixel its offset and the total; pass 3 renders again, each fragment writing
+// at its pixel's offset plus a per-pixel atomic slot; the resolve sorts and composites like
+// linked-list. The fragment array is sized exactly from a count made when the technique is
+// allocated, and grown after any frame that needs more (its drops are counted, the growth too).
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "harness/sync.hpp"
+#include "shaders/common/interface.h"
+#include "techniques/technique.hpp"
+
+namespace oit {
+namespace {
+
+using Usage = vk::BufferUsageFlagBits;
+constexpr auto kAllStages = vk::ShaderStageFlagBits::eFragment | vk::ShaderStageFlagBits::eCompute;
+
+class PreCalc : public Technique {
+ public:
+  MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& s) override {
+    pixels_ = uint32_t(s.extent.pixels());
+    blocks_count_ = (pixels_ + shaderio::kScanBlock - 1) / shaderio::kScanBlock;
+    const auto image_usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst;
+    counts_ = make_image(gpu, vk::Format::eR32Uint, s.extent.size(), image_usage, "per-pixel counts");
+    fill_ = make_image(gpu, vk::Format::eR32Uint, s.extent.size(), image_usage, "fill counters");
+    offsets_ = make_buffer(gpu, pixels_ * 4ull, Usage::eStorageBuffer, "offsets");
+    blocks_ = make_buffer(gpu, blocks_count_ * 4ull, Usage::eStorageBuffer, "scan blocks");
+    counters_ = make_buffer(gpu, sizeof(shaderio::PrecalcCounters),
+                            Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
+                            "counters");
+    readback_ = make_buffer(gpu, sizeof(shaderio::PrecalcCounters), Usage::eTransferDst,
+                            "counter readback", MemoryUse::kReadback);
+    set_ = std::make_unique<DescriptorSet>(
+        gpu, std::vector{
+                 binding(OIT_BINDING_PRECALC_COUNTS, vk::DescriptorType::eStorageImage, kAllStages),
+                 binding(OIT_BINDING_PRECALC_OFFSETS, vk::DescriptorType::eStorageBuffer, kAllStages),
+                 binding(OIT_BINDING_PRECALC_BLOCKS, vk::DescriptorType::eStorageBuffer, kAllStages),
+                 binding(OIT_BINDING_PRECALC_FRAGMENTS, vk::DescriptorType::eStorageBuffer,
+                         kAllStages),
+                 binding(OIT_BINDING_PRECALC_FILL, vk::DescriptorType::eStorageImage, kAllStages),
+                 binding(OIT_BINDING_PRECALC_COUNTERS, vk::DescriptorType::eStorageBuffer,
+                         kAllStages)});
+    set_->write(OIT_BINDING_PRECALC_COUNTS, counts_, vk::ImageLayout::eGeneral);
+    set_->write(OIT_BINDING_PRECALC_OFFSETS, offsets_);
+    set_->write(OIT_BINDING_PRECALC_BLOCKS, blocks_);
+    set_->write(OIT_BINDING_PRECALC_FILL, fill_, vk::ImageLayout::eGeneral);
+    set_->write(OIT_BINDING_PRECALC_COUNTERS, counters_);
+
+    const std::vector layouts{s.scene.frame_layout(), set_->layout()};
+    count_ = make_graphics_pipeline(gpu, {.fragment = "harness/complexity.frag",
+                                          .set_layouts = layouts,
+                                          .depth_format = kDepthFormat,
+                                          .depth_test = true});
+    const auto& sg = gpu.subgroup();
+    const bool subgroups = (sg.supportedStages & vk::ShaderStageFlagBits::eCompute) &&
+                           (sg.supportedOperations & vk::SubgroupFeatureFlagBits::eArithmetic);
+    scan_ = make_compute_pipeline(gpu, subgroups ? "precalc/scan.comp" : "precalc/scan_shared.comp",
+                                  layouts, {}, sizeof(shaderio::ScanPush));
+    fill_pass_ = make_graphics_pipeline(gpu, {.fragment = "precalc/fill.frag",
+                                              .set_layouts = layouts,
+                                              .depth_format = kDepthFormat,
+                                              .depth_test = true});
+    resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
+                                            .fragment = "precalc/resolve.frag",
+                                            .set_layouts = layouts,
+                                            .color_formats = {kColorFormat},
+                                            .blends = {blend_over()}});
+
+    // Pre-count: the opaque pass, the count pass and the scan, once, to size the array exactly.
+    resize_fragments(gpu, 1);
+    PassTimer unused(gpu, 8);  // outlives the submission that writes it
+    gpu.submit_and_wait([&](vk::CommandBuffer cmd) {
+      unused.reset(cmd);
+      const FrameContext ctx{cmd, gpu, s.scene, s.targets, s.extent};
+      s.opaque.record(ctx, unused);
+      record_count_and_scan(ctx, unused);
+      copy_to_host(cmd, counters_, readback_, vk::PipelineStageFlagBits2::eComputeShader,
+                   vk::AccessFlagBits2::eShaderStorageWrite);
+    });
+    resize_fragments(gpu, read_counters().total);
+
+    MemoryReport m;
+    for (const Image* i : {&counts_, &fill_}) m.add(*i);
+    for (const Buffer* b : {&offsets_, &blocks_, &fragments_, &counters_}) m.add(*b);
+    return m;
+  }
+
+  void record(const FrameContext& ctx, PassTimer& timer) override {
+    const vk::CommandBuffer cmd = ctx.cmd;
+    const auto frag = vk::PipelineStageFlagBits2::eFragmentShader;
+    const auto storage_rw =
+        vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite;
+    record_count_and_scan(ctx, timer);
+    {
+      auto scope = timer.scope(cmd, "fill");
+      record_capture_pass(ctx, fill_pass_, set_->set());
+    }
+    memory_barrier(cmd, frag, vk::AccessFlagBits2::eShaderStorageWrite, frag, storage_rw);
+    {
+      auto scope = timer.scope(cmd, "resolve");
+      record_composite_pass(ctx, resolve_, set_->set());
+    }
+    copy_to_host(cmd, counters_, readback_, frag, vk::AccessFlagBits2::eShaderStorageWrite);
+  }
+
+  TechniqueStats collect(const Gpu& gpu) override {
+    const shaderio::PrecalcCounters c = read_counters();
+    TechniqueStats s;
+    s.fragments = c.total;
+    s.stored = c.total - c.dropped;
+    s.dropped = c.dropped;
+    s.passes = 2;
+    if (c.total > capacity_) {  // the scene grew: the next frame gets an exact array
+      resize_fragments(gpu, c.total);
+      ++growths_;
+    }
+    s.counters = {{"array_capacity", capacity_}, {"array_growths", growths_}};
+    return s;
+  }
+
+ private:
+  // Count pass, then the three scan phases; leaves offsets and counters.total for the fill.
+  void record_count_and_scan(const FrameContext& ctx, PassTimer& timer) {
+    const vk::CommandBuffer cmd = ctx.cmd;
+    const auto frag = vk::PipelineStageFlagBits2::eFragmentShader;
+    const auto compute = vk::PipelineStageFlagBits2::eComputeShader;
+    const auto transfer = vk::PipelineStageFlagBits2::eTransfer;
+    const auto storage_rw =
+        vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite;
+    {
+      auto scope = timer.scope(cmd, "count");
+      for (const Image* image : {&counts_, &fill_}) {
+        image_barrier(cmd, *image, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral,
+                      frag | compute, {}, transfer, vk::AccessFlagBits2::eTransferWrite);
+        cmd.clearColorImage(**image, vk::ImageLayout::eGeneral,
+                            vk::ClearColorValue{std::array<uint32_t, 4>{0, 0, 0, 0}},
+                            vk::ImageSubresourceRange{vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1});
+      }
+      memory_barrier(cmd, frag | compute | transfer, vk::AccessFlagBits2::eShaderStorageWrite,
+                     transfer, vk::AccessFlagBits2::eTransferWrite);
+      cmd.fillBuffer(*counters_, 0, VK_WHOLE_SIZE, 0);
+      memory_barrier(cmd, transfer, vk::AccessFlagBits2::eTransferWrite, frag | compute,
+                     storage_rw);
+      record_capture_pass(ctx, count_, set_->set());
+    }
+    memory_barrier(cmd, frag, vk::AccessFlagBits2::eShaderStorageWrite, compute, storage_rw);
+    {
+      auto scope = timer.scope(cmd, "scan");
+      cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *scan_);
+      cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *scan_.layout, OIT_SET_FRAME,
+                             {ctx.scene.frame_set(), set_->set()}, nullptr);
+      const shaderio::ScanPush phases[] = {{0, pixels_}, {1, blocks_count_}, {2, pixels_}};
+      for (const shaderio::ScanPush& push : phases) {
+        cmd.pushConstants(*scan_.layout, vk::ShaderStageFlagBits::eCompute, 0, sizeof(push), &push);
+        cmd.dispatch(push.phase == 1 ? 1 : blocks_count_, 1, 1);
+        memory_barrier(cmd, compute, vk::AccessFlagBits2::eShaderStorageWrite, compute | frag,
+                       storage_rw);
+      }
+    }
+  }
+
+  void resize_fragments(const Gpu& gpu, uint64_t capacity) {
+    capacity_ = std::max<uint64_t>(capacity, 1);
+    gpu.device().waitIdle();  // the old array may still be bound by a finished frame
+    fragments_ = make_buffer(gpu, capacity_ * sizeof(shaderio::FragmentSlot),
+                             Usage::eStorageBuffer, "fragment array");
+    set_->write(OIT_BINDING_PRECALC_FRAGMENTS, fragments_);
+  }
+
+  shaderio::PrecalcCounters read_counters() const {
+    shaderio::PrecalcCounters c;
+    std::memcpy(&c, readback_.mapped, sizeof(c));
+    return c;
+  }
+
+  uint32_t pixels_ = 0, blocks_count_ = 0;
+  uint64_t capacity_ = 0, growths_ = 0;
+  Image counts_, fill_;
+  Buffer offsets_, blocks_, fragments_, counters_, readback_;
+  std::unique_ptr<DescriptorSet> set_;
+  Pipeline count_, scan_, fill_pass_, resolve_;
+};
+
+}  // namespace
+
+OIT_REGISTER_TECHNIQUE("precalc", PreCalc,
+                       "count, prefix sum, exact per-pixel arrays (DX11 SDK OIT11, PreCalc)", {});
+
+}  // namespace oit
