@@ -58,7 +58,8 @@ nlohmann::json to_json(const Result& r) {
         {"fragments", r.scene_stats.fragments},
         {"max_depth_complexity", r.scene_stats.max_depth_complexity},
         {"mean_depth_complexity", r.scene_stats.mean_depth_complexity},
-        {"covered_pixels", r.scene_stats.covered_pixels}}},
+        {"covered_pixels", r.scene_stats.covered_pixels},
+        {"depth_histogram", r.scene_stats.depth_histogram}}},
   };
   if (r.error)
     j["error"] = {{"reference", kReferenceTechnique}, {"rmse", r.error->rms},

@@ -173,7 +173,8 @@ Result Runner::run(const RunRequest& req) {
                    .fragments = p.complexity.total,
                    .max_depth_complexity = p.complexity.max,
                    .mean_depth_complexity = p.complexity.mean_covered(),
-                   .covered_pixels = p.complexity.covered};
+                   .covered_pixels = p.complexity.covered,
+                   .depth_histogram = p.complexity.histogram()};
   if (reference) r.error = compare_images(r.image, *reference);
   return r;
 }

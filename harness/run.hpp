@@ -37,6 +37,7 @@ struct SceneStats {
   uint32_t max_depth_complexity = 0;
   double mean_depth_complexity = 0;  // over covered pixels
   uint64_t covered_pixels = 0;
+  std::vector<uint64_t> depth_histogram;  // [i] = pixels with exactly i fragments
 };
 
 struct Result {

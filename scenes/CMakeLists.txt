@@ -1,5 +1,11 @@
+# Newell's teapot patches, embedded so the teapot needs no file at run time.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/assets/teapot.txt TEAPOT_DATA)
+configure_file(teapot_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/teapot_data.cpp @ONLY)
+
 # Object library: scene builders register themselves at static initialization, so every object
 # must be linked (a static archive would drop them).
-add_library(oit_scenes OBJECT math.cpp scene.cpp catalog.cpp quads.cpp)
+add_library(oit_scenes OBJECT math.cpp scene.cpp catalog.cpp geometry.cpp cache.cpp files.cpp
+            ply.cpp gltf.cpp quads.cpp teapot.cpp ${CMAKE_CURRENT_BINARY_DIR}/teapot_data.cpp
+            dragon.cpp mecha.cpp stress.cpp)
 target_include_directories(oit_scenes PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(oit_scenes PUBLIC fmt::fmt)
+target_link_libraries(oit_scenes PUBLIC fmt::fmt PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

@@ -1,5 +1,7 @@
 #include "scenes/catalog.hpp"
 
+#include "scenes/loaders.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <stdexcept>
@@ -29,6 +31,7 @@ bool register_scene(SceneInfo info) {
 }
 
 Scene make_scene(std::string_view spec) {
+  if (is_scene_file(spec)) return load_scene_file(std::filesystem::path(spec));
   const size_t colon = spec.find(':');
   const std::string name(spec.substr(0, colon));
   const auto& scenes = scene_catalog();

@@ -6,6 +6,7 @@ cd "$(dirname "$0")/.."
 out="${1:-out}"
 size="${2:-1024x768}"
 scripts/setup.sh
+scripts/fetch-models.sh
 scripts/build.sh release
 exe=build/release/bin/oitbench
 mkdir -p "$out/images"

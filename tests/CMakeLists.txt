@@ -5,7 +5,6 @@ add_executable(oitbench_tests
   test_main.cpp
   harness_gpu.cpp
   harness_image.cpp
-  scenes_catalog.cpp
   reference_cpu.cpp
   technique_linked_list.cpp
   technique_unsorted_blend.cpp
@@ -19,3 +18,15 @@ target_compile_definitions(oitbench_tests PRIVATE
 add_dependencies(oitbench_tests oitbench)
 # Each test case runs in its own process under ctest; validation layers are on in all of them.
 gtest_discover_tests(oitbench_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Scene building and file loading need no GPU: a separate executable, fast, and clean under
+# AddressSanitizer (the asan preset runs it in CI).
+add_executable(oitbench_scene_tests scenes_catalog.cpp scenes_files.cpp)
+target_link_libraries(oitbench_scene_tests PRIVATE oit_scenes GTest::gtest_main)
+target_compile_definitions(oitbench_scene_tests PRIVATE
+  OITBENCH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(oitbench_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenes)
+
+# The model fetch: verified, cached, offline from the cache, a clear failure without either.
+add_test(NAME FetchModels COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch_models_test.sh
+         ${CMAKE_SOURCE_DIR}/scripts/fetch-models.sh)

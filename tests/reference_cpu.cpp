@@ -1,19 +1,33 @@
 // The GPU reference (linked-list, exact) against the independent CPU rasterizer.
 #include "reference/cpu_rasterizer.hpp"
 
+#include <cctype>
+
 #include "scenes/catalog.hpp"
 #include "tests/gpu_test.hpp"
 
 namespace oit::test {
 namespace {
 
-class ReferenceTest : public GpuTest {};
+class ReferenceTest : public GpuTest, public ::testing::WithParamInterface<const char*> {};
 
-TEST_F(ReferenceTest, LinkedListMatchesCpuRasterizer) {
+// Not coplanar: which of two equal-depth fragments is nearer depends on the rasterizer's depth
+// rounding, which the CPU rasterizer does not reproduce bit for bit (the GPU techniques all see
+// the same fragments, so they agree with each other there).
+INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceTest,
+                         ::testing::Values("quads", "teapot:tess=4", "intersecting", "layers:n=24",
+                                           "dense", "many-draws:count=300"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n) c = std::isalnum(c) ? c : '_';
+                           return n;
+                         });
+
+TEST_P(ReferenceTest, LinkedListMatchesCpuRasterizer) {
   const Extent extent{256, 192};
-  const Scene scene = make_scene("quads");
+  const Scene scene = make_scene(GetParam());
   const CpuFrame cpu = render_cpu_reference(scene, extent.width, extent.height);
-  const ImageRGBA8& gpu_image = runner().reference("quads", extent);
+  const ImageRGBA8& gpu_image = runner().reference(GetParam(), extent);
   const ImageError e = compare_images(gpu_image, cpu.image);
   std::cout << "GPU reference vs CPU rasterizer: max error " << e.max << " at (" << e.max_x << ", "
             << e.max_y << "), rmse " << e.rms << ", " << e.pixels_over << " pixels over 2/255 ("
@@ -26,10 +40,10 @@ TEST_F(ReferenceTest, LinkedListMatchesCpuRasterizer) {
   }
 }
 
-TEST_F(ReferenceTest, DepthComplexityMatchesCpuCount) {
+TEST_P(ReferenceTest, DepthComplexityMatchesCpuCount) {
   const Extent extent{256, 192};
-  const CpuFrame cpu = render_cpu_reference(make_scene("quads"), extent.width, extent.height);
-  const DepthComplexity dc = runner().complexity("quads", extent);
+  const CpuFrame cpu = render_cpu_reference(make_scene(GetParam()), extent.width, extent.height);
+  const DepthComplexity dc = runner().complexity(GetParam(), extent);
   uint64_t cpu_total = 0, differing = 0;
   for (size_t i = 0; i < cpu.depth_complexity.size(); ++i) {
     cpu_total += cpu.depth_complexity[i];
@@ -39,6 +53,15 @@ TEST_F(ReferenceTest, DepthComplexityMatchesCpuCount) {
             << differing << "\n";
   EXPECT_LE(double(differing), 0.001 * double(extent.pixels()));
   EXPECT_NEAR(double(dc.total), double(cpu_total), 0.001 * double(cpu_total));
+}
+
+class DepthComplexityTest : public GpuTest {};
+
+TEST_F(DepthComplexityTest, LayersGiveExactlyNFragmentsEverywhere) {
+  const DepthComplexity dc = runner().complexity("layers:n=64", {320, 240});
+  EXPECT_EQ(dc.max, 64u);
+  EXPECT_EQ(dc.total, 64u * 320 * 240);
+  EXPECT_EQ(dc.histogram().back(), 320u * 240);
 }
 
 }  // namespace

@@ -1,36 +1,54 @@
 // The array techniques and the aggregated counter against the linked-list reference.
 #include "tests/gpu_test.hpp"
 
+#include <cctype>
+
 namespace oit::test {
 namespace {
 
-class ArrayTechniqueTest : public GpuTest {};
-
 const Extent kExtent{256, 192};
 
-Result run(Runner& runner, const std::string& technique, Knobs knobs = {}, bool reverse = false) {
-  return runner.run({.scene = "quads", .technique = technique, .knobs = std::move(knobs),
-                     .extent = kExtent, .warmup = 0, .frames = 1, .reverse_order = reverse});
-}
+// Every scene that exists, at a size validation layers keep quick.
+const char* const kScenes[] = {"quads",        "teapot",     "dragon:res=4",
+                               "mecha:units=4", "layers:n=24", "intersecting",
+                               "many-draws:count=800", "coplanar", "faint", "dense"};
 
-TEST_F(ArrayTechniqueTest, AggregatedCounterMatchesTheReference) {
-  const Result r = run(runner(), "linked-list-aggregated");
+class ArrayTechniqueTest : public GpuTest, public ::testing::WithParamInterface<const char*> {
+ protected:
+  std::string scene() const { return GetParam(); }
+  Result run(Runner& runner, const std::string& technique, Knobs knobs = {},
+             bool reverse = false) const {
+    return runner.run({.scene = scene(), .technique = technique, .knobs = std::move(knobs),
+                       .extent = kExtent, .warmup = 0, .frames = 1, .reverse_order = reverse});
+  }
+};
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ArrayTechniqueTest, ::testing::ValuesIn(kScenes),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n) c = std::isalnum(c) ? c : '_';
+                           return n;
+                         });
+
+TEST_P(ArrayTechniqueTest, AggregatedCounterMatchesTheReference) {
+  // Sized exactly, like the reference: the default 8 nodes per pixel cannot hold deep scenes.
+  const Result r = run(runner(), "linked-list-aggregated", reference_knobs());
   ASSERT_TRUE(r.error);
   EXPECT_LE(r.error->max, 1.0 / 255.0);
   // Exactly the frame's fragments took nodes: no helper lane or lost atomic in the aggregation.
   EXPECT_EQ(r.stats.fragments, r.scene_stats.fragments);
   EXPECT_EQ(r.stats.dropped, 0u);
-  EXPECT_TRUE(r.image == run(runner(), "linked-list-aggregated", {}, true).image);
+  EXPECT_TRUE(r.image == run(runner(), "linked-list-aggregated", reference_knobs(), true).image);
 }
 
-TEST_F(ArrayTechniqueTest, AggregatedCounterDropsExactlyTheExcess) {
-  const uint64_t need = runner().complexity("quads", kExtent).total;
+TEST_P(ArrayTechniqueTest, AggregatedCounterDropsExactlyTheExcess) {
+  const uint64_t need = runner().complexity(scene(), kExtent).total;
   const Result r = run(runner(), "linked-list-aggregated", {{"node_capacity", int(need / 10)}});
   EXPECT_EQ(r.stats.dropped, need - need / 10);
 }
 
-TEST_F(ArrayTechniqueTest, FreePipeWithEnoughSlotsMatchesTheReference) {
-  const DepthComplexity dc = runner().complexity("quads", kExtent);
+TEST_P(ArrayTechniqueTest, FreePipeWithEnoughSlotsMatchesTheReference) {
+  const DepthComplexity dc = runner().complexity(scene(), kExtent);
   const Result r = run(runner(), "freepipe", {{"k", int(dc.max)}});
   ASSERT_TRUE(r.error);
   EXPECT_LE(r.error->max, 1.0 / 255.0);
@@ -44,15 +62,19 @@ TEST_F(ArrayTechniqueTest, FreePipeWithEnoughSlotsMatchesTheReference) {
   EXPECT_GE(arrays, uint64_t(dc.max) * 8 * kExtent.pixels());
 }
 
-TEST_F(ArrayTechniqueTest, FreePipeBelowTheMaximumDropsExactlyTheExcess) {
-  const DepthComplexity dc = runner().complexity("quads", kExtent);
-  ASSERT_GT(dc.max, 2u);
-  const uint32_t k = dc.max - 2;
-  const Result r = run(runner(), "freepipe", {{"k", int(k)}});
-  EXPECT_EQ(r.stats.dropped, dc.excess_over(k));
-  EXPECT_GT(r.stats.dropped, 0u);
-  ASSERT_TRUE(r.error);
-  EXPECT_GT(r.error->max, 0.0);
+TEST_P(ArrayTechniqueTest, FreePipeBelowTheMaximumDropsExactlyTheExcess) {
+  const DepthComplexity dc = runner().complexity(scene(), kExtent);
+  if (dc.max < 2) GTEST_SKIP() << "no pixel deeper than one fragment";
+  for (const uint32_t k : {dc.max - 1, 1u}) {
+    const Result r = run(runner(), "freepipe", {{"k", int(k)}});
+    EXPECT_EQ(r.stats.dropped, dc.excess_over(k)) << "k=" << k;
+    EXPECT_GT(r.stats.dropped, 0u);
+    ASSERT_TRUE(r.error);
+    // Losing one far layer of a dense scene can vanish in 8 bits; keeping one layer cannot.
+    if (k == 1) {
+      EXPECT_GT(r.error->max, 0.0);
+    }
+  }
 }
 
 }  // namespace
@@ -61,7 +83,7 @@ TEST_F(ArrayTechniqueTest, FreePipeBelowTheMaximumDropsExactlyTheExcess) {
 namespace oit::test {
 namespace {
 
-TEST_F(ArrayTechniqueTest, PreCalcIsExactAndOrderIndependent) {
+TEST_P(ArrayTechniqueTest, PreCalcIsExactAndOrderIndependent) {
   const Result r = run(runner(), "precalc");
   ASSERT_TRUE(r.error);
   EXPECT_LE(r.error->max, 1.0 / 255.0);
@@ -74,10 +96,13 @@ TEST_F(ArrayTechniqueTest, PreCalcIsExactAndOrderIndependent) {
   for (const PassTime& p : r.passes) names.push_back(p.name);
   EXPECT_EQ(names, (std::vector<std::string>{"opaque", "count", "scan", "fill", "resolve"}));
   for (const auto& [purpose, bytes] : r.memory.items)
-    if (purpose == "fragment array") EXPECT_GE(bytes, r.scene_stats.fragments * 8);
+    if (purpose == "fragment array") {
+      EXPECT_GE(bytes, r.scene_stats.fragments * 8);
+    }
 }
 
-TEST_F(ArrayTechniqueTest, PreCalcScanIsRightAcrossManyBlocks) {
+class PreCalcScanTest : public GpuTest {};
+TEST_F(PreCalcScanTest, ScanIsRightAcrossManyBlocks) {
   // 640x480 has 1200 scan blocks: the block-sum phase runs several chunks with a carry.
   const Result r = runner().run({.scene = "quads", .technique = "precalc",
                                  .extent = {640, 480}, .warmup = 0, .frames = 1});

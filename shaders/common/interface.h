@@ -58,8 +58,8 @@ struct ListCounters {
 // Specialization constants of the resolve passes.
 #define OIT_SPEC_RESOLVE_ARRAY 0  // local array size of the per-pixel sort
 
-// Largest per-pixel count a resolve composites (array_size knob); beyond it fragments are
-// counted as overflow. 0 means no limit (the reference).
+// Most fragments a resolve composites per pixel, the reference included (array_size knob up to
+// this; 0 means this); beyond it fragments are counted as overflow.
 OIT_CONST kMaxResolveArray = 256u;
 // Private sort array of the resolves. Deeper pixels are resolved in chunks of this many
 // nearest fragments, walking the pixel's fragments again for each chunk: private arrays past

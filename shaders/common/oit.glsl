@@ -21,55 +21,62 @@ vec4 composite_front_to_back(vec4 acc, vec4 premultiplied) {
 }
 
 // ---- Chunked resolve ------------------------------------------------------------------------
-// A resolve walks its pixel's fragments once per chunk, offering each with OIT_OFFER; the chunk
-// keeps the kResolveChunk nearest fragments behind everything composited so far, sorted.
-// Usage:
-//   OIT_RESOLVE_BEGIN(limit)        // most fragments to composite; 0: all
-//     for (...each fragment...) OIT_OFFER(make_key(depth, color, id))
-//   OIT_RESOLVE_END(acc, dropped)   // composite, and fragments left out
-// Insertion is a branch-free compare-and-select network over a chunk padded with kKeyMax,
-// unrolled so every index is constant and the chunk lives in registers. On llvmpipe, loops that
-// write a private array at data-dependent indices ran 10-40x slower, and a gather-then-sort
-// form gave wrong images along intersection lines. Macros, not functions: GLSL copies arrays.
+// OIT_RESOLVE walks a pixel's fragments through a cursor and composites them nearest first:
+//   OIT_RESOLVE(n, head, n != kListEnd, make_key(nodes[n].depth, nodes[n].color, n),
+//               nodes[n].next, limit, acc, dropped)
+// declares cursor n = FIRST, offers KEY while VALID holds, advancing with n = NEXT. A chunk keeps
+// the kResolveChunk nearest fragments behind everything composited so far; when the walk ends,
+// the chunk is composited, and if fragments were left behind the walk restarts for the next
+// chunk. LIMIT caps the fragments composited (0: all); DROPPED gets those left out.
+//
+// The shape is chosen for llvmpipe, which miscompiled every other form tried: insertion is a
+// branch-free compare-and-select network, unrolled so the chunk lives in registers (data-
+// dependent private-array loops ran 10-40x slower); a gather-then-sort form gave wrong images
+// along intersection lines; and a chunk loop around the walk loop skipped later chunks in whole
+// 8-lane groups. So there is one loop, the walk, and everything inside it is unrolled.
 const uvec3 kKeyMax = uvec3(0xFFFFFFFFu);
 
-#define OIT_RESOLVE_BEGIN(LIMIT)                                              \
-  {                                                                           \
-    const uint limit_ = (LIMIT) == 0u ? 0xFFFFFFFFu : (LIMIT);                \
-    uvec3 chunk_[kResolveChunk];                                              \
-    uvec3 after_ = uvec3(0u);                                                 \
-    bool started_ = false;                                                    \
-    uint seen_ = 0u, done_ = 0u, count_, take_;                               \
-    vec4 acc_ = vec4(0.0);                                                    \
-    for (;;) {                                                                \
-      count_ = 0u;                                                            \
-      [[unroll]] for (uint i_ = 0u; i_ < kResolveChunk; ++i_) chunk_[i_] = kKeyMax;
-
-#define OIT_OFFER(KEY)                                                        \
-  {                                                                           \
-    const uvec3 key_ = (KEY);                                                 \
-    seen_ += started_ ? 0u : 1u;                                              \
-    if (!started_ || key_less(after_, key_)) {                                \
-      ++count_;                                                               \
-      [[unroll]] for (uint i_ = kResolveChunk - 1u; i_ > 0u; --i_) {          \
-        const uvec3 lo_ = chunk_[i_ - 1u], hi_ = chunk_[i_];                  \
-        chunk_[i_] = key_less(key_, lo_) ? lo_ : (key_less(key_, hi_) ? key_ : hi_); \
-      }                                                                       \
-      if (key_less(key_, chunk_[0])) chunk_[0] = key_;                        \
-    }                                                                         \
-  }
-
-#define OIT_RESOLVE_END(ACC, DROPPED)                                         \
-      take_ = min(min(count_, kResolveChunk), limit_ - done_);                \
-      for (uint i_ = 0u; i_ < take_; ++i_)                                    \
-        acc_ = composite_front_to_back(acc_, unpackUnorm4x8(chunk_[i_].y));   \
-      if (take_ > 0u) after_ = chunk_[take_ - 1u];                            \
-      started_ = true;                                                        \
-      done_ += take_;                                                         \
-      /* More behind this chunk: fragments offered past its capacity. */      \
-      if (count_ <= kResolveChunk || done_ >= limit_) break;                  \
-    }                                                                         \
-    ACC = acc_;                                                               \
-    DROPPED = seen_ - done_;                                                  \
+#define OIT_RESOLVE(CURSOR, FIRST, VALID, KEY, NEXT, LIMIT, ACC, DROPPED)              \
+  {                                                                                    \
+    const uint limit_ = (LIMIT) == 0u ? kMaxResolveArray : min(LIMIT, kMaxResolveArray); \
+    uvec3 chunk_[kResolveChunk];                                                       \
+    [[unroll]] for (uint i_ = 0u; i_ < kResolveChunk; ++i_) chunk_[i_] = kKeyMax;      \
+    uvec3 after_ = uvec3(0u);                                                          \
+    bool started_ = false;                                                             \
+    uint seen_ = 0u, done_ = 0u, count_ = 0u;                                          \
+    vec4 acc_ = vec4(0.0);                                                             \
+    uint CURSOR = (FIRST);                                                             \
+    for (;;) {                                                                         \
+      if (VALID) {                                                                     \
+        const uvec3 key_ = (KEY);                                                      \
+        seen_ += started_ ? 0u : 1u;                                                   \
+        if (!started_ || key_less(after_, key_)) {                                     \
+          ++count_;                                                                    \
+          [[unroll]] for (uint i_ = kResolveChunk - 1u; i_ > 0u; --i_) {               \
+            const uvec3 lo_ = chunk_[i_ - 1u], hi_ = chunk_[i_];                       \
+            chunk_[i_] = key_less(key_, lo_) ? lo_ : (key_less(key_, hi_) ? key_ : hi_); \
+          }                                                                            \
+          if (key_less(key_, chunk_[0])) chunk_[0] = key_;                             \
+        }                                                                              \
+        CURSOR = (NEXT);                                                               \
+      } else {                                                                         \
+        const uint take_ = min(min(count_, kResolveChunk), limit_ - done_);            \
+        [[unroll]] for (uint i_ = 0u; i_ < kResolveChunk; ++i_) {                      \
+          if (i_ < take_) {                                                            \
+            acc_ = composite_front_to_back(acc_, unpackUnorm4x8(chunk_[i_].y));        \
+            after_ = chunk_[i_];                                                       \
+          }                                                                            \
+        }                                                                              \
+        started_ = true;                                                               \
+        done_ += take_;                                                                \
+        /* Fragments behind this chunk were offered past its capacity: walk again. */  \
+        if (count_ <= kResolveChunk || done_ >= limit_) break;                         \
+        count_ = 0u;                                                                   \
+        [[unroll]] for (uint i_ = 0u; i_ < kResolveChunk; ++i_) chunk_[i_] = kKeyMax;  \
+        CURSOR = (FIRST);                                                              \
+      }                                                                                \
+    }                                                                                  \
+    ACC = acc_;                                                                        \
+    DROPPED = seen_ - done_;                                                           \
   }
 #endif

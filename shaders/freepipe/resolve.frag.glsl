@@ -12,11 +12,9 @@ void main() {
   const uint stored = min(arrived, kSlots);
   const uint base = first_slot(pixel);
   vec4 acc;
-  uint left_out;
-  OIT_RESOLVE_BEGIN(0u)
-    for (uint i = 0u; i < stored; ++i)
-      OIT_OFFER(make_key(slots[base + i].depth, slots[base + i].color, i))
-  OIT_RESOLVE_END(acc, left_out)
+  uint left_out;  // none: at most k slots are stored
+  OIT_RESOLVE(i, base, i < base + stored,
+              make_key(slots[i].depth, slots[i].color, i), i + 1u, 0u, acc, left_out)
   if (arrived > 0u) atomicAdd(counters.arrived, arrived);
   if (arrived > stored) atomicAdd(counters.dropped, arrived - stored);
   out_color = acc;

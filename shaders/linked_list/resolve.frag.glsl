@@ -13,13 +13,8 @@ void main() {
   const uint head = imageLoad(heads, ivec2(gl_FragCoord.xy)).r;
   vec4 acc;
   uint dropped;
-  OIT_RESOLVE_BEGIN(kArraySize)
-    for (uint n = head; n != kListEnd;) {
-      const ListNode node = nodes[n];  // one load per node, then follow next
-      OIT_OFFER(make_key(node.depth, node.color, n))
-      n = node.next;
-    }
-  OIT_RESOLVE_END(acc, dropped)
+  OIT_RESOLVE(n, head, n != kListEnd, make_key(nodes[n].depth, nodes[n].color, n), nodes[n].next,
+              kArraySize, acc, dropped)
   if (dropped > 0u) atomicAdd(counters.resolve_overflow, dropped);
   out_color = acc;
 }

@@ -11,10 +11,8 @@ void main() {
   const uint first = offsets[pixel_index(pixel)];
   const uint last = min(first + imageLoad(counts, pixel).r, uint(fragments.length()));
   vec4 acc;
-  uint left_out;
-  OIT_RESOLVE_BEGIN(0u)
-    for (uint i = first; i < last; ++i)
-      OIT_OFFER(make_key(fragments[i].depth, fragments[i].color, i))
-  OIT_RESOLVE_END(acc, left_out)
+  uint left_out;  // none: the array holds every counted fragment
+  OIT_RESOLVE(i, first, i < last, make_key(fragments[i].depth, fragments[i].color, i), i + 1u, 0u,
+              acc, left_out)
   out_color = acc;
 }

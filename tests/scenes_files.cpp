@@ -1,0 +1,89 @@
+// User scene files: the bad-input corpus gives clear errors; a glTF from another tool loads with
+// its BLEND material transparent. Runs without a GPU, also under AddressSanitizer.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "scenes/catalog.hpp"
+
+namespace oit {
+namespace {
+
+const std::filesystem::path kData = OITBENCH_TEST_DATA;
+
+TEST(SceneFilesTest, EveryBadFileGivesAClearErrorNamingIt) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kData / "bad")) {
+    ++files;
+    const std::string path = entry.path().string();
+    try {
+      make_scene(path);
+      ADD_FAILURE() << path << " loaded without an error";
+    } catch (const std::runtime_error& e) {
+      const std::string message = e.what();
+      EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << "message does not start with the file: " << message;
+      EXPECT_GT(message.size(), path.size() + 8) << "no problem named: " << message;
+      std::cout << message << "\n";
+    }
+  }
+  EXPECT_GE(files, 15);
+}
+
+TEST(SceneFilesTest, MissingFileIsAClearError) {
+  EXPECT_THROW(make_scene("/nonexistent/scene.gltf"), std::runtime_error);
+}
+
+TEST(SceneFilesTest, GltfTransformFileKeepsItsBlendMaterialTransparent) {
+  const Scene s = make_scene((kData / "gltf-transform-blend.glb").string());
+  ASSERT_EQ(s.meshes.size(), 2u);
+  EXPECT_EQ(s.triangles(true), 2u);
+  EXPECT_EQ(s.triangles(false), 2u);
+  for (const Mesh& m : s.meshes) {
+    const Material& mat = s.materials[m.material];
+    if (mat.transparent) {
+      EXPECT_EQ(mat.name, "glass");
+      EXPECT_FLOAT_EQ(mat.alpha, 0.5f);
+    } else {
+      EXPECT_EQ(mat.name, "wall");
+    }
+  }
+  EXPECT_FLOAT_EQ(s.camera.eye.z, 4.0f);  // the file's camera, not a framing one
+}
+
+TEST(SceneCatalogTest, ListsTheTalksScenesAndTheStressScenes) {
+  std::vector<std::string> names;
+  for (const SceneInfo& s : scene_catalog()) names.push_back(s.name);
+  for (const char* n : {"teapot", "dragon", "mecha", "layers", "intersecting", "many-draws",
+                        "coplanar", "faint", "dense", "quads"})
+    EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
+}
+
+TEST(SceneCatalogTest, MechaHasTheTalksScale) {
+  const Scene s = make_scene("mecha");
+  const double total = double(s.triangles(true) + s.triangles(false));
+  EXPECT_NEAR(total, 602e3, 0.05 * 602e3);
+  EXPECT_NEAR(double(s.triangles(true)), 254e3, 0.05 * 254e3);
+  EXPECT_GT(s.draws(true) + s.draws(false), 300u);
+}
+
+TEST(SceneCatalogTest, TeapotTessellationSetsTheTriangleCount) {
+  EXPECT_EQ(make_scene("teapot").triangles(true), 6400u);
+  EXPECT_EQ(make_scene("teapot:tess=4").triangles(true), 32u * 4 * 4 * 2);
+  EXPECT_EQ(make_scene("teapot:tess=4").name, "teapot:tess=4");
+}
+
+TEST(SceneCatalogTest, ParametersAreCheckedAndCanonical) {
+  EXPECT_EQ(make_scene("layers:n=3").name, "layers:alpha=0.2,n=3");
+  EXPECT_THROW(make_scene("layers:n=0"), std::invalid_argument);
+  EXPECT_THROW(make_scene("layers:n=999"), std::invalid_argument);
+  EXPECT_THROW(make_scene("layers:n=abc"), std::invalid_argument);
+  EXPECT_THROW(make_scene("layers:n"), std::invalid_argument);
+}
+
+TEST(SceneCatalogTest, DragonLoadsFromTheCache) {
+  const Scene s = make_scene("dragon:res=4");
+  EXPECT_EQ(s.triangles(true), 11102u);
+}
+
+}  // namespace
+}  // namespace oit
