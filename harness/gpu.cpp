@@ -192,6 +192,7 @@ Gpu::Gpu(const GpuOptions& options) {
   e10.sampleRateShading = s10.sampleRateShading;
   e10.shaderInt64 = s10.shaderInt64;
   enable.get<vk::PhysicalDeviceVulkan12Features>().bufferDeviceAddress = s12.bufferDeviceAddress;
+  buffer_device_address_ = s12.bufferDeviceAddress;
   enable.get<vk::PhysicalDeviceVulkan13Features>().dynamicRendering = VK_TRUE;
   enable.get<vk::PhysicalDeviceVulkan13Features>().synchronization2 = VK_TRUE;
   // glslang emits LocalSizeId for SPIR-V 1.6 compute shaders, which needs maintenance4.

@@ -51,6 +51,7 @@ class Gpu {
   const vk::PhysicalDeviceLimits& limits() const { return properties_.limits; }
   const vk::PhysicalDeviceSubgroupProperties& subgroup() const { return subgroup_; }
   uint32_t timestamp_valid_bits() const { return timestamp_valid_bits_; }
+  bool buffer_device_address() const { return buffer_device_address_; }
   const DeviceInfo& info() const { return info_; }
   bool validation_enabled() const { return log_ != nullptr; }
   // Messages so far (0 when validation is off).
@@ -76,6 +77,7 @@ class Gpu {
   vk::raii::Fence fence_{nullptr};
   uint32_t queue_family_ = 0;
   uint32_t timestamp_valid_bits_ = 0;
+  bool buffer_device_address_ = false;
   vk::PhysicalDeviceProperties properties_;
   vk::PhysicalDeviceSubgroupProperties subgroup_;
   vk::PhysicalDeviceMemoryProperties memory_;

@@ -6,7 +6,8 @@ namespace oit {
 namespace {
 
 vk::raii::DeviceMemory allocate(const Gpu& gpu, const vk::MemoryRequirements& req,
-                                vk::MemoryPropertyFlags props, const std::string& purpose) {
+                                vk::MemoryPropertyFlags props, const std::string& purpose,
+                                bool device_address = false) {
   vk::PhysicalDeviceMaintenance3Properties m3 =
       gpu.physical()
           .getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceMaintenance3Properties>()
@@ -16,8 +17,10 @@ vk::raii::DeviceMemory allocate(const Gpu& gpu, const vk::MemoryRequirements& re
                                   purpose, format_bytes(req.size),
                                   format_bytes(m3.maxMemoryAllocationSize)));
   try {
+    const vk::MemoryAllocateFlagsInfo flags{.flags = vk::MemoryAllocateFlagBits::eDeviceAddress};
     return vk::raii::DeviceMemory(
-        gpu.device(), {.allocationSize = req.size,
+        gpu.device(), {.pNext = device_address ? &flags : nullptr,
+                       .allocationSize = req.size,
                        .memoryTypeIndex = gpu.memory_type(req.memoryTypeBits, props)});
   } catch (const vk::OutOfDeviceMemoryError&) {
     throw DeviceError(fmt::format("out of device memory allocating {} for {}",
@@ -58,8 +61,13 @@ Buffer make_buffer(const Gpu& gpu, vk::DeviceSize size, vk::BufferUsageFlags usa
       use == MemoryUse::kDevice
           ? vk::MemoryPropertyFlagBits::eDeviceLocal
           : vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent;
-  b.memory = allocate(gpu, req, props, b.purpose);
+  const bool device_address = bool(usage & vk::BufferUsageFlagBits::eShaderDeviceAddress);
+  if (device_address && !gpu.buffer_device_address())
+    throw DeviceError(fmt::format("{} needs bufferDeviceAddress, which {} lacks", b.purpose,
+                                  gpu.info().name));
+  b.memory = allocate(gpu, req, props, b.purpose, device_address);
   b.buffer.bindMemory(*b.memory, 0);
+  if (device_address) b.address = gpu.device().getBufferAddress({.buffer = *b.buffer});
   if (use != MemoryUse::kDevice) b.mapped = b.memory.mapMemory(0, VK_WHOLE_SIZE);
   return b;
 }

@@ -26,6 +26,7 @@ struct Buffer {
   vk::DeviceSize bytes = 0;  // bytes allocated (the memory requirement)
   std::string purpose;
   void* mapped = nullptr;    // host-visible buffers stay mapped
+  vk::DeviceAddress address = 0;  // for buffers made with eShaderDeviceAddress
   vk::Buffer operator*() const { return *buffer; }
 };
 
@@ -44,7 +45,8 @@ struct Image {
 enum class MemoryUse { kDevice, kReadback, kUpload };
 
 // Throws DeviceError naming the limit when a storage buffer would exceed maxStorageBufferRange
-// or an allocation maxMemoryAllocationSize.
+// or an allocation maxMemoryAllocationSize. With eShaderDeviceAddress in `usage` the buffer gets
+// a device address, and, when it is not also a storage buffer, only the allocation limit holds.
 Buffer make_buffer(const Gpu& gpu, vk::DeviceSize size, vk::BufferUsageFlags usage,
                    std::string purpose, MemoryUse use = MemoryUse::kDevice);
 Image make_image(const Gpu& gpu, vk::Format format, vk::Extent2D extent, vk::ImageUsageFlags usage,

@@ -49,11 +49,19 @@ TEST_F(LinkedListTest, SmallResolveArrayDropsTheFarthestFragments) {
   EXPECT_GT(r.error->max, 0.0);
 }
 
-TEST_F(LinkedListTest, NodeBufferPastTheDeviceLimitIsRefused) {
-  const auto limit = gpu().limits().maxStorageBufferRange;
-  const uint64_t too_many = uint64_t(limit) / sizeof(shaderio::ListNode) + 1;
-  if (too_many > uint64_t(1) << 30) GTEST_SKIP() << "device limit above the knob's range";
-  EXPECT_THROW(run_linked_list(runner(), {{"node_capacity", int(too_many)}}), DeviceError);
+TEST_F(LinkedListTest, NodeBufferPastStorageBufferRangeWorksThroughItsAddress) {
+  // 12 Mi nodes = 144 MiB, past lavapipe's 128 MiB maxStorageBufferRange.
+  const Result r = run_linked_list(runner(), {{"node_capacity", 12 << 20}});
+  EXPECT_EQ(r.stats.dropped, 0u);
+  EXPECT_GT(r.memory.total(), uint64_t(gpu().limits().maxStorageBufferRange));
+}
+
+TEST_F(LinkedListTest, NodeBufferPastTheAllocationLimitIsRefused) {
+  // 256 nodes per pixel at 8192x8192: 192 GiB, past any device's single allocation.
+  EXPECT_THROW(runner().run({.scene = "quads", .technique = "linked-list",
+                             .knobs = {{"nodes_per_pixel", 256}}, .extent = {8192, 8192},
+                             .warmup = 0, .frames = 1, .compare = false}),
+               DeviceError);
 }
 
 TEST_F(LinkedListTest, TimesEveryPass) {

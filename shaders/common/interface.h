@@ -8,6 +8,7 @@
 namespace oit::shaderio {
 using uint = uint32_t;
 struct vec4 { float x, y, z, w; };
+struct uvec2 { uint x, y; };
 struct uvec4 { uint x, y, z, w; };
 struct mat4 { float m[16]; };  // column-major, as GLSL reads it
 #define OIT_CONST inline constexpr uint
@@ -51,8 +52,16 @@ struct ListCounters {
   uint pad0, pad1;
 };
 
+// The node buffer is reached through its device address (ListParams), not a descriptor: a
+// reference-sized buffer is often past maxStorageBufferRange (128 MiB on lavapipe).
+struct ListParams {
+  uvec2 node_address;  // device address of ListNode[capacity]
+  uint capacity;       // nodes in the buffer
+  uint pad0;
+};
+
 #define OIT_BINDING_LIST_HEADS 0
-#define OIT_BINDING_LIST_NODES 1
+#define OIT_BINDING_LIST_PARAMS 1
 #define OIT_BINDING_LIST_COUNTERS 2
 
 // Specialization constants of the resolve passes.
@@ -110,6 +119,7 @@ static_assert(sizeof(FrameData) == 112);
 static_assert(sizeof(DrawPush) == 16);
 static_assert(sizeof(ListNode) == 12, "the talk's node is 12 bytes");
 static_assert(sizeof(ListCounters) == 16);
+static_assert(sizeof(ListParams) == 16);
 static_assert(sizeof(FragmentSlot) == 8);
 static_assert(sizeof(ArrayCounters) == 16);
 static_assert(sizeof(PrecalcCounters) == 16);

@@ -33,12 +33,12 @@ void main() {
   const uint node = take_node();
   // The talk's FRAGMENT_LIST_NULL check: past the capacity the fragment is dropped. The drop is
   // counted after the frame as allocated - capacity, so no second atomic is needed here.
-  if (node >= uint(nodes.length())) {
+  if (node >= list.capacity) {
     return;
   }
   const uint color = packUnorm4x8(shade(in_normal));
   // Note that this is thread-safe: the order in which invocations reach this exchange decides
   // the order of the list; the resolve sorts, so the image does not depend on it.
   const uint next = imageAtomicExchange(heads, ivec2(gl_FragCoord.xy), node);
-  nodes[node] = ListNode(color, floatBitsToUint(gl_FragCoord.z), next);
+  store_node(node, ListNode(color, floatBitsToUint(gl_FragCoord.z), next));
 }

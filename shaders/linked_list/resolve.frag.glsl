@@ -13,8 +13,8 @@ void main() {
   const uint head = imageLoad(heads, ivec2(gl_FragCoord.xy)).r;
   vec4 acc;
   uint dropped;
-  OIT_RESOLVE(n, head, n != kListEnd, make_key(nodes[n].depth, nodes[n].color, n), nodes[n].next,
-              kArraySize, acc, dropped)
+  OIT_RESOLVE(n, head, n != kListEnd, make_key(load_node(n).depth, load_node(n).color, n),
+              load_node(n).next, kArraySize, acc, dropped)
   if (dropped > 0u) atomicAdd(counters.resolve_overflow, dropped);
   out_color = acc;
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include <fmt/format.h>
+
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
 
@@ -12,18 +14,27 @@ MemoryReport LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   check_device(gpu);
   const int per_pixel = s.knobs.at("nodes_per_pixel");
   const int absolute = s.knobs.at("node_capacity");
-  // Capacity: an absolute count wins, else per pixel, else (0) exactly what the frame needs.
+  // The capacity: an absolute count wins, else per pixel, else (0) exactly what the frame needs;
+  // node indices are 32-bit with 0xFFFFFFFF as end-of-list.
   capacity_ = absolute > 0     ? uint64_t(absolute)
               : per_pixel > 0 ? uint64_t(per_pixel) * s.extent.pixels()
                               : std::max<uint64_t>(s.complexity.total, 1);
+  if (capacity_ >= shaderio::kListEnd)
+    throw DeviceError(fmt::format("{} nodes do not fit 32-bit node indices", capacity_));
   const uint32_t array_size = uint32_t(s.knobs.at("array_size"));  // 0: composite all
 
   using Usage = vk::BufferUsageFlagBits;
   heads_ = make_image(gpu, vk::Format::eR32Uint, s.extent.size(),
                       vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
                       "head pointers");
-  nodes_ = make_buffer(gpu, capacity_ * sizeof(shaderio::ListNode), Usage::eStorageBuffer,
+  // Reached by device address: a node buffer may be larger than maxStorageBufferRange.
+  nodes_ = make_buffer(gpu, capacity_ * sizeof(shaderio::ListNode), Usage::eShaderDeviceAddress,
                        "nodes");
+  params_ = make_buffer(gpu, sizeof(shaderio::ListParams), Usage::eUniformBuffer, "list params",
+                        MemoryUse::kUpload);
+  const shaderio::ListParams params{.node_address = {uint32_t(nodes_.address), uint32_t(nodes_.address >> 32)},
+                                    .capacity = uint32_t(capacity_)};
+  std::memcpy(params_.mapped, &params, sizeof(params));
   counters_ = make_buffer(gpu, sizeof(shaderio::ListCounters),
                           Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
                           "counters");
@@ -33,11 +44,11 @@ MemoryReport LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   const auto frag = vk::ShaderStageFlagBits::eFragment;
   set_ = std::make_unique<DescriptorSet>(
       gpu, std::vector{binding(OIT_BINDING_LIST_HEADS, vk::DescriptorType::eStorageImage, frag),
-                       binding(OIT_BINDING_LIST_NODES, vk::DescriptorType::eStorageBuffer, frag),
+                       binding(OIT_BINDING_LIST_PARAMS, vk::DescriptorType::eUniformBuffer, frag),
                        binding(OIT_BINDING_LIST_COUNTERS, vk::DescriptorType::eStorageBuffer,
                                frag)});
   set_->write(OIT_BINDING_LIST_HEADS, heads_, vk::ImageLayout::eGeneral);
-  set_->write(OIT_BINDING_LIST_NODES, nodes_);
+  set_->write(OIT_BINDING_LIST_PARAMS, params_);
   set_->write(OIT_BINDING_LIST_COUNTERS, counters_);
 
   const std::vector layouts{s.scene.frame_layout(), set_->layout()};
@@ -57,6 +68,7 @@ MemoryReport LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   MemoryReport m;
   m.add(heads_);
   m.add(nodes_);
+  m.add(params_);
   m.add(counters_);
   return m;
 }

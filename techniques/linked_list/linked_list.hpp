@@ -24,7 +24,7 @@ class LinkedList : public Technique {
 
  private:
   Image heads_;
-  Buffer nodes_, counters_, readback_;
+  Buffer nodes_, params_, counters_, readback_;
   std::unique_ptr<DescriptorSet> set_;
   Pipeline build_, resolve_;
   uint64_t capacity_ = 0;
