@@ -8,5 +8,3 @@ target_precompile_headers(oit_harness PUBLIC <vulkan/vulkan_raii.hpp>)
 # The run loop and results: it drives techniques through their interface, so it sits above them.
 add_library(oit_run STATIC run.cpp results.cpp)
 target_link_libraries(oit_run PUBLIC oit_harness oit_techniques nlohmann_json::nlohmann_json)
-# GCC 12 at -O3 reports a false -Warray-bounds inside std::string for vector<string>::push_back.
-set_source_files_properties(gpu.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)

@@ -58,8 +58,8 @@ std::string version_string(uint32_t v) {
 }
 
 // The features every pass relies on; a device without one is refused by name.
-std::vector<std::string> missing_features(const vk::raii::PhysicalDevice& pd) {
-  std::vector<std::string> missing;
+std::vector<const char*> missing_features(const vk::raii::PhysicalDevice& pd) {
+  std::vector<const char*> missing;
   if (pd.getProperties().apiVersion < VK_API_VERSION_1_3) missing.push_back("Vulkan 1.3");
   auto chain = pd.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan13Features>();
   const auto& f10 = chain.get<vk::PhysicalDeviceFeatures2>().features;
