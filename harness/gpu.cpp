@@ -65,6 +65,7 @@ std::vector<const char*> missing_features(const vk::raii::PhysicalDevice& pd) {
   const auto& f10 = chain.get<vk::PhysicalDeviceFeatures2>().features;
   const auto& f13 = chain.get<vk::PhysicalDeviceVulkan13Features>();
   if (!f10.fragmentStoresAndAtomics) missing.push_back("fragmentStoresAndAtomics");
+  if (!f10.occlusionQueryPrecise) missing.push_back("occlusionQueryPrecise");
   if (!f13.dynamicRendering) missing.push_back("dynamicRendering");
   if (!f13.synchronization2) missing.push_back("synchronization2");
   if (!f13.maintenance4) missing.push_back("maintenance4");
@@ -191,6 +192,7 @@ Gpu::Gpu(const GpuOptions& options) {
   e10.independentBlend = s10.independentBlend;
   e10.sampleRateShading = s10.sampleRateShading;
   e10.shaderInt64 = s10.shaderInt64;
+  e10.occlusionQueryPrecise = s10.occlusionQueryPrecise;
   enable.get<vk::PhysicalDeviceVulkan12Features>().bufferDeviceAddress = s12.bufferDeviceAddress;
   buffer_device_address_ = s12.bufferDeviceAddress;
   enable.get<vk::PhysicalDeviceVulkan13Features>().dynamicRendering = VK_TRUE;

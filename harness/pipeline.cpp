@@ -208,8 +208,10 @@ void DescriptorSet::write(uint32_t index, const Buffer& buffer) const {
       nullptr);
 }
 
-void DescriptorSet::write(uint32_t index, const Image& image, vk::ImageLayout layout) const {
-  const vk::DescriptorImageInfo info{.imageView = *image.view, .imageLayout = layout};
+void DescriptorSet::write(uint32_t index, const Image& image, vk::ImageLayout layout,
+                          vk::Sampler sampler) const {
+  const vk::DescriptorImageInfo info{
+      .sampler = sampler, .imageView = *image.view, .imageLayout = layout};
   gpu_->device().updateDescriptorSets(
       vk::WriteDescriptorSet{.dstSet = *set_,
                              .dstBinding = index,

@@ -56,7 +56,8 @@ class DescriptorSet {
   vk::DescriptorSetLayout layout() const { return *layout_; }
   vk::DescriptorSet set() const { return *set_; }
   void write(uint32_t binding, const Buffer& buffer) const;
-  void write(uint32_t binding, const Image& image, vk::ImageLayout layout) const;
+  void write(uint32_t binding, const Image& image, vk::ImageLayout layout,
+             vk::Sampler sampler = nullptr) const;
 
  private:
   const Gpu* gpu_;

@@ -9,6 +9,7 @@ add_executable(oitbench_tests
   technique_linked_list.cpp
   technique_unsorted_blend.cpp
   technique_arrays.cpp
+  technique_peeling.cpp
   cli.cpp)
 target_link_libraries(oitbench_tests PRIVATE oit_run oit_techniques oit_scenes oit_reference
                       GTest::gtest)

@@ -111,6 +111,13 @@ struct ScanPush {
   uint count;  // elements in this phase
 };
 
+// ---- Depth peeling ---------------------------------------------------------------------------
+#define OIT_BINDING_PEEL_OPAQUE_DEPTH 0  // sampler2D: the opaque depth
+#define OIT_BINDING_PEEL_PREVIOUS 1      // sampler2D: depth of the layer peeled last
+#define OIT_BINDING_PEEL_LAYER_COLOR 2   // sampler2D: the layer just peeled
+#define OIT_BINDING_PEEL_LAYER_DEPTH 3   // sampler2D: its depth (1 where nothing was peeled)
+#define OIT_BINDING_PEEL_ACCUMULATION 4  // sampler2D: front-to-back accumulation, for the final blend
+
 // ---- Depth complexity (harness) -----------------------------------------------------------------
 #define OIT_BINDING_COMPLEXITY_COUNTS 0
 

@@ -1,0 +1,261 @@
+// depth-peeling: front-to-back depth peeling (Everitt 2001). Each pass renders the transparent
+// geometry again, keeping with the depth test the nearest fragment behind the layer peeled
+// before, and blends that layer under the accumulation. The passes stop when an occlusion query
+// sees nothing peeled, or at max_passes; fragments never peeled are counted.
+//
+// Where this differs from the paper: the pass count is found once, when the technique is
+// allocated (peeling pass by pass and reading each query, as the paper's loop does), and every
+// timed frame then records that many passes, so frames are not stalled by a query readback per
+// pass. The layer colors are blended under a 32-bit float accumulation (the paper used the
+// framebuffer), so many layers lose no precision.
+#include <fmt/format.h>
+
+#include "harness/sync.hpp"
+#include "shaders/common/interface.h"
+#include "techniques/technique.hpp"
+
+namespace oit {
+namespace {
+
+using Stage = vk::PipelineStageFlagBits2;
+using Access = vk::AccessFlagBits2;
+constexpr auto kSampledDepth = vk::ImageLayout::eDepthReadOnlyOptimal;
+constexpr auto kSampled = vk::ImageLayout::eShaderReadOnlyOptimal;
+
+class DepthPeeling : public Technique {
+ public:
+  MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& s) override {
+    max_passes_ = uint32_t(s.knobs.at("max_passes"));
+    const auto depth_usage = vk::ImageUsageFlagBits::eDepthStencilAttachment |
+                             vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst;
+    for (int i = 0; i < 2; ++i)
+      depth_[i] = make_image(gpu, kDepthFormat, s.extent.size(), depth_usage,
+                             fmt::format("peel depth {}", i));
+    const auto color_usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
+    layer_ = make_image(gpu, kColorFormat, s.extent.size(), color_usage, "peeled layer");
+    accumulation_format_ = blendable(gpu, vk::Format::eR32G32B32A32Sfloat)
+                               ? vk::Format::eR32G32B32A32Sfloat
+                               : vk::Format::eR16G16B16A16Sfloat;
+    accumulation_ = make_image(gpu, accumulation_format_, s.extent.size(), color_usage,
+                               "accumulation");
+    sampler_ = vk::raii::Sampler(gpu.device(), vk::SamplerCreateInfo{
+                                                   .magFilter = vk::Filter::eNearest,
+                                                   .minFilter = vk::Filter::eNearest,
+                                                   .addressModeU = vk::SamplerAddressMode::eClampToEdge,
+                                                   .addressModeV = vk::SamplerAddressMode::eClampToEdge});
+    queries_ = vk::raii::QueryPool(gpu.device(), {.queryType = vk::QueryType::eOcclusion,
+                                                  .queryCount = max_passes_ + 1});
+    const auto frag = vk::ShaderStageFlagBits::eFragment;
+    const auto sampler = vk::DescriptorType::eCombinedImageSampler;
+    for (int i = 0; i < 2; ++i) {
+      // Pass parity i writes depth_[i] and reads the other as the previous layer.
+      sets_[i] = std::make_unique<DescriptorSet>(
+          gpu, std::vector{binding(OIT_BINDING_PEEL_OPAQUE_DEPTH, sampler, frag),
+                           binding(OIT_BINDING_PEEL_PREVIOUS, sampler, frag),
+                           binding(OIT_BINDING_PEEL_LAYER_COLOR, sampler, frag),
+                           binding(OIT_BINDING_PEEL_LAYER_DEPTH, sampler, frag),
+                           binding(OIT_BINDING_PEEL_ACCUMULATION, sampler, frag)});
+      sets_[i]->write(OIT_BINDING_PEEL_OPAQUE_DEPTH, s.targets.depth, kSampledDepth, *sampler_);
+      sets_[i]->write(OIT_BINDING_PEEL_PREVIOUS, depth_[1 - i], kSampledDepth, *sampler_);
+      sets_[i]->write(OIT_BINDING_PEEL_LAYER_COLOR, layer_, kSampled, *sampler_);
+      sets_[i]->write(OIT_BINDING_PEEL_LAYER_DEPTH, depth_[i], kSampledDepth, *sampler_);
+      sets_[i]->write(OIT_BINDING_PEEL_ACCUMULATION, accumulation_, kSampled, *sampler_);
+    }
+    const std::vector layouts{s.scene.frame_layout(), sets_[0]->layout()};
+    peel_ = make_graphics_pipeline(gpu, {.fragment = "depth_peeling/peel.frag",
+                                         .set_layouts = layouts,
+                                         .color_formats = {kColorFormat},
+                                         .blends = {blend_none()},
+                                         .depth_format = kDepthFormat,
+                                         .depth_test = true,
+                                         .depth_write = true});
+    vk::PipelineColorBlendAttachmentState under = blend_over();  // dst + (1 - dst.a) * src
+    under.srcColorBlendFactor = under.srcAlphaBlendFactor = vk::BlendFactor::eOneMinusDstAlpha;
+    under.dstColorBlendFactor = under.dstAlphaBlendFactor = vk::BlendFactor::eOne;
+    under_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
+                                          .fragment = "depth_peeling/under.frag",
+                                          .set_layouts = layouts,
+                                          .color_formats = {accumulation_format_},
+                                          .blends = {under}});
+    final_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
+                                          .fragment = "depth_peeling/final.frag",
+                                          .set_layouts = layouts,
+                                          .color_formats = {kColorFormat},
+                                          .blends = {blend_over()}});
+    count_ = make_graphics_pipeline(gpu, {.fragment = "depth_peeling/count.frag",
+                                          .set_layouts = layouts,
+                                          .depth_format = kDepthFormat,
+                                          .depth_test = true});
+    discover_passes(gpu, s);
+    MemoryReport m;
+    for (const Image* i : {&depth_[0], &depth_[1], &layer_, &accumulation_}) m.add(*i);
+    return m;
+  }
+
+  void record(const FrameContext& ctx, PassTimer& timer) override {
+    ctx.cmd.resetQueryPool(*queries_, 0, max_passes_ + 1);
+    begin_frame(ctx);
+    for (uint32_t i = 0; i < passes_; ++i) {
+      auto scope = timer.scope(ctx.cmd, fmt::format("peel {}", i));
+      record_peel(ctx, i);
+    }
+    auto scope = timer.scope(ctx.cmd, "composite");
+    end_frame(ctx);
+  }
+
+  TechniqueStats collect(const Gpu&) override {
+    const auto [r, peeled] = queries_.getResults<uint64_t>(
+        0, passes_, passes_ * sizeof(uint64_t), sizeof(uint64_t),
+        vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
+    uint64_t stored = 0;
+    for (uint64_t n : peeled) stored += n;
+    TechniqueStats s;
+    s.fragments = total_;
+    s.stored = stored;
+    s.dropped = total_ - std::min(total_, stored);
+    s.passes = passes_;
+    s.counters = {{"peel_passes", passes_}, {"unpeeled", s.dropped},
+                  {"stopped_by_cap", passes_ == max_passes_ && peeled.back() > 0}};
+    return s;
+  }
+
+ private:
+  static bool blendable(const Gpu& gpu, vk::Format f) {
+    const auto features = gpu.physical().getFormatProperties(f).optimalTilingFeatures;
+    return bool(features & vk::FormatFeatureFlagBits::eColorAttachmentBlend);
+  }
+
+  // Clears the "previous layer" depth to 0 (nothing peeled yet) and lets peels sample the
+  // opaque depth.
+  void begin_frame(const FrameContext& ctx) {
+    const vk::CommandBuffer cmd = ctx.cmd;
+    image_barrier(cmd, ctx.targets.depth, vk::ImageLayout::eDepthAttachmentOptimal, kSampledDepth,
+                  Stage::eLateFragmentTests, Access::eDepthStencilAttachmentWrite,
+                  Stage::eFragmentShader | Stage::eEarlyFragmentTests, Access::eShaderSampledRead);
+    image_barrier(cmd, depth_[1], vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
+                  Stage::eFragmentShader | Stage::eLateFragmentTests, {}, Stage::eTransfer,
+                  Access::eTransferWrite);
+    cmd.clearDepthStencilImage(*depth_[1], vk::ImageLayout::eTransferDstOptimal,
+                               vk::ClearDepthStencilValue{0.0f, 0},
+                               vk::ImageSubresourceRange{vk::ImageAspectFlagBits::eDepth, 0, 1, 0, 1});
+    image_barrier(cmd, depth_[1], vk::ImageLayout::eTransferDstOptimal, kSampledDepth,
+                  Stage::eTransfer, Access::eTransferWrite, Stage::eFragmentShader,
+                  Access::eShaderSampledRead);
+  }
+
+  void record_peel(const FrameContext& ctx, uint32_t i) {
+    const vk::CommandBuffer cmd = ctx.cmd;
+    const Image& depth = depth_[i % 2];
+    const vk::DescriptorSet set = sets_[i % 2]->set();
+    // Pass 0 takes the cleared depth_[0]; later passes the one read as "previous" two passes ago.
+    image_barrier(cmd, depth, i == 0 ? vk::ImageLayout::eUndefined : kSampledDepth,
+                  vk::ImageLayout::eDepthAttachmentOptimal, Stage::eFragmentShader, {},
+                  Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
+                  Access::eDepthStencilAttachmentWrite | Access::eDepthStencilAttachmentRead);
+    image_barrier(cmd, layer_, vk::ImageLayout::eUndefined, vk::ImageLayout::eColorAttachmentOptimal,
+                  Stage::eFragmentShader, {}, Stage::eColorAttachmentOutput,
+                  Access::eColorAttachmentWrite);
+    const ColorTarget layer{.image = &layer_, .load = vk::AttachmentLoadOp::eClear};
+    begin_rendering(cmd, ctx.extent.size(), {&layer, 1},
+                    DepthTarget{.image = &depth, .load = vk::AttachmentLoadOp::eClear,
+                                .store = vk::AttachmentStoreOp::eStore});
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *peel_);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *peel_.layout, OIT_SET_TECHNIQUE, set,
+                           nullptr);
+    ctx.scene.draw(cmd, *peel_.layout, true);
+    cmd.endRendering();
+    image_barrier(cmd, depth, vk::ImageLayout::eDepthAttachmentOptimal, kSampledDepth,
+                  Stage::eLateFragmentTests, Access::eDepthStencilAttachmentWrite,
+                  Stage::eFragmentShader, Access::eShaderSampledRead);
+    image_barrier(cmd, layer_, vk::ImageLayout::eColorAttachmentOptimal, kSampled,
+                  Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite,
+                  Stage::eFragmentShader, Access::eShaderSampledRead);
+    if (i == 0)
+      image_barrier(cmd, accumulation_, vk::ImageLayout::eUndefined,
+                    vk::ImageLayout::eColorAttachmentOptimal, Stage::eFragmentShader, {},
+                    Stage::eColorAttachmentOutput,
+                    Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
+    const ColorTarget acc{.image = &accumulation_,
+                          .load = i == 0 ? vk::AttachmentLoadOp::eClear : vk::AttachmentLoadOp::eLoad};
+    begin_rendering(cmd, ctx.extent.size(), {&acc, 1}, std::nullopt);
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *under_);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *under_.layout, OIT_SET_FRAME,
+                           {ctx.scene.frame_set(), set}, nullptr);
+    cmd.beginQuery(*queries_, i, vk::QueryControlFlagBits::ePrecise);  // pixels peeled
+    cmd.draw(3, 1, 0, 0);
+    cmd.endQuery(*queries_, i);
+    cmd.endRendering();
+  }
+
+  void end_frame(const FrameContext& ctx) {
+    const vk::CommandBuffer cmd = ctx.cmd;
+    image_barrier(cmd, accumulation_, vk::ImageLayout::eColorAttachmentOptimal, kSampled,
+                  Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite,
+                  Stage::eFragmentShader, Access::eShaderSampledRead);
+    record_composite_pass(ctx, final_, sets_[0]->set());
+    image_barrier(cmd, ctx.targets.depth, kSampledDepth, vk::ImageLayout::eDepthAttachmentOptimal,
+                  Stage::eFragmentShader, {}, Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
+                  Access::eDepthStencilAttachmentRead | Access::eDepthStencilAttachmentWrite);
+  }
+
+  // The paper's loop: peel, read the occlusion query, stop at zero or at the cap. Run once; the
+  // first submission also counts the fragments in front of the opaque depth.
+  void discover_passes(const Gpu& gpu, const TechniqueSetup& s) {
+    PassTimer unused(gpu, 4);
+    vk::raii::CommandBuffer cmd = gpu.allocate_command_buffer();
+    passes_ = 0;
+    for (uint32_t i = 0; i < max_passes_; ++i) {
+      cmd.reset();
+      cmd.begin({.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
+      const FrameContext ctx{*cmd, gpu, s.scene, s.targets, s.extent};
+      cmd.resetQueryPool(*queries_, i, 1);
+      if (i == 0) {
+        cmd.resetQueryPool(*queries_, max_passes_, 1);
+        unused.reset(*cmd);
+        s.opaque.record(ctx, unused);
+        begin_rendering(*cmd, s.extent.size(), {}, DepthTarget{.image = &s.targets.depth});
+        cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *count_);
+        cmd.beginQuery(*queries_, max_passes_, vk::QueryControlFlagBits::ePrecise);
+        s.scene.draw(*cmd, *count_.layout, true);
+        cmd.endQuery(*queries_, max_passes_);
+        cmd.endRendering();
+        begin_frame(ctx);
+      }
+      record_peel(ctx, i);
+      cmd.end();
+      gpu.submit_and_wait(*cmd);
+      if (i == 0) total_ = query(max_passes_);
+      ++passes_;
+      if (query(i) == 0) break;  // nothing peeled: done
+    }
+    // Leave the shared depth as the record contract wants it.
+    gpu.submit_and_wait([&](vk::CommandBuffer c) {
+      image_barrier(c, s.targets.depth, kSampledDepth, vk::ImageLayout::eDepthAttachmentOptimal,
+                    Stage::eFragmentShader, {}, Stage::eEarlyFragmentTests, {});
+    });
+  }
+
+  uint64_t query(uint32_t index) const {
+    const auto [r, v] = queries_.getResult<uint64_t>(
+        index, 1, sizeof(uint64_t), vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
+    return v;
+  }
+
+  uint32_t max_passes_ = 64, passes_ = 0;
+  uint64_t total_ = 0;
+  vk::Format accumulation_format_ = vk::Format::eUndefined;
+  Image depth_[2], layer_, accumulation_;
+  vk::raii::Sampler sampler_{nullptr};
+  vk::raii::QueryPool queries_{nullptr};
+  std::unique_ptr<DescriptorSet> sets_[2];
+  Pipeline peel_, under_, final_, count_;
+};
+
+}  // namespace
+
+OIT_REGISTER_TECHNIQUE("depth-peeling", DepthPeeling,
+                       "front-to-back depth peeling, one geometry pass per layer (Everitt 2001)",
+                       {{"max_passes", 64, 1, 1024,
+                         "cap on peel passes; fragments of deeper layers stay unpeeled"}});
+
+}  // namespace oit

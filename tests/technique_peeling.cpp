@@ -1,0 +1,75 @@
+// Depth peeling against the linked-list reference: exact with enough passes, except where
+// fragments share a depth (the method's limit, counted as unpeeled), and exact counts under a cap.
+#include <cctype>
+
+#include "tests/gpu_test.hpp"
+
+namespace oit::test {
+namespace {
+
+const Extent kExtent{256, 192};
+
+std::string test_name(const ::testing::TestParamInfo<const char*>& info) {
+  std::string n = info.param;
+  for (char& c : n) c = std::isalnum(c) ? c : '_';
+  return n;
+}
+
+class PeelingTest : public GpuTest, public ::testing::WithParamInterface<const char*> {
+ protected:
+  Result run(const std::string& technique, Knobs knobs = {}, bool reverse = false) {
+    return runner().run({.scene = GetParam(), .technique = technique, .knobs = std::move(knobs),
+                         .extent = kExtent, .warmup = 0, .frames = 1, .reverse_order = reverse});
+  }
+};
+
+// Scenes whose pixels never hold two fragments at one depth.
+INSTANTIATE_TEST_SUITE_P(DistinctDepths, PeelingTest,
+                         ::testing::Values("quads", "teapot", "mecha:units=4", "layers:n=24",
+                                           "intersecting", "many-draws:count=800", "faint",
+                                           "dense"),
+                         test_name);
+
+TEST_P(PeelingTest, DepthPeelingWithEnoughPassesMatchesTheReference) {
+  const Result r = run("depth-peeling");
+  ASSERT_TRUE(r.error);
+  EXPECT_LE(r.error->max, 1.0 / 255.0);
+  EXPECT_EQ(r.stats.dropped, 0u);
+  EXPECT_EQ(r.stats.stored, r.scene_stats.fragments);
+  // The per-pixel max, plus at most the one pass that finds nothing left.
+  EXPECT_GE(r.stats.passes, r.scene_stats.max_depth_complexity);
+  EXPECT_LE(r.stats.passes, r.scene_stats.max_depth_complexity + 1);
+  EXPECT_TRUE(r.image == run("depth-peeling", {}, true).image);
+}
+
+TEST_P(PeelingTest, DepthPeelingUnderACapCountsExactlyTheUnpeeled) {
+  const DepthComplexity dc = runner().complexity(GetParam(), kExtent);
+  if (dc.max < 2) GTEST_SKIP();
+  for (const uint32_t cap : {dc.max / 2, 1u}) {
+    const Result r = run("depth-peeling", {{"max_passes", int(cap)}});
+    EXPECT_EQ(r.stats.passes, cap);
+    EXPECT_EQ(r.stats.dropped, dc.excess_over(cap)) << "cap " << cap;  // one layer a pass
+    ASSERT_TRUE(r.error);
+    // Far layers of a dense scene can vanish in 8 bits; keeping only the first cannot.
+    if (cap == 1) {
+      EXPECT_GT(r.error->max, 0.0);
+    }
+  }
+}
+
+class PeelingLimitTest : public PeelingTest {};
+
+// Coplanar quads by design, and the decimated dragon's coincident triangles.
+INSTANTIATE_TEST_SUITE_P(EqualDepths, PeelingLimitTest,
+                         ::testing::Values("coplanar", "dragon:res=4"), test_name);
+
+TEST_P(PeelingLimitTest, DepthPeelingCountsWhatEqualDepthsCostIt) {
+  const Result r = run("depth-peeling");
+  EXPECT_GT(r.stats.dropped, 0u);
+  EXPECT_EQ(r.stats.stored + r.stats.dropped, r.scene_stats.fragments);
+  ASSERT_TRUE(r.error);
+  EXPECT_GT(r.error->max, 0.0);
+}
+
+}  // namespace
+}  // namespace oit::test
