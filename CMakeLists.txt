@@ -54,6 +54,7 @@ add_subdirectory(scenes)
 add_subdirectory(harness)
 add_subdirectory(reference)
 add_subdirectory(techniques)
+add_subdirectory(bench)
 add_subdirectory(apps)
 
 if(OITBENCH_TESTS)

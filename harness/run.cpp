@@ -38,69 +38,6 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-struct FrameTimes {
-  std::vector<PassTime> passes;
-  double cpu_ms = 0;
-};
-
-// Renders warmup + frames frames of one technique; the last frame's image is read back.
-FrameTimes execute(const Gpu& gpu, const SceneGpu& scene, const FrameTargets& targets,
-                   const OpaquePass& opaque, Technique& technique, Extent extent, int warmup,
-                   int frames, ImageRGBA8& image) {
-  PassTimer timer(gpu);
-  Buffer readback = make_buffer(gpu, extent.pixels() * 4, vk::BufferUsageFlagBits::eTransferDst,
-                                "image readback", MemoryUse::kReadback);
-  vk::raii::CommandBuffer cmd = gpu.allocate_command_buffer();
-  std::vector<std::vector<double>> pass_ms;
-  std::vector<std::string> names;
-  std::vector<double> cpu_ms;
-  const int total = warmup + frames;
-  for (int i = 0; i < total; ++i) {
-    const bool last = i == total - 1;
-    cmd.reset();
-    cmd.begin({.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
-    timer.reset(*cmd);
-    const FrameContext ctx{*cmd, gpu, scene, targets, extent};
-    opaque.record(ctx, timer);
-    technique.record(ctx, timer);
-    if (last) {
-      image_barrier(*cmd, targets.color, vk::ImageLayout::eColorAttachmentOptimal,
-                    vk::ImageLayout::eTransferSrcOptimal,
-                    vk::PipelineStageFlagBits2::eColorAttachmentOutput,
-                    vk::AccessFlagBits2::eColorAttachmentWrite, vk::PipelineStageFlagBits2::eCopy,
-                    vk::AccessFlagBits2::eTransferRead);
-      cmd.copyImageToBuffer(*targets.color, vk::ImageLayout::eTransferSrcOptimal, *readback,
-                            vk::BufferImageCopy{
-                                .imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
-                                .imageExtent = {extent.width, extent.height, 1}});
-      memory_barrier(*cmd, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,
-                     vk::PipelineStageFlagBits2::eHost, vk::AccessFlagBits2::eHostRead);
-    }
-    cmd.end();
-    const auto t0 = std::chrono::steady_clock::now();
-    gpu.submit_and_wait(*cmd);
-    const auto t1 = std::chrono::steady_clock::now();
-    if (i < warmup) continue;
-    cpu_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-    const auto times = timer.read();
-    if (pass_ms.empty()) {
-      pass_ms.resize(times.size());
-      for (const auto& t : times) names.push_back(t.name);
-    }
-    if (times.size() != pass_ms.size())
-      throw std::logic_error("a technique recorded a different number of passes across frames");
-    for (size_t p = 0; p < times.size(); ++p) pass_ms[p].push_back(times[p].ms);
-  }
-  FrameTimes out;
-  for (size_t p = 0; p < names.size(); ++p) out.passes.push_back({names[p], median(pass_ms[p])});
-  out.cpu_ms = median(cpu_ms);
-  image.width = extent.width;
-  image.height = extent.height;
-  image.pixels.resize(extent.pixels() * 4);
-  std::memcpy(image.pixels.data(), readback.mapped, image.pixels.size());
-  return out;
-}
-
 }  // namespace
 
 Runner::Runner(const Gpu& gpu) : gpu_(gpu) {}
@@ -138,45 +75,119 @@ const ImageRGBA8& Runner::reference(const std::string& spec, Extent extent) {
   return references_.emplace(key, std::move(res.image)).first->second;
 }
 
-Result Runner::run(const RunRequest& req) {
+Runner::Session::Session(const Gpu& gpu, Prepared& p, const RunRequest& req,
+                         const ImageRGBA8* reference)
+    : gpu_(gpu), prepared_(p), reference_(reference), timer_(gpu),
+      readback_(make_buffer(gpu, req.extent.pixels() * 4, vk::BufferUsageFlagBits::eTransferDst,
+                            "image readback", MemoryUse::kReadback)),
+      cmd_(gpu.allocate_command_buffer()) {
   const TechniqueInfo& info = find_technique(req.technique);
   const Knobs knobs = resolve_knobs(info, req.knobs);
-  if (req.frames < 1 || req.warmup < 0)
-    throw std::invalid_argument("frames must be at least 1 and warm-up at least 0");
-  // The reference is rendered (and cached) before this request's scene is prepared, so the
-  // request's upload stays current afterwards.
-  const ImageRGBA8* reference = req.compare ? &this->reference(req.scene, req.extent) : nullptr;
-  Prepared& p = prepare(req.scene, req.extent, req.reverse_order);
+  result_ = {.scene = p.scene.name, .technique = info.name, .knobs = knobs, .extent = req.extent,
+             .device = gpu.info()};
+  technique_ = info.create();
+  result_.memory = technique_->allocate(
+      gpu, {.extent = req.extent, .scene = p.gpu, .targets = p.targets, .opaque = p.opaque,
+            .complexity = p.complexity, .knobs = knobs});
+  result_.shared_memory = p.gpu.memory();
+  for (const auto& item : p.targets.memory().items) result_.shared_memory.items.push_back(item);
+  result_.scene_stats = {.triangles_opaque = p.scene.triangles(false),
+                         .triangles_transparent = p.scene.triangles(true),
+                         .draws_opaque = p.scene.draws(false),
+                         .draws_transparent = p.scene.draws(true),
+                         .fragments = p.complexity.total,
+                         .max_depth_complexity = p.complexity.max,
+                         .mean_depth_complexity = p.complexity.mean_covered(),
+                         .covered_pixels = p.complexity.covered,
+                         .depth_histogram = p.complexity.histogram()};
+}
 
-  Result r{.scene = p.scene.name, .technique = info.name, .knobs = knobs, .extent = req.extent,
-           .device = gpu_.info(), .frames = req.frames};
-  std::unique_ptr<Technique> technique = info.create();
-  r.memory = technique->allocate(
-      gpu_, {.extent = req.extent, .scene = p.gpu, .targets = p.targets, .opaque = p.opaque,
-             .complexity = p.complexity, .knobs = knobs});
-  r.shared_memory = p.gpu.memory();
-  for (const auto& item : p.targets.memory().items) r.shared_memory.items.push_back(item);
+Runner::Session::~Session() = default;
 
-  const FrameTimes times = execute(gpu_, p.gpu, p.targets, p.opaque, *technique, req.extent,
-                                   req.warmup, req.frames, r.image);
-  r.passes = times.passes;
-  r.cpu_ms = times.cpu_ms;
+Runner::Frame Runner::Session::render(bool read_back) {
+  const Extent extent = result_.extent;
+  const FrameTargets& targets = prepared_.targets;
+  vk::CommandBuffer cmd = *cmd_;
+  cmd_.reset();
+  cmd.begin({.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
+  timer_.reset(cmd);
+  const FrameContext ctx{cmd, gpu_, prepared_.gpu, targets, extent};
+  prepared_.opaque.record(ctx, timer_);
+  technique_->record(ctx, timer_);
+  if (read_back) {
+    image_barrier(cmd, targets.color, vk::ImageLayout::eColorAttachmentOptimal,
+                  vk::ImageLayout::eTransferSrcOptimal,
+                  vk::PipelineStageFlagBits2::eColorAttachmentOutput,
+                  vk::AccessFlagBits2::eColorAttachmentWrite, vk::PipelineStageFlagBits2::eCopy,
+                  vk::AccessFlagBits2::eTransferRead);
+    cmd.copyImageToBuffer(*targets.color, vk::ImageLayout::eTransferSrcOptimal, *readback_,
+                          vk::BufferImageCopy{
+                              .imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
+                              .imageExtent = {extent.width, extent.height, 1}});
+    memory_barrier(cmd, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,
+                   vk::PipelineStageFlagBits2::eHost, vk::AccessFlagBits2::eHostRead);
+  }
+  cmd.end();
+  const auto t0 = std::chrono::steady_clock::now();
+  gpu_.submit_and_wait(cmd);
+  const auto t1 = std::chrono::steady_clock::now();
+  Frame f{.passes = timer_.read(),
+          .cpu_ms = std::chrono::duration<double, std::milli>(t1 - t0).count()};
+  if (read_back) {
+    result_.image = {extent.width, extent.height, std::vector<uint8_t>(extent.pixels() * 4)};
+    std::memcpy(result_.image.pixels.data(), readback_.mapped, result_.image.pixels.size());
+  }
+  result_.stats = technique_->collect(gpu_);
+  return f;
+}
+
+Result Runner::Session::finish(const std::vector<Frame>& frames) {
+  if (frames.empty()) throw std::logic_error("no frames to summarize");
+  Result r = result_;
+  r.frames = int(frames.size());
+  std::vector<double> cpu;
+  for (const Frame& f : frames) {
+    if (f.passes.size() != frames[0].passes.size())
+      throw std::logic_error("a technique recorded a different number of passes across frames");
+    cpu.push_back(f.cpu_ms);
+  }
+  for (size_t p = 0; p < frames[0].passes.size(); ++p) {
+    std::vector<double> ms;
+    for (const Frame& f : frames) ms.push_back(f.passes[p].ms);
+    r.passes.push_back({frames[0].passes[p].name, median(ms)});
+  }
+  r.cpu_ms = median(cpu);
   for (const PassTime& t : r.passes) {
     r.gpu_ms += t.ms;
     if (t.name != "opaque") r.technique_ms += t.ms;
   }
-  r.stats = technique->collect(gpu_);
-  r.scene_stats = {.triangles_opaque = p.scene.triangles(false),
-                   .triangles_transparent = p.scene.triangles(true),
-                   .draws_opaque = p.scene.draws(false),
-                   .draws_transparent = p.scene.draws(true),
-                   .fragments = p.complexity.total,
-                   .max_depth_complexity = p.complexity.max,
-                   .mean_depth_complexity = p.complexity.mean_covered(),
-                   .covered_pixels = p.complexity.covered,
-                   .depth_histogram = p.complexity.histogram()};
-  if (reference) r.error = compare_images(r.image, *reference);
+  if (reference_ && !r.image.pixels.empty()) r.error = compare_images(r.image, *reference_);
   return r;
+}
+
+double Runner::Frame::gpu_ms() const {
+  double sum = 0;
+  for (const PassTime& p : passes) sum += p.ms;
+  return sum;
+}
+
+std::unique_ptr<Runner::Session> Runner::open(const RunRequest& req) {
+  find_technique(req.technique);  // unknown names fail before any GPU work
+  // The reference is rendered (and cached) before this request's scene is prepared, so the
+  // request's upload stays current afterwards.
+  const ImageRGBA8* reference = req.compare ? &this->reference(req.scene, req.extent) : nullptr;
+  Prepared& p = prepare(req.scene, req.extent, req.reverse_order);
+  return std::unique_ptr<Session>(new Session(gpu_, p, req, reference));
+}
+
+Result Runner::run(const RunRequest& req) {
+  if (req.frames < 1 || req.warmup < 0)
+    throw std::invalid_argument("frames must be at least 1 and warm-up at least 0");
+  auto session = open(req);
+  for (int i = 0; i < req.warmup; ++i) session->render(false);
+  std::vector<Frame> frames;
+  for (int i = 0; i < req.frames; ++i) frames.push_back(session->render(i == req.frames - 1));
+  return session->finish(frames);
 }
 
 }  // namespace oit

@@ -59,16 +59,49 @@ struct Result {
 };
 
 class Runner {
+  struct Prepared;
+
  public:
   explicit Runner(const Gpu& gpu);
   ~Runner();
+
+  struct Frame {
+    std::vector<PassTime> passes;  // GPU ms per pass, recording order
+    double cpu_ms = 0;             // submit to fence
+    double gpu_ms() const;
+  };
+
+  // One technique allocated on one prepared scene, rendering frame by frame (the benchmark
+  // runner times each frame). One session at a time: opening another may replace the scene.
+  class Session {
+   public:
+    ~Session();
+    Frame render(bool read_back);
+    // Medians over `frames`, the stats of the last frame, and the error of the last read back.
+    Result finish(const std::vector<Frame>& frames);
+
+   private:
+    friend class Runner;
+    Session(const Gpu& gpu, Prepared& prepared, const RunRequest& request,
+            const ImageRGBA8* reference);
+    const Gpu& gpu_;
+    Prepared& prepared_;
+    const ImageRGBA8* reference_;
+    std::unique_ptr<Technique> technique_;
+    PassTimer timer_;
+    Buffer readback_;
+    vk::raii::CommandBuffer cmd_;
+    Result result_;
+  };
+
+  std::unique_ptr<Session> open(const RunRequest& request);
+  // open(), warm-up frames, timed frames (the last read back), finish().
   Result run(const RunRequest& request);
   // A copy: the cache it comes from is replaced when another scene or extent is prepared.
   DepthComplexity complexity(const std::string& scene, Extent extent);
   const ImageRGBA8& reference(const std::string& scene, Extent extent);
 
  private:
-  struct Prepared;
   Prepared& prepare(const std::string& scene, Extent extent, bool reverse);
   const Gpu& gpu_;
   std::unique_ptr<Prepared> current_;  // the last scene uploaded; suites run scene by scene

@@ -1,5 +1,6 @@
 # Newell's teapot patches, embedded so the teapot needs no file at run time.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/assets/teapot.txt TEAPOT_DATA)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS assets/teapot.txt)
 configure_file(teapot_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/teapot_data.cpp @ONLY)
 
 # Object library: scene builders register themselves at static initialization, so every object

@@ -1,30 +1,22 @@
 #!/usr/bin/env bash
-# Sets up, builds, renders every technique on every scene on the default device (lavapipe on a
-# machine without a GPU) and writes a report. Usage: scripts/run.sh [out-dir] [WIDTHxHEIGHT]
+# Sets up, builds, runs a suite (default: talk) on the default device (lavapipe on a machine
+# without a GPU) and writes the report. Usage: scripts/run.sh [suite] [out-dir]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-out="${1:-out}"
-size="${2:-1024x768}"
+suite="${1:-talk}"
+out="${2:-out}"
 scripts/setup.sh
 scripts/fetch-models.sh
 scripts/build.sh release
-exe=build/release/bin/oitbench
-mkdir -p "$out/images"
-results="$out/results.jsonl"
-tmp="$results.tmp"
-: >"$tmp"
-mapfile -t techniques < <("$exe" list --json | python3 -c 'import json,sys; [print(t["name"]) for t in json.load(sys.stdin)["techniques"]]')
-mapfile -t scenes < <("$exe" list --json | python3 -c 'import json,sys; [print(s["name"]) for s in json.load(sys.stdin)["scenes"]]')
-total=$(( ${#techniques[@]} * ${#scenes[@]} )); k=0; start=$SECONDS
-for scene in "${scenes[@]}"; do
-  for technique in "${techniques[@]}"; do
-    k=$((k + 1))
-    echo "run: [$k/$total] $scene / $technique at $size ($((SECONDS - start)) s elapsed)" >&2
-    "$exe" render --scene "$scene" --technique "$technique" --width "${size%x*}" \
-      --height "${size#*x}" --json --out "$out/images/$scene-$technique.png" >>"$tmp"
-  done
+mkdir -p "$out"
+results="$out/$suite.json"
+# Google Benchmark writes the file at the end: an interrupted run leaves the last one intact.
+build/release/bin/oitbench bench --suite "$suite" --benchmark_out="$results.tmp" \
+  --benchmark_out_format=json
+mv "$results.tmp" "$results"
+extra=()
+for committed in reports/results/*/"$suite".json; do
+  [ -f "$committed" ] && extra+=("$committed")
 done
-mv "$tmp" "$results"   # earlier results stay intact until this run has finished
-python3 reports/table.py "$results" --out "$out/report.md"
-cat "$out/report.md"
-echo "run: report written to $out/report.md, images in $out/images" >&2
+python3 reports/table.py "$results" "${extra[@]}" --out "$out/report.md"
+echo "run: report written to $out/report.md (results: $results)" >&2

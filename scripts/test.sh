@@ -8,6 +8,13 @@ scripts/setup.sh
 scripts/fetch-models.sh
 scripts/build.sh "$preset"
 ctest --preset "$preset"
+# Regression check: the smoke suite against the committed lavapipe baseline; time loosely (CI
+# machines are noisy), image error, drops and memory strictly.
+mkdir -p build
+build/"$preset"/bin/oitbench bench --suite smoke --benchmark_out=build/smoke.json \
+  --benchmark_out_format=json >/dev/null
+build/"$preset"/bin/oitbench compare reports/baselines/lavapipe-smoke.json build/smoke.json \
+  --time-ratio 4
 cmake --preset asan >/dev/null
 cmake --build --preset asan --target oitbench_scene_tests
 ctest --preset asan -L scenes

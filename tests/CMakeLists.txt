@@ -31,3 +31,7 @@ gtest_discover_tests(oitbench_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS
 # The model fetch: verified, cached, offline from the cache, a clear failure without either.
 add_test(NAME FetchModels COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch_models_test.sh
          ${CMAKE_SOURCE_DIR}/scripts/fetch-models.sh)
+
+# oitbench bench and compare, end to end on the smoke suite.
+add_test(NAME BenchAndCompare COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh $<TARGET_FILE:oitbench>)
+set_tests_properties(BenchAndCompare PROPERTIES TIMEOUT 600)

@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   oit::cli::setup_list(app);
   oit::cli::setup_render(app);
   oit::cli::setup_info(app);
+  int exit_code = 0;
+  oit::cli::setup_bench(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -21,5 +23,5 @@ int main(int argc, char** argv) {
     std::cerr << "oitbench: error: " << e.what() << "\n";
     return 1;
   }
-  return 0;
+  return exit_code;
 }

@@ -31,5 +31,6 @@ Knobs parse_knobs(const std::vector<std::string>& pairs);
 void setup_list(CLI::App& app);
 void setup_render(CLI::App& app);
 void setup_info(CLI::App& app);
+void setup_bench(CLI::App& app, int& exit_code);  // bench and compare
 
 }  // namespace oit::cli

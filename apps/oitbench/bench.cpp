@@ -1,0 +1,71 @@
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "apps/oitbench/options.hpp"
+#include "bench/benchmarks.hpp"
+#include "bench/compare.hpp"
+
+namespace oit::cli {
+namespace {
+
+struct BenchOptions {
+  DeviceOptions device;
+  std::string suite = "smoke";
+  bool list = false;
+};
+
+struct CompareOptions {
+  std::string base, now;
+  CompareTolerances tol;
+};
+
+}  // namespace
+
+void setup_bench(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "run a suite on Google Benchmark; --benchmark_* flags pass through");
+  cmd->add_option("--suite", o->suite,
+                  fmt::format("suite name ({}) or path to a suite .json", fmt::join(suite_names(), ", ")))
+      ->capture_default_str();
+  cmd->add_flag("--list-entries", o->list, "print the suite's entries and exit");
+  add_device_options(*cmd, o->device);
+  cmd->allow_extras();  // Google Benchmark's flags
+  cmd->footer("Google Benchmark flags: --benchmark_filter=REGEX --benchmark_repetitions=N "
+              "--benchmark_format=json --benchmark_out=FILE --benchmark_out_format=json ...");
+  cmd->callback([o, cmd, &exit_code] {
+    const Suite suite = load_suite(o->suite);
+    if (o->list) {
+      for (const BenchEntry& e : suite.entries) fmt::print("{}\n", e.name());
+      return;
+    }
+    std::vector<std::string> extras = cmd->remaining();
+    for (const std::string& a : extras)
+      if (a.rfind("--benchmark_", 0) != 0)
+        throw std::invalid_argument(fmt::format("bench: unknown option '{}'", a));
+    std::vector<char*> argv{const_cast<char*>("oitbench bench")};
+    for (std::string& a : extras) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    Gpu gpu(o->device.gpu());
+    exit_code = run_benchmarks(gpu, suite, int(argv.size() - 1), argv.data());
+    if (gpu.validation_messages())
+      throw std::runtime_error(fmt::format("{} validation messages", gpu.validation_messages()));
+  });
+
+  auto c = std::make_shared<CompareOptions>();
+  CLI::App* cmp = app.add_subcommand(
+      "compare", "regression check of two bench JSON files; exits 1 when an entry regressed");
+  cmp->add_option("base", c->base, "baseline results (Google Benchmark JSON)")->required();
+  cmp->add_option("new", c->now, "new results")->required();
+  cmp->add_option("--time-ratio", c->tol.time_ratio, "allowed new/base GPU time ratio")
+      ->capture_default_str();
+  cmp->add_option("--error-tolerance", c->tol.error, "allowed rise in rmse, max and fraction over")
+      ->capture_default_str();
+  cmp->add_option("--memory-tolerance", c->tol.memory, "allowed relative rise in bytes")
+      ->capture_default_str();
+  cmp->callback([c, &exit_code] { exit_code = compare_results(c->base, c->now, c->tol, std::cout); });
+}
+
+}  // namespace oit::cli

@@ -1,0 +1,16 @@
+# Suites are data: suites/*.json, embedded so the binary runs them from anywhere.
+file(GLOB suite_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/suites/*.json)
+set(OIT_SUITE_ENTRIES "")
+foreach(f IN LISTS suite_files)
+  get_filename_component(name ${f} NAME_WE)
+  file(READ ${f} text)
+  string(APPEND OIT_SUITE_ENTRIES "    {\"${name}\", R\"oitsuite(${text})oitsuite\"},\n")
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${suite_files})
+configure_file(suites_table.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/suites_table.cpp @ONLY)
+
+add_library(oit_bench STATIC suite.cpp benchmarks.cpp compare.cpp
+            ${CMAKE_CURRENT_BINARY_DIR}/suites_table.cpp)
+target_link_libraries(oit_bench PUBLIC oit_run benchmark::benchmark nlohmann_json::nlohmann_json)
+target_compile_definitions(oit_bench PRIVATE
+  OITBENCH_GIT_REVISION="${OITBENCH_GIT_REVISION}" OITBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

@@ -1,0 +1,22 @@
+// oitbench compare: regression check between two Google Benchmark JSON files from
+// oitbench bench. Time regresses past a ratio of medians over repetitions; image error, dropped
+// fragments and memory regress on any increase beyond a tiny epsilon.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+namespace oit {
+
+struct CompareTolerances {
+  double time_ratio = 1.5;  // new / base GPU time allowed
+  double error = 1e-6;      // allowed rise in rmse, max error and fraction over 2/255
+  double memory = 0;        // allowed relative rise in bytes
+};
+
+// Prints a table; returns 0 when nothing regressed, 1 otherwise. Throws std::runtime_error on
+// unreadable input.
+int compare_results(const std::string& base_path, const std::string& new_path,
+                    const CompareTolerances& tol, std::ostream& out);
+
+}  // namespace oit

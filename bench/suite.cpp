@@ -1,0 +1,116 @@
+#include "bench/suite.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "scenes/catalog.hpp"
+
+namespace oit {
+
+const std::map<std::string, const char*>& embedded_suites();  // generated from suites/*.json
+
+namespace {
+
+Extent parse_extent(const std::string& s) {
+  unsigned w = 0, h = 0, samples = 1;
+  char x1 = 0, x2 = 0;
+  std::istringstream in(s);
+  in >> w >> x1 >> h;
+  if (in && in.peek() == 'x') in >> x2 >> samples;
+  if (!in.eof() && in.fail())
+    throw std::invalid_argument(fmt::format("extent '{}' is not WIDTHxHEIGHT", s));
+  if (x1 != 'x' || w == 0 || h == 0 || w > 16384 || h > 16384)
+    throw std::invalid_argument(fmt::format("extent '{}' is not WIDTHxHEIGHT in 1..16384", s));
+  return {w, h, samples};
+}
+
+std::vector<std::string> strings(const nlohmann::json& j, const char* key, const std::string& where) {
+  if (!j.contains(key) || !j[key].is_array() || j[key].empty())
+    throw std::invalid_argument(fmt::format("{}: '{}' must be a non-empty list", where, key));
+  std::vector<std::string> out;
+  for (const auto& v : j[key]) out.push_back(v.get<std::string>());
+  return out;
+}
+
+}  // namespace
+
+std::string BenchEntry::name() const {
+  std::string n = scene + "/" + technique;
+  for (const auto& [k, v] : knobs) n += fmt::format("/{}:{}", k, v);
+  return n + "/" + extent.str();
+}
+
+std::vector<std::string> suite_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, text] : embedded_suites()) names.push_back(name);
+  return names;
+}
+
+Suite load_suite(const std::string& spec) {
+  std::string text, where = spec;
+  if (spec.size() > 5 && spec.ends_with(".json")) {
+    std::ifstream in(spec);
+    if (!in) throw std::invalid_argument(fmt::format("cannot open suite file {}", spec));
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  } else {
+    const auto& suites = embedded_suites();
+    auto it = suites.find(spec);
+    if (it == suites.end())
+      throw std::invalid_argument(fmt::format("unknown suite '{}' (known: {})", spec,
+                                              fmt::join(suite_names(), ", ")));
+    text = it->second;
+    where = "suites/" + spec + ".json";
+  }
+  Suite suite;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    suite.name = j.value("name", spec);
+    suite.description = j.value("description", "");
+    suite.frames = j.value("frames", 5);
+    suite.warmup = j.value("warmup", 1);
+    if (suite.frames < 1 || suite.warmup < 0)
+      throw std::invalid_argument(fmt::format("{}: frames must be >= 1, warmup >= 0", where));
+    if (!j.contains("groups") || !j["groups"].is_array())
+      throw std::invalid_argument(fmt::format("{}: no 'groups' list", where));
+    for (const auto& g : j["groups"]) {
+      const auto scenes = strings(g, "scenes", where);
+      const auto techniques = strings(g, "techniques", where);
+      const auto extents = strings(g, "extents", where);
+      std::vector<Knobs> knob_sets{Knobs{}};
+      if (g.contains("knobs")) {
+        knob_sets.clear();
+        for (const auto& k : g["knobs"]) knob_sets.push_back(k.get<Knobs>());
+      }
+      for (const auto& t : techniques) {
+        const TechniqueInfo& info = find_technique(t);
+        for (const Knobs& k : knob_sets) resolve_knobs(info, k);  // check names and ranges
+      }
+      for (const auto& s : scenes) {
+        const size_t colon = s.find(':');
+        const std::string base = s.substr(0, colon);
+        if (std::none_of(scene_catalog().begin(), scene_catalog().end(),
+                         [&](const SceneInfo& i) { return i.name == base; }))
+          throw std::invalid_argument(fmt::format("{}: unknown scene '{}'", where, s));
+        for (const auto& e : extents)
+          for (const auto& t : techniques)
+            for (const Knobs& k : knob_sets)
+              suite.entries.push_back({s, t, k, parse_extent(e)});
+      }
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(fmt::format("{}: {}", where, e.what()));
+  }
+  std::stable_sort(suite.entries.begin(), suite.entries.end(),
+                   [](const BenchEntry& a, const BenchEntry& b) {
+                     return std::tie(a.scene, a.extent) < std::tie(b.scene, b.extent);
+                   });
+  return suite;
+}
+
+}  // namespace oit

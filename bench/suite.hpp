@@ -1,0 +1,32 @@
+// Benchmark suites: data files under suites/ (embedded at build time) or a path to one. A suite
+// lists groups; each group is the product of its scenes, techniques, extents and knob sets.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "harness/frame.hpp"
+#include "techniques/technique.hpp"
+
+namespace oit {
+
+struct BenchEntry {
+  std::string scene, technique;
+  Knobs knobs;  // as the suite gives them; the rest take their defaults
+  Extent extent;
+  // scene/technique[/knob:value...]/WIDTHxHEIGHT, e.g. teapot/freepipe/k:8/1024x768
+  std::string name() const;
+};
+
+struct Suite {
+  std::string name, description;
+  int frames = 5, warmup = 1;  // timed iterations and discarded frames per entry
+  std::vector<BenchEntry> entries;  // sorted by scene and extent, so scenes upload once
+};
+
+// By name (suites/<name>.json) or by path to a .json file. Throws std::invalid_argument naming
+// the problem: unknown suite, malformed JSON, unknown scene, technique or knob.
+Suite load_suite(const std::string& name_or_path);
+std::vector<std::string> suite_names();
+
+}  // namespace oit

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# oitbench bench and compare: Google Benchmark JSON that compare.py reads, honest runs that pass,
+# doctored results (error rose, time x10) that fail, and bad suites that exit non-zero.
+set -euo pipefail
+exe="$1"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+run() { "$exe" bench --suite smoke --benchmark_filter='^quads/' --benchmark_out="$1" \
+          --benchmark_out_format=json >/dev/null 2>"$work/log" || { cat "$work/log"; exit 1; }; }
+run "$work/a.json"
+run "$work/b.json"
+
+python3 - "$work/a.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+for key in ("oitbench_device", "oitbench_driver", "oitbench_vulkan", "oitbench_build_type", "oitbench_revision"):
+    assert key in j["context"], key
+need = {"gpu_ms", "fps", "cpu_ms", "bytes", "bytes_per_fragment", "fragments", "stored", "dropped",
+        "passes", "triangles", "max_depth_complexity", "rmse", "psnr", "max_error", "frac_over_2_255"}
+assert len(j["benchmarks"]) >= 6
+for b in j["benchmarks"]:
+    missing = need - b.keys()
+    assert not missing, (b["name"], missing)
+    assert any(k.startswith("pass_") for k in b), b["name"]
+PY
+/usr/bin/python3 /usr/share/benchmark/compare.py benchmarks "$work/a.json" "$work/b.json" >/dev/null
+
+"$exe" compare "$work/a.json" "$work/b.json" --time-ratio 3 >/dev/null ||
+  { echo "FAIL: two honest runs did not compare clean"; "$exe" compare "$work/a.json" "$work/b.json" --time-ratio 3; exit 1; }
+python3 - "$work/a.json" "$work/error.json" "$work/time.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+e = json.loads(json.dumps(j)); t = json.loads(json.dumps(j))
+e["benchmarks"][1]["rmse"] += 0.02
+for b in t["benchmarks"]: b["real_time"] *= 10
+json.dump(e, open(sys.argv[2], "w")); json.dump(t, open(sys.argv[3], "w"))
+PY
+for doctored in error time; do
+  if "$exe" compare "$work/a.json" "$work/$doctored.json" --time-ratio 3 >/dev/null; then
+    echo "FAIL: compare passed a result whose $doctored got worse"; exit 1
+  fi
+done
+if "$exe" bench --suite no-such-suite >/dev/null 2>"$work/err"; then echo "FAIL: unknown suite ran"; exit 1; fi
+grep -q "unknown suite 'no-such-suite'" "$work/err" || { cat "$work/err"; exit 1; }
+echo '{"groups": [{"scenes": ["quads"], "techniques": ["magic"], "extents": ["64x64"]}]}' >"$work/bad.json"
+if "$exe" bench --suite "$work/bad.json" >/dev/null 2>"$work/err"; then echo "FAIL: bad suite ran"; exit 1; fi
+grep -q "unknown technique 'magic'" "$work/err" || { cat "$work/err"; exit 1; }
+echo "bench: JSON, compare.py, honest, doctored and bad-suite cases behave"
