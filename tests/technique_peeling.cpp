@@ -57,11 +57,50 @@ TEST_P(PeelingTest, DepthPeelingUnderACapCountsExactlyTheUnpeeled) {
   }
 }
 
+TEST_P(PeelingTest, DualDepthPeelingWithEnoughPassesMatchesTheReference) {
+  const Result r = run("dual-depth-peeling");
+  ASSERT_TRUE(r.error);
+  EXPECT_LE(r.error->max, 1.0 / 255.0);
+  EXPECT_EQ(r.stats.dropped, 0u);
+  EXPECT_EQ(r.stats.stored, r.scene_stats.fragments);
+  // Two layers a pass: about half the per-pixel max, plus the pass that finds nothing left.
+  uint64_t peels = 0;
+  for (const auto& [name, value] : r.stats.counters)
+    if (name == "peel_passes") peels = value;
+  const uint32_t max = r.scene_stats.max_depth_complexity;
+  EXPECT_GE(peels, (max + 1) / 2);
+  EXPECT_LE(peels, (max + 1) / 2 + 1);
+  EXPECT_TRUE(r.image == run("dual-depth-peeling", {}, true).image);
+}
+
+TEST_P(PeelingTest, DualDepthPeelingUnderACapCountsExactlyTheUnpeeled) {
+  const DepthComplexity dc = runner().complexity(GetParam(), kExtent);
+  if (dc.max < 3) GTEST_SKIP();
+  for (const uint32_t cap : {std::max(dc.max / 3, 1u), 1u}) {
+    const Result r = run("dual-depth-peeling", {{"max_passes", int(cap)}});
+    // Each pass peels the nearest and the farthest layer of every pixel.
+    EXPECT_EQ(r.stats.dropped, dc.excess_over(2 * cap)) << "cap " << cap;
+    ASSERT_TRUE(r.error);
+    if (cap == 1) {
+      EXPECT_GT(r.error->max, 0.0);
+    }
+  }
+}
+
 class PeelingLimitTest : public PeelingTest {};
 
 // Coplanar quads by design, and the decimated dragon's coincident triangles.
 INSTANTIATE_TEST_SUITE_P(EqualDepths, PeelingLimitTest,
                          ::testing::Values("coplanar", "dragon:res=4"), test_name);
+
+TEST_P(PeelingLimitTest, DualDepthPeelingKeepsEqualDepthsItBlends) {
+  // Fragments tied at the nearest or farthest depth are all blended (this implementation's
+  // accumulations); ties between them leave the order, not the fragment count, to chance.
+  const Result r = run("dual-depth-peeling");
+  EXPECT_EQ(r.stats.stored + r.stats.dropped, r.scene_stats.fragments);
+  std::cout << GetParam() << ": dual depth peeling dropped " << r.stats.dropped << " of "
+            << r.scene_stats.fragments << ", max error " << r.error->max << "\n";
+}
 
 TEST_P(PeelingLimitTest, DepthPeelingCountsWhatEqualDepthsCostIt) {
   const Result r = run("depth-peeling");

@@ -118,6 +118,23 @@ struct ScanPush {
 #define OIT_BINDING_PEEL_LAYER_DEPTH 3   // sampler2D: its depth (1 where nothing was peeled)
 #define OIT_BINDING_PEEL_ACCUMULATION 4  // sampler2D: front-to-back accumulation, for the final blend
 
+// ---- Dual depth peeling -----------------------------------------------------------------------
+#define OIT_BINDING_DUAL_OPAQUE_DEPTH 0  // sampler2D: the opaque depth
+#define OIT_BINDING_DUAL_MINMAX 1        // sampler2D: (-nearest, farthest) left to peel
+#define OIT_BINDING_DUAL_FRONT 2         // sampler2D: front accumulation, for the final blend
+#define OIT_BINDING_DUAL_BACK 3          // sampler2D: back accumulation, for the final blend
+#define OIT_BINDING_DUAL_PARAMS 4        // DualParams
+#define OIT_BINDING_DUAL_COUNTERS 5      // DualCounters
+OIT_CONST kMaxDualPasses = 512u;
+struct DualParams {
+  uint pass;  // index of the peel pass being recorded, for its counter
+  uint pad0, pad1, pad2;
+};
+struct DualCounters {
+  uint total;                   // fragments in front of the opaque depth (init pass)
+  uint peeled[kMaxDualPasses];  // fragments composited by each peel pass
+};
+
 // ---- Depth complexity (harness) -----------------------------------------------------------------
 #define OIT_BINDING_COMPLEXITY_COUNTS 0
 
@@ -130,6 +147,7 @@ static_assert(sizeof(ListParams) == 16);
 static_assert(sizeof(FragmentSlot) == 8);
 static_assert(sizeof(ArrayCounters) == 16);
 static_assert(sizeof(PrecalcCounters) == 16);
+static_assert(sizeof(DualParams) == 16);
 static_assert(sizeof(ScanPush) == 8);
 static_assert(OIT_BINDING_PRECALC_COUNTS == OIT_BINDING_COMPLEXITY_COUNTS);
 }  // namespace oit::shaderio

@@ -1,0 +1,16 @@
+// Resources of dual depth peeling (set 1).
+#ifndef OIT_DUAL_GLSL
+#define OIT_DUAL_GLSL
+#include "common/interface.h"
+
+layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_DUAL_OPAQUE_DEPTH) uniform sampler2D opaque_depth;
+layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_DUAL_MINMAX) uniform sampler2D minmax;
+layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_DUAL_FRONT) uniform sampler2D front;
+layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_DUAL_BACK) uniform sampler2D back;
+layout(std140, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_DUAL_PARAMS) uniform ParamBlock {
+  DualParams params;
+};
+layout(std430, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_DUAL_COUNTERS) buffer CounterBlock {
+  DualCounters counters;
+};
+#endif

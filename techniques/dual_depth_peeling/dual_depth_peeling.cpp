@@ -1,0 +1,263 @@
+// dual-depth-peeling: dual depth peeling (Bavoil and Myers 2008). MAX blending of (-z, z) keeps
+// each pixel's nearest and farthest unpeeled depth, so every pass peels two layers, one from
+// each end: about N/2 + 1 passes for N layers. Same stop rule, cap and counting as
+// depth-peeling: the pass count is found once (peel, read the counters, stop at zero or at
+// max_passes), and fragments never peeled are counted.
+//
+// Where this differs from the paper: the front and back layers are blended straight into
+// persistent float accumulations (under and over blending, with independent blend states)
+// instead of MAX-blended temporaries plus a back-blend pass per peel; that saves a full-screen
+// pass per peel and keeps both fragments when two share the nearest or farthest depth (the
+// paper's MAX keeps one). Peeled fragments are counted with an atomic per pass.
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "harness/sync.hpp"
+#include "shaders/common/interface.h"
+#include "techniques/technique.hpp"
+
+namespace oit {
+namespace {
+
+using Stage = vk::PipelineStageFlagBits2;
+using Access = vk::AccessFlagBits2;
+constexpr auto kSampledDepth = vk::ImageLayout::eDepthReadOnlyOptimal;
+constexpr auto kSampled = vk::ImageLayout::eShaderReadOnlyOptimal;
+constexpr auto kMinMaxFormat = vk::Format::eR32G32Sfloat;
+constexpr auto kAccumulationFormat = vk::Format::eR32G32B32A32Sfloat;
+
+vk::PipelineColorBlendAttachmentState blend(vk::BlendOp op, vk::BlendFactor src, vk::BlendFactor dst) {
+  vk::PipelineColorBlendAttachmentState b = blend_over();
+  b.colorBlendOp = b.alphaBlendOp = op;
+  b.srcColorBlendFactor = b.srcAlphaBlendFactor = src;
+  b.dstColorBlendFactor = b.dstAlphaBlendFactor = dst;
+  return b;
+}
+
+class DualDepthPeeling : public Technique {
+ public:
+  MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& s) override {
+    max_passes_ = uint32_t(s.knobs.at("max_passes"));
+    if (!gpu.physical().getFeatures().independentBlend)
+      throw DeviceError(fmt::format("dual-depth-peeling needs independentBlend, which {} lacks",
+                                    gpu.info().name));
+    for (vk::Format f : {kMinMaxFormat, kAccumulationFormat})
+      if (!(gpu.physical().getFormatProperties(f).optimalTilingFeatures &
+            vk::FormatFeatureFlagBits::eColorAttachmentBlend))
+        throw DeviceError(fmt::format("dual-depth-peeling needs blending on {}, which {} lacks",
+                                      vk::to_string(f), gpu.info().name));
+    const auto usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
+    for (int i = 0; i < 2; ++i)
+      minmax_[i] = make_image(gpu, kMinMaxFormat, s.extent.size(), usage, fmt::format("min-max depth {}", i));
+    front_ = make_image(gpu, kAccumulationFormat, s.extent.size(), usage, "front accumulation");
+    back_ = make_image(gpu, kAccumulationFormat, s.extent.size(), usage, "back accumulation");
+    using Usage = vk::BufferUsageFlagBits;
+    params_ = make_buffer(gpu, sizeof(shaderio::DualParams),
+                          Usage::eUniformBuffer | Usage::eTransferDst, "pass index");
+    counters_ = make_buffer(gpu, sizeof(shaderio::DualCounters),
+                            Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
+                            "counters");
+    readback_ = make_buffer(gpu, sizeof(shaderio::DualCounters), Usage::eTransferDst,
+                            "counter readback", MemoryUse::kReadback);
+    sampler_ = vk::raii::Sampler(gpu.device(), vk::SamplerCreateInfo{
+                                                   .magFilter = vk::Filter::eNearest,
+                                                   .minFilter = vk::Filter::eNearest,
+                                                   .addressModeU = vk::SamplerAddressMode::eClampToEdge,
+                                                   .addressModeV = vk::SamplerAddressMode::eClampToEdge});
+    const auto frag = vk::ShaderStageFlagBits::eFragment;
+    const auto sampler = vk::DescriptorType::eCombinedImageSampler;
+    for (int i = 0; i < 2; ++i) {
+      sets_[i] = std::make_unique<DescriptorSet>(
+          gpu, std::vector{binding(OIT_BINDING_DUAL_OPAQUE_DEPTH, sampler, frag),
+                           binding(OIT_BINDING_DUAL_MINMAX, sampler, frag),
+                           binding(OIT_BINDING_DUAL_FRONT, sampler, frag),
+                           binding(OIT_BINDING_DUAL_BACK, sampler, frag),
+                           binding(OIT_BINDING_DUAL_PARAMS, vk::DescriptorType::eUniformBuffer, frag),
+                           binding(OIT_BINDING_DUAL_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)});
+      sets_[i]->write(OIT_BINDING_DUAL_OPAQUE_DEPTH, s.targets.depth, kSampledDepth, *sampler_);
+      sets_[i]->write(OIT_BINDING_DUAL_MINMAX, minmax_[i], kSampled, *sampler_);
+      sets_[i]->write(OIT_BINDING_DUAL_FRONT, front_, kSampled, *sampler_);
+      sets_[i]->write(OIT_BINDING_DUAL_BACK, back_, kSampled, *sampler_);
+      sets_[i]->write(OIT_BINDING_DUAL_PARAMS, params_);
+      sets_[i]->write(OIT_BINDING_DUAL_COUNTERS, counters_);
+    }
+    const std::vector layouts{s.scene.frame_layout(), sets_[0]->layout()};
+    const auto max = blend(vk::BlendOp::eMax, vk::BlendFactor::eOne, vk::BlendFactor::eOne);
+    init_ = make_graphics_pipeline(gpu, {.fragment = "dual_depth_peeling/init.frag",
+                                         .set_layouts = layouts,
+                                         .color_formats = {kMinMaxFormat},
+                                         .blends = {max}});
+    peel_ = make_graphics_pipeline(
+        gpu, {.fragment = "dual_depth_peeling/peel.frag",
+              .set_layouts = layouts,
+              .color_formats = {kMinMaxFormat, kAccumulationFormat, kAccumulationFormat},
+              .blends = {max,
+                         blend(vk::BlendOp::eAdd, vk::BlendFactor::eOneMinusDstAlpha, vk::BlendFactor::eOne),
+                         blend_over()}});
+    final_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
+                                          .fragment = "dual_depth_peeling/final.frag",
+                                          .set_layouts = layouts,
+                                          .color_formats = {kColorFormat},
+                                          .blends = {blend_over()}});
+    discover_passes(gpu, s);
+    MemoryReport m;
+    for (const Image* i : {&minmax_[0], &minmax_[1], &front_, &back_}) m.add(*i);
+    m.add(counters_);
+    m.add(params_);
+    return m;
+  }
+
+  void record(const FrameContext& ctx, PassTimer& timer) override {
+    {
+      auto scope = timer.scope(ctx.cmd, "init");
+      record_init(ctx);
+    }
+    for (uint32_t i = 0; i < passes_; ++i) {
+      auto scope = timer.scope(ctx.cmd, fmt::format("peel {}", i));
+      record_peel(ctx, i);
+    }
+    auto scope = timer.scope(ctx.cmd, "composite");
+    record_final(ctx);
+  }
+
+  TechniqueStats collect(const Gpu&) override {
+    const shaderio::DualCounters c = read_counters();
+    uint64_t stored = 0;
+    for (uint32_t i = 0; i < passes_; ++i) stored += c.peeled[i];
+    TechniqueStats s;
+    s.fragments = c.total;
+    s.stored = stored;
+    s.dropped = c.total - std::min<uint64_t>(c.total, stored);
+    s.passes = passes_ + 1;  // the min-max pass and the peels
+    s.counters = {{"peel_passes", passes_}, {"unpeeled", s.dropped},
+                  {"stopped_by_cap", passes_ == max_passes_ && c.peeled[passes_ - 1] > 0}};
+    return s;
+  }
+
+ private:
+  void record_init(const FrameContext& ctx) {
+    const vk::CommandBuffer cmd = ctx.cmd;
+    image_barrier(cmd, ctx.targets.depth, vk::ImageLayout::eDepthAttachmentOptimal, kSampledDepth,
+                  Stage::eLateFragmentTests, Access::eDepthStencilAttachmentWrite,
+                  Stage::eFragmentShader, Access::eShaderSampledRead);
+    memory_barrier(cmd, Stage::eFragmentShader | Stage::eCopy, Access::eShaderStorageWrite,
+                   Stage::eTransfer, Access::eTransferWrite);
+    cmd.fillBuffer(*counters_, 0, VK_WHOLE_SIZE, 0);
+    memory_barrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eFragmentShader,
+                   Access::eShaderStorageRead | Access::eShaderStorageWrite);
+    image_barrier(cmd, minmax_[0], vk::ImageLayout::eUndefined, vk::ImageLayout::eColorAttachmentOptimal,
+                  Stage::eFragmentShader, {}, Stage::eColorAttachmentOutput,
+                  Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
+    const ColorTarget target{.image = &minmax_[0], .load = vk::AttachmentLoadOp::eClear,
+                             .clear = vk::ClearColorValue{std::array{-1.0f, -1.0f, 0.0f, 0.0f}}};
+    begin_rendering(cmd, ctx.extent.size(), {&target, 1}, std::nullopt);
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *init_);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *init_.layout, OIT_SET_TECHNIQUE,
+                           sets_[1]->set(), nullptr);
+    ctx.scene.draw(cmd, *init_.layout, true);
+    cmd.endRendering();
+    to_sampled(cmd, minmax_[0]);
+  }
+
+  void to_sampled(vk::CommandBuffer cmd, const Image& image) {
+    image_barrier(cmd, image, vk::ImageLayout::eColorAttachmentOptimal, kSampled,
+                  Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite,
+                  Stage::eFragmentShader, Access::eShaderSampledRead);
+  }
+
+  void record_peel(const FrameContext& ctx, uint32_t i) {
+    const vk::CommandBuffer cmd = ctx.cmd;
+    const Image& read = minmax_[i % 2];
+    const Image& write = minmax_[(i + 1) % 2];
+    // The pass index, for the shader's counter: the previous pass read it as a uniform.
+    memory_barrier(cmd, Stage::eFragmentShader, {}, Stage::eTransfer, Access::eTransferWrite);
+    const shaderio::DualParams params{.pass = i};
+    cmd.updateBuffer(*params_, 0, sizeof(params), &params);
+    memory_barrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eFragmentShader,
+                   Access::eUniformRead);
+    image_barrier(cmd, write, i == 0 ? vk::ImageLayout::eUndefined : kSampled,
+                  vk::ImageLayout::eColorAttachmentOptimal, Stage::eFragmentShader, {},
+                  Stage::eColorAttachmentOutput,
+                  Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
+    if (i == 0)
+      for (const Image* acc : {&front_, &back_})
+        image_barrier(cmd, *acc, vk::ImageLayout::eUndefined, vk::ImageLayout::eColorAttachmentOptimal,
+                      Stage::eFragmentShader, {}, Stage::eColorAttachmentOutput,
+                      Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
+    const auto acc_load = i == 0 ? vk::AttachmentLoadOp::eClear : vk::AttachmentLoadOp::eLoad;
+    const ColorTarget targets[] = {
+        {.image = &write, .load = vk::AttachmentLoadOp::eClear,
+         .clear = vk::ClearColorValue{std::array{-1.0f, -1.0f, 0.0f, 0.0f}}},
+        {.image = &front_, .load = acc_load},
+        {.image = &back_, .load = acc_load}};
+    begin_rendering(cmd, ctx.extent.size(), targets, std::nullopt);
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *peel_);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *peel_.layout, OIT_SET_TECHNIQUE,
+                           sets_[i % 2]->set(), nullptr);
+    ctx.scene.draw(cmd, *peel_.layout, true);
+    cmd.endRendering();
+    to_sampled(cmd, write);
+    (void)read;
+  }
+
+  void record_final(const FrameContext& ctx) {
+    const vk::CommandBuffer cmd = ctx.cmd;
+    if (passes_ == 0) return;
+    to_sampled(cmd, front_);
+    to_sampled(cmd, back_);
+    record_composite_pass(ctx, final_, sets_[0]->set());
+    image_barrier(cmd, ctx.targets.depth, kSampledDepth, vk::ImageLayout::eDepthAttachmentOptimal,
+                  Stage::eFragmentShader, {}, Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
+                  Access::eDepthStencilAttachmentRead | Access::eDepthStencilAttachmentWrite);
+    copy_to_host(cmd, counters_, readback_, Stage::eFragmentShader, Access::eShaderStorageWrite);
+  }
+
+  void discover_passes(const Gpu& gpu, const TechniqueSetup& s) {
+    PassTimer unused(gpu, 4);
+    vk::raii::CommandBuffer cmd = gpu.allocate_command_buffer();
+    passes_ = 0;
+    for (uint32_t i = 0; i < std::min(max_passes_, shaderio::kMaxDualPasses); ++i) {
+      cmd.reset();
+      cmd.begin({.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
+      const FrameContext ctx{*cmd, gpu, s.scene, s.targets, s.extent};
+      if (i == 0) {
+        unused.reset(*cmd);
+        s.opaque.record(ctx, unused);
+        record_init(ctx);
+      }
+      record_peel(ctx, i);
+      copy_to_host(*cmd, counters_, readback_, Stage::eFragmentShader, Access::eShaderStorageWrite);
+      cmd.end();
+      gpu.submit_and_wait(*cmd);
+      ++passes_;
+      if (read_counters().peeled[i] == 0) break;
+    }
+    gpu.submit_and_wait([&](vk::CommandBuffer c) {
+      image_barrier(c, s.targets.depth, kSampledDepth, vk::ImageLayout::eDepthAttachmentOptimal,
+                    Stage::eFragmentShader, {}, Stage::eEarlyFragmentTests, {});
+    });
+  }
+
+  shaderio::DualCounters read_counters() const {
+    shaderio::DualCounters c;
+    std::memcpy(&c, readback_.mapped, sizeof(c));
+    return c;
+  }
+
+  uint32_t max_passes_ = 64, passes_ = 0;
+  Image minmax_[2], front_, back_;
+  Buffer params_, counters_, readback_;
+  vk::raii::Sampler sampler_{nullptr};
+  std::unique_ptr<DescriptorSet> sets_[2];
+  Pipeline init_, peel_, final_;
+};
+
+}  // namespace
+
+OIT_REGISTER_TECHNIQUE("dual-depth-peeling", DualDepthPeeling,
+                       "peels the nearest and farthest layer per pass (Bavoil and Myers 2008)",
+                       {{"max_passes", 64, 1, int(shaderio::kMaxDualPasses),
+                         "cap on peel passes (two layers each); deeper layers stay unpeeled"}});
+
+}  // namespace oit
