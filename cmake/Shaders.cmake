@@ -14,10 +14,16 @@ function(oit_add_shader_library target root)
     string(SUBSTRING "${stage}" 1 -1 stage)
     string(MAKE_C_IDENTIFIER "spv_${key}" var)
     set(out "${CMAKE_CURRENT_BINARY_DIR}/spv/${key}.h")
+    # A shader may ask for SPIR-V 1.5 with a comment "// oit-spirv: 1.5" (see the file for why).
+    file(STRINGS "${src}" spirv15 REGEX "// oit-spirv: 1\\.5")
+    set(env vulkan1.3)
+    if(spirv15)
+      set(env vulkan1.2)
+    endif()
     add_custom_command(
       OUTPUT "${out}"
       COMMAND ${CMAKE_COMMAND} -E make_directory "${CMAKE_CURRENT_BINARY_DIR}/spv/${rel}/.."
-      COMMAND Vulkan::glslangValidator -V --target-env vulkan1.3 -S ${stage} -I${root}
+      COMMAND Vulkan::glslangValidator -V --target-env ${env} -S ${stage} -I${root}
               --depfile "${out}.d" --vn ${var} -o "${out}" "${src}"
       DEPENDS "${src}"
       DEPFILE "${out}.d"

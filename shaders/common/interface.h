@@ -74,6 +74,9 @@ OIT_CONST kMaxResolveArray = 256u;
 // nearest fragments, walking the pixel's fragments again for each chunk: private arrays past
 // 30 entries miscompile on llvmpipe (Mesa 22.3) and spill to memory on GPUs.
 OIT_CONST kResolveChunk = 16u;
+// Longest walk a resolve takes over one pixel's fragments. It only bounds damage: a list made
+// cyclic by a broken build still ends, its rest counted as dropped, instead of hanging the GPU.
+OIT_CONST kMaxResolveWalk = 4096u;
 
 // ---- Fixed per-pixel arrays (FreePipe) --------------------------------------------------------
 // One slot of a pixel's fixed array: packed premultiplied RGBA8 color and depth bits.

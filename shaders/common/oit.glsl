@@ -33,7 +33,8 @@ vec4 composite_front_to_back(vec4 acc, vec4 premultiplied) {
 // branch-free compare-and-select network, unrolled so the chunk lives in registers (data-
 // dependent private-array loops ran 10-40x slower); a gather-then-sort form gave wrong images
 // along intersection lines; and a chunk loop around the walk loop skipped later chunks in whole
-// 8-lane groups. So there is one loop, the walk, and everything inside it is unrolled.
+// 8-lane groups. So there is one loop, the walk, and everything inside it is unrolled. A walk
+// longer than kMaxResolveWalk ends the resolve (the rest is dropped), so no list hangs it.
 const uvec3 kKeyMax = uvec3(0xFFFFFFFFu);
 
 #define OIT_RESOLVE(CURSOR, FIRST, VALID, KEY, NEXT, LIMIT, ACC, DROPPED)              \
@@ -43,11 +44,12 @@ const uvec3 kKeyMax = uvec3(0xFFFFFFFFu);
     [[unroll]] for (uint i_ = 0u; i_ < kResolveChunk; ++i_) chunk_[i_] = kKeyMax;      \
     uvec3 after_ = uvec3(0u);                                                          \
     bool started_ = false;                                                             \
-    uint seen_ = 0u, done_ = 0u, count_ = 0u;                                          \
+    uint seen_ = 0u, done_ = 0u, count_ = 0u, steps_ = 0u;                             \
     vec4 acc_ = vec4(0.0);                                                             \
     uint CURSOR = (FIRST);                                                             \
     for (;;) {                                                                         \
-      if (VALID) {                                                                     \
+      if ((VALID) && steps_ < kMaxResolveWalk) {                                       \
+        ++steps_;                                                                      \
         const uvec3 key_ = (KEY);                                                      \
         seen_ += started_ ? 0u : 1u;                                                   \
         if (!started_ || key_less(after_, key_)) {                                     \
@@ -70,8 +72,9 @@ const uvec3 kKeyMax = uvec3(0xFFFFFFFFu);
         started_ = true;                                                               \
         done_ += take_;                                                                \
         /* Fragments behind this chunk were offered past its capacity: walk again. */  \
-        if (count_ <= kResolveChunk || done_ >= limit_) break;                         \
+        if (count_ <= kResolveChunk || done_ >= limit_ || steps_ >= kMaxResolveWalk) break; \
         count_ = 0u;                                                                   \
+        steps_ = 0u;                                                                   \
         [[unroll]] for (uint i_ = 0u; i_ < kResolveChunk; ++i_) chunk_[i_] = kKeyMax;  \
         CURSOR = (FIRST);                                                              \
       }                                                                                \

@@ -11,16 +11,20 @@ layout(location = 0) in vec3 in_normal;
 
 #ifdef OIT_AGGREGATED_COUNTER
 // The Vulkan counterpart of the DX11 append counter: the subgroup's fragments take their nodes
-// with one atomic add by an elected lane, and each adds its rank among the active lanes.
-// gl_HelperInvocation would keep helper lanes out, but llvmpipe 22.3 crashes compiling it; this
-// build shader takes no derivatives, and tests check that exactly the frame's fragments took
-// nodes (a helper lane in the ballot would inflate the count; the capacity check keeps writes
-// in bounds either way).
+// with one atomic add by an elected lane, and each adds its rank among the voting lanes.
+// Helper invocations stay out of the vote: on NVIDIA they are active in subgroup operations,
+// and a helper elected to do the add would get nothing back (its atomics have no effect),
+// handing duplicate nodes to the others and so cycles to the lists.
 uint take_node() {
-  const uvec4 ballot = subgroupBallot(true);
-  uint base = 0u;
-  if (subgroupElect()) base = atomicAdd(counters.allocated, subgroupBallotBitCount(ballot));
-  return subgroupBroadcastFirst(base) + subgroupBallotExclusiveBitCount(ballot);
+  const bool real = !gl_HelperInvocation;
+  const uvec4 voters = subgroupBallot(real);
+  const uint leader = subgroupBallotFindLSB(voters);
+  const uint mine = gl_SubgroupInvocationID == leader
+                        ? atomicAdd(counters.allocated, subgroupBallotBitCount(voters))
+                        : 0u;
+  // Only the (real) leader holds a base; the others hold 0, so the maximum is the base.
+  const uint base = subgroupMax(mine);
+  return base + subgroupBallotExclusiveBitCount(voters);
 }
 #else
 // One atomic per fragment on the global counter, as in the talk.

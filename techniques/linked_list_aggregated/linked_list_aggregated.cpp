@@ -14,11 +14,11 @@ class LinkedListAggregated : public LinkedList {
   std::string build_shader() const override { return "linked_list/build_aggregated.frag"; }
   void check_device(const Gpu& gpu) const override {
     const auto& sg = gpu.subgroup();
-    const auto needed = vk::SubgroupFeatureFlagBits::eBallot | vk::SubgroupFeatureFlagBits::eBasic;
+    const auto needed = vk::SubgroupFeatureFlagBits::eBallot | vk::SubgroupFeatureFlagBits::eArithmetic;
     if (!(sg.supportedStages & vk::ShaderStageFlagBits::eFragment) ||
         (sg.supportedOperations & needed) != needed)
       throw DeviceError(fmt::format(
-          "linked-list-aggregated needs subgroup ballot and elect in fragment shaders; {} "
+          "linked-list-aggregated needs subgroup ballot and arithmetic in fragment shaders; {} "
           "offers {} in {}",
           gpu.info().name, vk::to_string(sg.supportedOperations), vk::to_string(sg.supportedStages)));
   }
