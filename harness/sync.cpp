@@ -41,3 +41,14 @@ void copy_to_host(vk::CommandBuffer cmd, const Buffer& src, const Buffer& dst,
                  vk::PipelineStageFlagBits2::eHost, vk::AccessFlagBits2::eHostRead);
 }
 }  // namespace oit
+
+namespace oit {
+void update_uniform(vk::CommandBuffer cmd, const Buffer& buffer, const void* data,
+                    vk::DeviceSize size, vk::PipelineStageFlags2 readers) {
+  memory_barrier(cmd, readers, {}, vk::PipelineStageFlagBits2::eTransfer,
+                 vk::AccessFlagBits2::eTransferWrite);
+  cmd.updateBuffer(*buffer, 0, size, data);
+  memory_barrier(cmd, vk::PipelineStageFlagBits2::eTransfer, vk::AccessFlagBits2::eTransferWrite,
+                 readers, vk::AccessFlagBits2::eUniformRead);
+}
+}  // namespace oit

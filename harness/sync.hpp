@@ -25,3 +25,10 @@ namespace oit {
 void copy_to_host(vk::CommandBuffer cmd, const Buffer& src, const Buffer& dst,
                   vk::PipelineStageFlags2 src_stage, vk::AccessFlags2 src_access);
 }  // namespace oit
+
+namespace oit {
+// Rewrites a small uniform buffer between passes of one command buffer (vkCmdUpdateBuffer),
+// ordered after the previous pass's uniform reads and before the next pass's.
+void update_uniform(vk::CommandBuffer cmd, const Buffer& buffer, const void* data,
+                    vk::DeviceSize size, vk::PipelineStageFlags2 readers);
+}  // namespace oit

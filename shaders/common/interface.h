@@ -114,30 +114,36 @@ struct ScanPush {
   uint count;  // elements in this phase
 };
 
+// ---- Peeling (depth-peeling, dual-depth-peeling) ---------------------------------------------
+// Peeled fragments are counted by an atomic per pass, indexed by PeelParams.pass (an occlusion
+// query around a pass without a depth attachment counts discarded samples on NVIDIA).
+OIT_CONST kMaxPeelPasses = 512u;
+struct PeelParams {
+  uint pass;  // index of the peel pass being recorded, for its counter
+  uint pad0, pad1, pad2;
+};
+struct PeelCounters {
+  uint total;                   // fragments in front of the opaque depth (dual: init pass)
+  uint peeled[kMaxPeelPasses];  // fragments composited by each peel pass
+};
+
+
 // ---- Depth peeling ---------------------------------------------------------------------------
 #define OIT_BINDING_PEEL_OPAQUE_DEPTH 0  // sampler2D: the opaque depth
 #define OIT_BINDING_PEEL_PREVIOUS 1      // sampler2D: depth of the layer peeled last
 #define OIT_BINDING_PEEL_LAYER_COLOR 2   // sampler2D: the layer just peeled
 #define OIT_BINDING_PEEL_LAYER_DEPTH 3   // sampler2D: its depth (1 where nothing was peeled)
 #define OIT_BINDING_PEEL_ACCUMULATION 4  // sampler2D: front-to-back accumulation, for the final blend
+#define OIT_BINDING_PEEL_PARAMS 5        // PeelParams
+#define OIT_BINDING_PEEL_COUNTERS 6      // PeelCounters
 
 // ---- Dual depth peeling -----------------------------------------------------------------------
 #define OIT_BINDING_DUAL_OPAQUE_DEPTH 0  // sampler2D: the opaque depth
 #define OIT_BINDING_DUAL_MINMAX 1        // sampler2D: (-nearest, farthest) left to peel
 #define OIT_BINDING_DUAL_FRONT 2         // sampler2D: front accumulation, for the final blend
 #define OIT_BINDING_DUAL_BACK 3          // sampler2D: back accumulation, for the final blend
-#define OIT_BINDING_DUAL_PARAMS 4        // DualParams
-#define OIT_BINDING_DUAL_COUNTERS 5      // DualCounters
-OIT_CONST kMaxDualPasses = 512u;
-struct DualParams {
-  uint pass;  // index of the peel pass being recorded, for its counter
-  uint pad0, pad1, pad2;
-};
-struct DualCounters {
-  uint total;                   // fragments in front of the opaque depth (init pass)
-  uint peeled[kMaxDualPasses];  // fragments composited by each peel pass
-};
-
+#define OIT_BINDING_DUAL_PARAMS 4        // PeelParams
+#define OIT_BINDING_DUAL_COUNTERS 5      // PeelCounters
 // ---- Depth complexity (harness) -----------------------------------------------------------------
 #define OIT_BINDING_COMPLEXITY_COUNTS 0
 
@@ -150,7 +156,7 @@ static_assert(sizeof(ListParams) == 16);
 static_assert(sizeof(FragmentSlot) == 8);
 static_assert(sizeof(ArrayCounters) == 16);
 static_assert(sizeof(PrecalcCounters) == 16);
-static_assert(sizeof(DualParams) == 16);
+static_assert(sizeof(PeelParams) == 16);
 static_assert(sizeof(ScanPush) == 8);
 static_assert(OIT_BINDING_PRECALC_COUNTS == OIT_BINDING_COMPLEXITY_COUNTS);
 }  // namespace oit::shaderio

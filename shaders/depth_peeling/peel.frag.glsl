@@ -14,6 +14,7 @@ void main() {
   // Behind the opaque surface, or already peeled. Equal depths count as peeled: two fragments at
   // exactly one depth cannot both be peeled (the method's limit; the loss is counted).
   if (z >= texelFetch(opaque_depth, p, 0).r || z <= texelFetch(previous_depth, p, 0).r) discard;
-  // Quantized to 8 bits by the layer target, as every technique's fragment color is.
-  out_color = shade(in_normal);
+  // Quantized to 8 bits here, as every technique's fragment color is: the layer target's own
+  // float-to-UNORM conversion may round differently (2/255 off on NVIDIA after a few layers).
+  out_color = unpackUnorm4x8(packUnorm4x8(shade(in_normal)));
 }

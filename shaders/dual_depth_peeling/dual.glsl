@@ -8,9 +8,9 @@ layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_DUAL_MINMAX) uniform sampl
 layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_DUAL_FRONT) uniform sampler2D front;
 layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_DUAL_BACK) uniform sampler2D back;
 layout(std140, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_DUAL_PARAMS) uniform ParamBlock {
-  DualParams params;
+  PeelParams params;
 };
 layout(std430, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_DUAL_COUNTERS) buffer CounterBlock {
-  DualCounters counters;
+  PeelCounters counters;
 };
 #endif

@@ -4,10 +4,14 @@
 // sees nothing peeled, or at max_passes; fragments never peeled are counted.
 //
 // Where this differs from the paper: the pass count is found once, when the technique is
-// allocated (peeling pass by pass and reading each query, as the paper's loop does), and every
-// timed frame then records that many passes, so frames are not stalled by a query readback per
-// pass. The layer colors are blended under a 32-bit float accumulation (the paper used the
-// framebuffer), so many layers lose no precision.
+// allocated (peeling pass by pass and reading each pass's count, as the paper's loop reads its
+// occlusion query), and every timed frame then records that many passes, so frames are not
+// stalled by a readback per pass. Peeled pixels are counted by an atomic in the blend pass: an
+// occlusion query there (no depth attachment) counts discarded samples too on NVIDIA. The
+// frame's fragments are counted by an occlusion query over a depth-tested pass, as in the paper.
+// The layers are blended under a 32-bit float accumulation (the paper used the framebuffer).
+#include <cstring>
+
 #include <fmt/format.h>
 
 #include "harness/sync.hpp"
@@ -44,7 +48,15 @@ class DepthPeeling : public Technique {
                                                    .addressModeU = vk::SamplerAddressMode::eClampToEdge,
                                                    .addressModeV = vk::SamplerAddressMode::eClampToEdge});
     queries_ = vk::raii::QueryPool(gpu.device(), {.queryType = vk::QueryType::eOcclusion,
-                                                  .queryCount = max_passes_ + 1});
+                                                  .queryCount = 1});
+    using Usage = vk::BufferUsageFlagBits;
+    params_ = make_buffer(gpu, sizeof(shaderio::PeelParams),
+                          Usage::eUniformBuffer | Usage::eTransferDst, "pass index");
+    counters_ = make_buffer(gpu, sizeof(shaderio::PeelCounters),
+                            Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
+                            "counters");
+    readback_ = make_buffer(gpu, sizeof(shaderio::PeelCounters), Usage::eTransferDst,
+                            "counter readback", MemoryUse::kReadback);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
     const auto sampler = vk::DescriptorType::eCombinedImageSampler;
     for (int i = 0; i < 2; ++i) {
@@ -54,12 +66,16 @@ class DepthPeeling : public Technique {
                            binding(OIT_BINDING_PEEL_PREVIOUS, sampler, frag),
                            binding(OIT_BINDING_PEEL_LAYER_COLOR, sampler, frag),
                            binding(OIT_BINDING_PEEL_LAYER_DEPTH, sampler, frag),
-                           binding(OIT_BINDING_PEEL_ACCUMULATION, sampler, frag)});
+                           binding(OIT_BINDING_PEEL_ACCUMULATION, sampler, frag),
+                           binding(OIT_BINDING_PEEL_PARAMS, vk::DescriptorType::eUniformBuffer, frag),
+                           binding(OIT_BINDING_PEEL_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)});
       sets_[i]->write(OIT_BINDING_PEEL_OPAQUE_DEPTH, s.targets.depth, kSampledDepth, *sampler_);
       sets_[i]->write(OIT_BINDING_PEEL_PREVIOUS, depth_[1 - i], kSampledDepth, *sampler_);
       sets_[i]->write(OIT_BINDING_PEEL_LAYER_COLOR, layer_, kSampled, *sampler_);
       sets_[i]->write(OIT_BINDING_PEEL_LAYER_DEPTH, depth_[i], kSampledDepth, *sampler_);
       sets_[i]->write(OIT_BINDING_PEEL_ACCUMULATION, accumulation_, kSampled, *sampler_);
+      sets_[i]->write(OIT_BINDING_PEEL_PARAMS, params_);
+      sets_[i]->write(OIT_BINDING_PEEL_COUNTERS, counters_);
     }
     const std::vector layouts{s.scene.frame_layout(), sets_[0]->layout()};
     peel_ = make_graphics_pipeline(gpu, {.fragment = "depth_peeling/peel.frag",
@@ -89,11 +105,12 @@ class DepthPeeling : public Technique {
     discover_passes(gpu, s);
     MemoryReport m;
     for (const Image* i : {&depth_[0], &depth_[1], &layer_, &accumulation_}) m.add(*i);
+    m.add(params_);
+    m.add(counters_);
     return m;
   }
 
   void record(const FrameContext& ctx, PassTimer& timer) override {
-    ctx.cmd.resetQueryPool(*queries_, 0, max_passes_ + 1);
     begin_frame(ctx);
     for (uint32_t i = 0; i < passes_; ++i) {
       auto scope = timer.scope(ctx.cmd, fmt::format("peel {}", i));
@@ -104,18 +121,16 @@ class DepthPeeling : public Technique {
   }
 
   TechniqueStats collect(const Gpu&) override {
-    const auto [r, peeled] = queries_.getResults<uint64_t>(
-        0, passes_, passes_ * sizeof(uint64_t), sizeof(uint64_t),
-        vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
+    const shaderio::PeelCounters c = read_counters();
     uint64_t stored = 0;
-    for (uint64_t n : peeled) stored += n;
+    for (uint32_t i = 0; i < passes_; ++i) stored += c.peeled[i];
     TechniqueStats s;
     s.fragments = total_;
     s.stored = stored;
     s.dropped = total_ - std::min(total_, stored);
     s.passes = passes_;
     s.counters = {{"peel_passes", passes_}, {"unpeeled", s.dropped},
-                  {"stopped_by_cap", passes_ == max_passes_ && peeled.back() > 0}};
+                  {"stopped_by_cap", passes_ == max_passes_ && c.peeled[passes_ - 1] > 0}};
     return s;
   }
 
@@ -125,10 +140,15 @@ class DepthPeeling : public Technique {
     return bool(features & vk::FormatFeatureFlagBits::eColorAttachmentBlend);
   }
 
-  // Clears the "previous layer" depth to 0 (nothing peeled yet) and lets peels sample the
-  // opaque depth.
+  // Clears the counters and the "previous layer" depth to 0 (nothing peeled yet), and lets
+  // peels sample the opaque depth.
   void begin_frame(const FrameContext& ctx) {
     const vk::CommandBuffer cmd = ctx.cmd;
+    memory_barrier(cmd, Stage::eFragmentShader | Stage::eCopy, Access::eShaderStorageWrite,
+                   Stage::eTransfer, Access::eTransferWrite);
+    cmd.fillBuffer(*counters_, 0, VK_WHOLE_SIZE, 0);
+    memory_barrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eFragmentShader,
+                   Access::eShaderStorageRead | Access::eShaderStorageWrite);
     image_barrier(cmd, ctx.targets.depth, vk::ImageLayout::eDepthAttachmentOptimal, kSampledDepth,
                   Stage::eLateFragmentTests, Access::eDepthStencilAttachmentWrite,
                   Stage::eFragmentShader | Stage::eEarlyFragmentTests, Access::eShaderSampledRead);
@@ -175,15 +195,15 @@ class DepthPeeling : public Technique {
                     vk::ImageLayout::eColorAttachmentOptimal, Stage::eFragmentShader, {},
                     Stage::eColorAttachmentOutput,
                     Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
+    const shaderio::PeelParams params{.pass = i};  // for the blend pass's counter
+    update_uniform(cmd, params_, &params, sizeof(params), Stage::eFragmentShader);
     const ColorTarget acc{.image = &accumulation_,
                           .load = i == 0 ? vk::AttachmentLoadOp::eClear : vk::AttachmentLoadOp::eLoad};
     begin_rendering(cmd, ctx.extent.size(), {&acc, 1}, std::nullopt);
     cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *under_);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *under_.layout, OIT_SET_FRAME,
                            {ctx.scene.frame_set(), set}, nullptr);
-    cmd.beginQuery(*queries_, i, vk::QueryControlFlagBits::ePrecise);  // pixels peeled
     cmd.draw(3, 1, 0, 0);
-    cmd.endQuery(*queries_, i);
     cmd.endRendering();
   }
 
@@ -196,6 +216,7 @@ class DepthPeeling : public Technique {
     image_barrier(cmd, ctx.targets.depth, kSampledDepth, vk::ImageLayout::eDepthAttachmentOptimal,
                   Stage::eFragmentShader, {}, Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
                   Access::eDepthStencilAttachmentRead | Access::eDepthStencilAttachmentWrite);
+    copy_to_host(cmd, counters_, readback_, Stage::eFragmentShader, Access::eShaderStorageWrite);
   }
 
   // The paper's loop: peel, read the occlusion query, stop at zero or at the cap. Run once; the
@@ -204,35 +225,41 @@ class DepthPeeling : public Technique {
     PassTimer unused(gpu, 4);
     vk::raii::CommandBuffer cmd = gpu.allocate_command_buffer();
     passes_ = 0;
-    for (uint32_t i = 0; i < max_passes_; ++i) {
+    for (uint32_t i = 0; i < std::min(max_passes_, shaderio::kMaxPeelPasses); ++i) {
       cmd.reset();
       cmd.begin({.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
       const FrameContext ctx{*cmd, gpu, s.scene, s.targets, s.extent};
-      cmd.resetQueryPool(*queries_, i, 1);
       if (i == 0) {
-        cmd.resetQueryPool(*queries_, max_passes_, 1);
+        cmd.resetQueryPool(*queries_, 0, 1);
         unused.reset(*cmd);
         s.opaque.record(ctx, unused);
         begin_rendering(*cmd, s.extent.size(), {}, DepthTarget{.image = &s.targets.depth});
         cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *count_);
-        cmd.beginQuery(*queries_, max_passes_, vk::QueryControlFlagBits::ePrecise);
+        cmd.beginQuery(*queries_, 0, vk::QueryControlFlagBits::ePrecise);
         s.scene.draw(*cmd, *count_.layout, true);
-        cmd.endQuery(*queries_, max_passes_);
+        cmd.endQuery(*queries_, 0);
         cmd.endRendering();
         begin_frame(ctx);
       }
       record_peel(ctx, i);
+      copy_to_host(*cmd, counters_, readback_, Stage::eFragmentShader, Access::eShaderStorageWrite);
       cmd.end();
       gpu.submit_and_wait(*cmd);
-      if (i == 0) total_ = query(max_passes_);
+      if (i == 0) total_ = query(0);
       ++passes_;
-      if (query(i) == 0) break;  // nothing peeled: done
+      if (read_counters().peeled[i] == 0) break;  // nothing peeled: done
     }
     // Leave the shared depth as the record contract wants it.
     gpu.submit_and_wait([&](vk::CommandBuffer c) {
       image_barrier(c, s.targets.depth, kSampledDepth, vk::ImageLayout::eDepthAttachmentOptimal,
                     Stage::eFragmentShader, {}, Stage::eEarlyFragmentTests, {});
     });
+  }
+
+  shaderio::PeelCounters read_counters() const {
+    shaderio::PeelCounters c;
+    std::memcpy(&c, readback_.mapped, sizeof(c));
+    return c;
   }
 
   uint64_t query(uint32_t index) const {
@@ -245,6 +272,7 @@ class DepthPeeling : public Technique {
   uint64_t total_ = 0;
   vk::Format accumulation_format_ = vk::Format::eUndefined;
   Image depth_[2], layer_, accumulation_;
+  Buffer params_, counters_, readback_;
   vk::raii::Sampler sampler_{nullptr};
   vk::raii::QueryPool queries_{nullptr};
   std::unique_ptr<DescriptorSet> sets_[2];
@@ -255,7 +283,7 @@ class DepthPeeling : public Technique {
 
 OIT_REGISTER_TECHNIQUE("depth-peeling", DepthPeeling,
                        "front-to-back depth peeling, one geometry pass per layer (Everitt 2001)",
-                       {{"max_passes", 64, 1, 1024,
+                       {{"max_passes", 64, 1, int(shaderio::kMaxPeelPasses),
                          "cap on peel passes; fragments of deeper layers stay unpeeled"}});
 
 }  // namespace oit

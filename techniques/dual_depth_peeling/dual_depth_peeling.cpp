@@ -53,12 +53,12 @@ class DualDepthPeeling : public Technique {
     front_ = make_image(gpu, kAccumulationFormat, s.extent.size(), usage, "front accumulation");
     back_ = make_image(gpu, kAccumulationFormat, s.extent.size(), usage, "back accumulation");
     using Usage = vk::BufferUsageFlagBits;
-    params_ = make_buffer(gpu, sizeof(shaderio::DualParams),
+    params_ = make_buffer(gpu, sizeof(shaderio::PeelParams),
                           Usage::eUniformBuffer | Usage::eTransferDst, "pass index");
-    counters_ = make_buffer(gpu, sizeof(shaderio::DualCounters),
+    counters_ = make_buffer(gpu, sizeof(shaderio::PeelCounters),
                             Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
                             "counters");
-    readback_ = make_buffer(gpu, sizeof(shaderio::DualCounters), Usage::eTransferDst,
+    readback_ = make_buffer(gpu, sizeof(shaderio::PeelCounters), Usage::eTransferDst,
                             "counter readback", MemoryUse::kReadback);
     sampler_ = vk::raii::Sampler(gpu.device(), vk::SamplerCreateInfo{
                                                    .magFilter = vk::Filter::eNearest,
@@ -122,7 +122,7 @@ class DualDepthPeeling : public Technique {
   }
 
   TechniqueStats collect(const Gpu&) override {
-    const shaderio::DualCounters c = read_counters();
+    const shaderio::PeelCounters c = read_counters();
     uint64_t stored = 0;
     for (uint32_t i = 0; i < passes_; ++i) stored += c.peeled[i];
     TechniqueStats s;
@@ -170,12 +170,8 @@ class DualDepthPeeling : public Technique {
     const vk::CommandBuffer cmd = ctx.cmd;
     const Image& read = minmax_[i % 2];
     const Image& write = minmax_[(i + 1) % 2];
-    // The pass index, for the shader's counter: the previous pass read it as a uniform.
-    memory_barrier(cmd, Stage::eFragmentShader, {}, Stage::eTransfer, Access::eTransferWrite);
-    const shaderio::DualParams params{.pass = i};
-    cmd.updateBuffer(*params_, 0, sizeof(params), &params);
-    memory_barrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eFragmentShader,
-                   Access::eUniformRead);
+    const shaderio::PeelParams params{.pass = i};  // for the shader's counter
+    update_uniform(cmd, params_, &params, sizeof(params), Stage::eFragmentShader);
     image_barrier(cmd, write, i == 0 ? vk::ImageLayout::eUndefined : kSampled,
                   vk::ImageLayout::eColorAttachmentOptimal, Stage::eFragmentShader, {},
                   Stage::eColorAttachmentOutput,
@@ -217,7 +213,7 @@ class DualDepthPeeling : public Technique {
     PassTimer unused(gpu, 4);
     vk::raii::CommandBuffer cmd = gpu.allocate_command_buffer();
     passes_ = 0;
-    for (uint32_t i = 0; i < std::min(max_passes_, shaderio::kMaxDualPasses); ++i) {
+    for (uint32_t i = 0; i < std::min(max_passes_, shaderio::kMaxPeelPasses); ++i) {
       cmd.reset();
       cmd.begin({.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
       const FrameContext ctx{*cmd, gpu, s.scene, s.targets, s.extent};
@@ -239,8 +235,8 @@ class DualDepthPeeling : public Technique {
     });
   }
 
-  shaderio::DualCounters read_counters() const {
-    shaderio::DualCounters c;
+  shaderio::PeelCounters read_counters() const {
+    shaderio::PeelCounters c;
     std::memcpy(&c, readback_.mapped, sizeof(c));
     return c;
   }
@@ -257,7 +253,7 @@ class DualDepthPeeling : public Technique {
 
 OIT_REGISTER_TECHNIQUE("dual-depth-peeling", DualDepthPeeling,
                        "peels the nearest and farthest layer per pass (Bavoil and Myers 2008)",
-                       {{"max_passes", 64, 1, int(shaderio::kMaxDualPasses),
+                       {{"max_passes", 64, 1, int(shaderio::kMaxPeelPasses),
                          "cap on peel passes (two layers each); deeper layers stay unpeeled"}});
 
 }  // namespace oit
