@@ -80,4 +80,17 @@ TEST(CliTest, BadInputExitsNonZeroWithAMessage) {
   }
 }
 
+TEST(CliTest, EveryBadSceneFileExitsNonZeroNamingTheFile) {
+  int files = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::path(OITBENCH_TEST_DATA) / "bad")) {
+    ++files;
+    const Output o = run("info --scene " + entry.path().string());
+    EXPECT_EQ(o.status, 1) << entry.path();
+    EXPECT_NE(o.text.find("oitbench: error: " + entry.path().string() + ": "), std::string::npos)
+        << o.text;
+  }
+  EXPECT_GE(files, 15);
+}
+
 }  // namespace
