@@ -2,6 +2,7 @@
 // resources and reports them in a MemoryReport; nothing is allocated behind its back.
 #pragma once
 
+#include <cstring>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,5 +54,13 @@ Image make_image(const Gpu& gpu, vk::Format format, vk::Extent2D extent, vk::Ima
                  std::string purpose);
 
 std::string format_bytes(vk::DeviceSize bytes);
+
+// The contents of a mapped (readback) buffer as a T, e.g. a technique's counters after a frame.
+template <class T>
+T read_mapped(const Buffer& buffer) {
+  T value;
+  std::memcpy(&value, buffer.mapped, sizeof(T));
+  return value;
+}
 
 }  // namespace oit

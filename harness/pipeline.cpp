@@ -167,6 +167,14 @@ Pipeline make_compute_pipeline(const Gpu& gpu, const std::string& shader,
   return p;
 }
 
+vk::raii::Sampler make_nearest_sampler(const Gpu& gpu) {
+  return vk::raii::Sampler(gpu.device(),
+                           vk::SamplerCreateInfo{.magFilter = vk::Filter::eNearest,
+                                                 .minFilter = vk::Filter::eNearest,
+                                                 .addressModeU = vk::SamplerAddressMode::eClampToEdge,
+                                                 .addressModeV = vk::SamplerAddressMode::eClampToEdge});
+}
+
 vk::DescriptorSetLayoutBinding binding(uint32_t index, vk::DescriptorType type,
                                        vk::ShaderStageFlags stages) {
   return {.binding = index, .descriptorType = type, .descriptorCount = 1, .stageFlags = stages};

@@ -68,6 +68,9 @@ class DescriptorSet {
   vk::DescriptorType type_of(uint32_t binding) const;
 };
 
+// Nearest filtering, clamped: for passes that read other passes' targets texel by texel.
+vk::raii::Sampler make_nearest_sampler(const Gpu& gpu);
+
 vk::DescriptorSetLayoutBinding binding(uint32_t index, vk::DescriptorType type,
                                        vk::ShaderStageFlags stages);
 

@@ -42,11 +42,7 @@ class DepthPeeling : public Technique {
                                : vk::Format::eR16G16B16A16Sfloat;
     accumulation_ = make_image(gpu, accumulation_format_, s.extent.size(), color_usage,
                                "accumulation");
-    sampler_ = vk::raii::Sampler(gpu.device(), vk::SamplerCreateInfo{
-                                                   .magFilter = vk::Filter::eNearest,
-                                                   .minFilter = vk::Filter::eNearest,
-                                                   .addressModeU = vk::SamplerAddressMode::eClampToEdge,
-                                                   .addressModeV = vk::SamplerAddressMode::eClampToEdge});
+    sampler_ = make_nearest_sampler(gpu);
     queries_ = vk::raii::QueryPool(gpu.device(), {.queryType = vk::QueryType::eOcclusion,
                                                   .queryCount = 1});
     using Usage = vk::BufferUsageFlagBits;
@@ -256,11 +252,7 @@ class DepthPeeling : public Technique {
     });
   }
 
-  shaderio::PeelCounters read_counters() const {
-    shaderio::PeelCounters c;
-    std::memcpy(&c, readback_.mapped, sizeof(c));
-    return c;
-  }
+  shaderio::PeelCounters read_counters() const { return read_mapped<shaderio::PeelCounters>(readback_); }
 
   uint64_t query(uint32_t index) const {
     const auto [r, v] = queries_.getResult<uint64_t>(

@@ -60,11 +60,7 @@ class DualDepthPeeling : public Technique {
                             "counters");
     readback_ = make_buffer(gpu, sizeof(shaderio::PeelCounters), Usage::eTransferDst,
                             "counter readback", MemoryUse::kReadback);
-    sampler_ = vk::raii::Sampler(gpu.device(), vk::SamplerCreateInfo{
-                                                   .magFilter = vk::Filter::eNearest,
-                                                   .minFilter = vk::Filter::eNearest,
-                                                   .addressModeU = vk::SamplerAddressMode::eClampToEdge,
-                                                   .addressModeV = vk::SamplerAddressMode::eClampToEdge});
+    sampler_ = make_nearest_sampler(gpu);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
     const auto sampler = vk::DescriptorType::eCombinedImageSampler;
     for (int i = 0; i < 2; ++i) {
@@ -235,11 +231,7 @@ class DualDepthPeeling : public Technique {
     });
   }
 
-  shaderio::PeelCounters read_counters() const {
-    shaderio::PeelCounters c;
-    std::memcpy(&c, readback_.mapped, sizeof(c));
-    return c;
-  }
+  shaderio::PeelCounters read_counters() const { return read_mapped<shaderio::PeelCounters>(readback_); }
 
   uint32_t max_passes_ = 64, passes_ = 0;
   Image minmax_[2], front_, back_;

@@ -86,8 +86,7 @@ class FreePipe : public Technique {
   }
 
   TechniqueStats collect(const Gpu&) override {
-    shaderio::ArrayCounters c;
-    std::memcpy(&c, readback_.mapped, sizeof(c));
+    const auto c = read_mapped<shaderio::ArrayCounters>(readback_);
     // The resolve reads every pixel's counter, so it tallies arrivals and drops.
     TechniqueStats s;
     s.fragments = c.arrived;

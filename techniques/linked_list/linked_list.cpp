@@ -106,8 +106,7 @@ void LinkedList::record(const FrameContext& ctx, PassTimer& timer) {
 }
 
 TechniqueStats LinkedList::collect(const Gpu&) {
-  shaderio::ListCounters c;
-  std::memcpy(&c, readback_.mapped, sizeof(c));
+  const auto c = read_mapped<shaderio::ListCounters>(readback_);
   const uint64_t in_nodes = std::min<uint64_t>(c.allocated, capacity_);
   TechniqueStats s;
   s.fragments = c.allocated;

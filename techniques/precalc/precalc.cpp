@@ -171,9 +171,7 @@ class PreCalc : public Technique {
   }
 
   shaderio::PrecalcCounters read_counters() const {
-    shaderio::PrecalcCounters c;
-    std::memcpy(&c, readback_.mapped, sizeof(c));
-    return c;
+    return read_mapped<shaderio::PrecalcCounters>(readback_);
   }
 
   uint32_t pixels_ = 0, blocks_count_ = 0;
