@@ -2,7 +2,7 @@
 # Packs build/release/bin/oitbench with the shared libraries it needs into build/device/, for a
 # machine that has a Vulkan driver but none of Debian's packages (the team's H100 runs).
 # OpenImageIO links every image format it knows (video, DICOM, OpenVDB, OpenCV, ...: 350 MB);
-# oitbench writes PNG and EXR only, so those format libraries are replaced by stubs that define
+# oitbench writes PNG and EXR only, so those format libraries are replaced by standins that define
 # the symbols and symbol versions OpenImageIO imports and return an empty string (its static
 # initializers and version queries call a few; nothing else reaches them when only PNG and EXR
 # are written).
@@ -10,36 +10,36 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 exe=build/release/bin/oitbench
 out=build/device
-rm -rf "$out" && mkdir -p "$out/lib" "$out/stubs"
+rm -rf "$out" && mkdir -p "$out/lib" "$out/standins"
 cp "$exe" "$out/oitbench"
 
-stub_pattern='libopencv|libdcm|libof|liboflog|libavcodec|libavformat|libavutil|libswscale|libswresample|libheif|libopenjp2|libopenvdb|libraw|libfreetype|libgif'
+standin_pattern='libopencv|libdcm|libof|liboflog|libavcodec|libavformat|libavutil|libswscale|libswresample|libheif|libopenjp2|libopenvdb|libraw|libfreetype|libgif'
 system_pattern='^(libc|libm|libdl|librt|libpthread|ld-linux-x86-64|libstdc\+\+|libgcc_s|libvulkan)\.so'
 oiio=$(ldd "$exe" | awk '/libOpenImageIO\.so/ {print $3}')
 # Libraries OpenImageIO needs directly; keep the rest of the closure for the ones we keep.
 mapfile -t direct < <(objdump -p "$oiio" | awk '/NEEDED/ {print $2}')
-stubs=()
+standins=()
 for lib in "${direct[@]}"; do
-  [[ "$lib" =~ $stub_pattern ]] && stubs+=("$lib")
+  [[ "$lib" =~ $standin_pattern ]] && standins+=("$lib")
 done
-keep_closure() {  # libraries of $1, without the stubbed ones and their dependencies
+keep_closure() {  # libraries of $1, without the replaced ones and their dependencies
   ldd "$1" | awk '{print $1, $3}' | while read -r name path; do
     [[ "$name" =~ $system_pattern || -z "$path" || ! -f "$path" ]] && continue
-    [[ "$name" =~ $stub_pattern ]] && continue
+    [[ "$name" =~ $standin_pattern ]] && continue
     echo "$path"
   done
 }
 {
   keep_closure "$exe"
 } | sort -u >"$out/keep.txt"
-# ldd lists the stubbed libraries' own dependencies too; keep only what a kept library needs.
+# ldd lists the replaced libraries' own dependencies too; keep only what a kept library needs.
 : >"$out/needed.txt"
 queue=("$exe")
 declare -A seen
 while [ ${#queue[@]} -gt 0 ]; do
   f="${queue[0]}"; queue=("${queue[@]:1}")
   for n in $(objdump -p "$f" | awk '/NEEDED/ {print $2}'); do
-    [[ "$n" =~ $system_pattern || "$n" =~ $stub_pattern || -n "${seen[$n]:-}" ]] && continue
+    [[ "$n" =~ $system_pattern || "$n" =~ $standin_pattern || -n "${seen[$n]:-}" ]] && continue
     seen[$n]=1
     p=$(grep "/$n\$" "$out/keep.txt" || true)
     [ -n "$p" ] || { p=$(ldconfig -p | awk -v n="$n" '$1 == n {print $NF; exit}'); }
@@ -48,8 +48,8 @@ while [ ${#queue[@]} -gt 0 ]; do
     queue+=("$p")
   done
 done
-# Stubs: every symbol OpenImageIO imports from a stubbed library, with its version node.
-python3 - "$oiio" "$out/stubs" "${stubs[@]}" <<'PY'
+# Stand-ins: every symbol OpenImageIO imports from a replaced library, with its version node.
+python3 - "$oiio" "$out/standins" "${standins[@]}" <<'PY'
 import subprocess, sys, os, re
 oiio, outdir, libs = sys.argv[1], sys.argv[2], sys.argv[3:]
 def dynsyms(path, undefined):
@@ -91,7 +91,7 @@ for lib in libs:
     if script: cmd.append(f"-Wl,--version-script={base}.map")
     subprocess.run(cmd, check=True)
 PY
-rm -rf "$out/stubs" "$out/keep.txt" "$out/needed.txt"
+rm -rf "$out/standins" "$out/keep.txt" "$out/needed.txt"
 cat >"$out/run.sh" <<'SH'
 #!/usr/bin/env bash
 # Runs the bundled oitbench with its libraries: device-bundle/run.sh bench --suite talk ...
