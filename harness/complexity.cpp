@@ -44,16 +44,7 @@ DepthComplexity measure_depth_complexity(const Gpu& gpu, const SceneGpu& scene,
     timer.reset(cmd);
     const FrameContext ctx{cmd, gpu, scene, targets, extent};
     opaque.record(ctx, timer);
-    image_barrier(cmd, counts, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral,
-                  vk::PipelineStageFlagBits2::eNone, {}, vk::PipelineStageFlagBits2::eTransfer,
-                  vk::AccessFlagBits2::eTransferWrite);
-    cmd.clearColorImage(*counts, vk::ImageLayout::eGeneral,
-                        vk::ClearColorValue{std::array<uint32_t, 4>{0, 0, 0, 0}},
-                        vk::ImageSubresourceRange{vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1});
-    image_barrier(cmd, counts, vk::ImageLayout::eGeneral, vk::ImageLayout::eGeneral,
-                  vk::PipelineStageFlagBits2::eTransfer, vk::AccessFlagBits2::eTransferWrite,
-                  vk::PipelineStageFlagBits2::eFragmentShader,
-                  vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite);
+    clear_storage_image(cmd, counts, 0, vk::PipelineStageFlagBits2::eFragmentShader);
     begin_rendering(cmd, extent.size(), {}, DepthTarget{.image = &targets.depth});
     cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *count);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *count.layout, OIT_SET_TECHNIQUE,

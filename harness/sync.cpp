@@ -52,3 +52,27 @@ void update_uniform(vk::CommandBuffer cmd, const Buffer& buffer, const void* dat
                  readers, vk::AccessFlagBits2::eUniformRead);
 }
 }  // namespace oit
+
+namespace oit {
+void clear_counters(vk::CommandBuffer cmd, const Buffer& buffer, vk::PipelineStageFlags2 users) {
+  memory_barrier(cmd, users | vk::PipelineStageFlagBits2::eCopy,
+                 vk::AccessFlagBits2::eShaderStorageWrite, vk::PipelineStageFlagBits2::eTransfer,
+                 vk::AccessFlagBits2::eTransferWrite);
+  cmd.fillBuffer(*buffer, 0, VK_WHOLE_SIZE, 0);
+  memory_barrier(cmd, vk::PipelineStageFlagBits2::eTransfer, vk::AccessFlagBits2::eTransferWrite,
+                 users,
+                 vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite);
+}
+
+void clear_storage_image(vk::CommandBuffer cmd, const Image& image, uint32_t value,
+                         vk::PipelineStageFlags2 users) {
+  image_barrier(cmd, image, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, users, {},
+                vk::PipelineStageFlagBits2::eTransfer, vk::AccessFlagBits2::eTransferWrite);
+  cmd.clearColorImage(*image, vk::ImageLayout::eGeneral,
+                      vk::ClearColorValue{std::array<uint32_t, 4>{value, 0, 0, 0}},
+                      vk::ImageSubresourceRange{vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1});
+  image_barrier(cmd, image, vk::ImageLayout::eGeneral, vk::ImageLayout::eGeneral,
+                vk::PipelineStageFlagBits2::eTransfer, vk::AccessFlagBits2::eTransferWrite, users,
+                vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite);
+}
+}  // namespace oit

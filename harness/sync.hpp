@@ -32,3 +32,13 @@ namespace oit {
 void update_uniform(vk::CommandBuffer cmd, const Buffer& buffer, const void* data,
                     vk::DeviceSize size, vk::PipelineStageFlags2 readers);
 }  // namespace oit
+
+namespace oit {
+// Zeroes a counter buffer at the start of a frame: after `users` (and the last readback copy)
+// are done with it, and before `users` read and write it again.
+void clear_counters(vk::CommandBuffer cmd, const Buffer& buffer, vk::PipelineStageFlags2 users);
+// Fills an r32ui storage image with `value` (old contents discarded) and leaves it in GENERAL
+// for `users` to read and write.
+void clear_storage_image(vk::CommandBuffer cmd, const Image& image, uint32_t value,
+                         vk::PipelineStageFlags2 users);
+}  // namespace oit

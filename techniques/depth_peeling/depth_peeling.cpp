@@ -140,11 +140,7 @@ class DepthPeeling : public Technique {
   // peels sample the opaque depth.
   void begin_frame(const FrameContext& ctx) {
     const vk::CommandBuffer cmd = ctx.cmd;
-    memory_barrier(cmd, Stage::eFragmentShader | Stage::eCopy, Access::eShaderStorageWrite,
-                   Stage::eTransfer, Access::eTransferWrite);
-    cmd.fillBuffer(*counters_, 0, VK_WHOLE_SIZE, 0);
-    memory_barrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eFragmentShader,
-                   Access::eShaderStorageRead | Access::eShaderStorageWrite);
+    clear_counters(cmd, counters_, Stage::eFragmentShader);
     image_barrier(cmd, ctx.targets.depth, vk::ImageLayout::eDepthAttachmentOptimal, kSampledDepth,
                   Stage::eLateFragmentTests, Access::eDepthStencilAttachmentWrite,
                   Stage::eFragmentShader | Stage::eEarlyFragmentTests, Access::eShaderSampledRead);

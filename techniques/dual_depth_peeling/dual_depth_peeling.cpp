@@ -137,11 +137,7 @@ class DualDepthPeeling : public Technique {
     image_barrier(cmd, ctx.targets.depth, vk::ImageLayout::eDepthAttachmentOptimal, kSampledDepth,
                   Stage::eLateFragmentTests, Access::eDepthStencilAttachmentWrite,
                   Stage::eFragmentShader, Access::eShaderSampledRead);
-    memory_barrier(cmd, Stage::eFragmentShader | Stage::eCopy, Access::eShaderStorageWrite,
-                   Stage::eTransfer, Access::eTransferWrite);
-    cmd.fillBuffer(*counters_, 0, VK_WHOLE_SIZE, 0);
-    memory_barrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eFragmentShader,
-                   Access::eShaderStorageRead | Access::eShaderStorageWrite);
+    clear_counters(cmd, counters_, Stage::eFragmentShader);
     image_barrier(cmd, minmax_[0], vk::ImageLayout::eUndefined, vk::ImageLayout::eColorAttachmentOptimal,
                   Stage::eFragmentShader, {}, Stage::eColorAttachmentOutput,
                   Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
@@ -164,7 +160,6 @@ class DualDepthPeeling : public Technique {
 
   void record_peel(const FrameContext& ctx, uint32_t i) {
     const vk::CommandBuffer cmd = ctx.cmd;
-    const Image& read = minmax_[i % 2];
     const Image& write = minmax_[(i + 1) % 2];
     const shaderio::PeelParams params{.pass = i};  // for the shader's counter
     update_uniform(cmd, params_, &params, sizeof(params), Stage::eFragmentShader);
@@ -190,7 +185,6 @@ class DualDepthPeeling : public Technique {
     ctx.scene.draw(cmd, *peel_.layout, true);
     cmd.endRendering();
     to_sampled(cmd, write);
-    (void)read;
   }
 
   void record_final(const FrameContext& ctx) {

@@ -58,20 +58,12 @@ class FreePipe : public Technique {
   void record(const FrameContext& ctx, PassTimer& timer) override {
     const vk::CommandBuffer cmd = ctx.cmd;
     const auto frag = vk::PipelineStageFlagBits2::eFragmentShader;
-    const auto transfer = vk::PipelineStageFlagBits2::eTransfer;
     const auto storage_rw =
         vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite;
     {
       auto scope = timer.scope(cmd, "clear");
-      image_barrier(cmd, counts_, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, frag, {},
-                    transfer, vk::AccessFlagBits2::eTransferWrite);
-      cmd.clearColorImage(*counts_, vk::ImageLayout::eGeneral,
-                          vk::ClearColorValue{std::array<uint32_t, 4>{0, 0, 0, 0}},
-                          vk::ImageSubresourceRange{vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1});
-      memory_barrier(cmd, frag | transfer, vk::AccessFlagBits2::eShaderStorageWrite, transfer,
-                     vk::AccessFlagBits2::eTransferWrite);
-      cmd.fillBuffer(*counters_, 0, VK_WHOLE_SIZE, 0);
-      memory_barrier(cmd, transfer, vk::AccessFlagBits2::eTransferWrite, frag, storage_rw);
+      clear_storage_image(cmd, counts_, 0, frag);
+      clear_counters(cmd, counters_, frag);
     }
     {
       auto scope = timer.scope(cmd, "build");

@@ -80,18 +80,8 @@ void LinkedList::record(const FrameContext& ctx, PassTimer& timer) {
       vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite;
   {
     auto scope = timer.scope(cmd, "clear");
-    // The previous frame's resolve read the heads; UNDEFINED discards them before the clear.
-    image_barrier(cmd, heads_, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, frag, {},
-                  vk::PipelineStageFlagBits2::eTransfer, vk::AccessFlagBits2::eTransferWrite);
-    cmd.clearColorImage(*heads_, vk::ImageLayout::eGeneral,
-                        vk::ClearColorValue{std::array<uint32_t, 4>{shaderio::kListEnd, 0, 0, 0}},
-                        vk::ImageSubresourceRange{vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1});
-    memory_barrier(cmd, frag | vk::PipelineStageFlagBits2::eTransfer,
-                   vk::AccessFlagBits2::eShaderStorageWrite, vk::PipelineStageFlagBits2::eTransfer,
-                   vk::AccessFlagBits2::eTransferWrite);
-    cmd.fillBuffer(*counters_, 0, VK_WHOLE_SIZE, 0);
-    memory_barrier(cmd, vk::PipelineStageFlagBits2::eTransfer, vk::AccessFlagBits2::eTransferWrite,
-                   frag, storage_rw);
+    clear_storage_image(cmd, heads_, shaderio::kListEnd, frag);  // every list empty
+    clear_counters(cmd, counters_, frag);
   }
   {
     auto scope = timer.scope(cmd, "build");

@@ -127,23 +127,12 @@ class PreCalc : public Technique {
     const vk::CommandBuffer cmd = ctx.cmd;
     const auto frag = vk::PipelineStageFlagBits2::eFragmentShader;
     const auto compute = vk::PipelineStageFlagBits2::eComputeShader;
-    const auto transfer = vk::PipelineStageFlagBits2::eTransfer;
     const auto storage_rw =
         vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite;
     {
       auto scope = timer.scope(cmd, "count");
-      for (const Image* image : {&counts_, &fill_}) {
-        image_barrier(cmd, *image, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral,
-                      frag | compute, {}, transfer, vk::AccessFlagBits2::eTransferWrite);
-        cmd.clearColorImage(**image, vk::ImageLayout::eGeneral,
-                            vk::ClearColorValue{std::array<uint32_t, 4>{0, 0, 0, 0}},
-                            vk::ImageSubresourceRange{vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1});
-      }
-      memory_barrier(cmd, frag | compute | transfer, vk::AccessFlagBits2::eShaderStorageWrite,
-                     transfer, vk::AccessFlagBits2::eTransferWrite);
-      cmd.fillBuffer(*counters_, 0, VK_WHOLE_SIZE, 0);
-      memory_barrier(cmd, transfer, vk::AccessFlagBits2::eTransferWrite, frag | compute,
-                     storage_rw);
+      for (const Image* image : {&counts_, &fill_}) clear_storage_image(cmd, *image, 0, frag | compute);
+      clear_counters(cmd, counters_, frag | compute);
       record_capture_pass(ctx, count_, set_->set());
     }
     memory_barrier(cmd, frag, vk::AccessFlagBits2::eShaderStorageWrite, compute, storage_rw);
