@@ -190,6 +190,7 @@ Gpu::Gpu(const GpuOptions& options) {
   auto& e10 = enable.get<vk::PhysicalDeviceFeatures2>().features;
   e10.fragmentStoresAndAtomics = VK_TRUE;
   e10.independentBlend = s10.independentBlend;
+  e10.logicOp = s10.logicOp;
   e10.sampleRateShading = s10.sampleRateShading;
   e10.shaderInt64 = s10.shaderInt64;
   e10.occlusionQueryPrecise = s10.occlusionQueryPrecise;

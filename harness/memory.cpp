@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "harness/memory.hpp"
 
 #include <fmt/format.h>
@@ -73,13 +74,18 @@ Buffer make_buffer(const Gpu& gpu, vk::DeviceSize size, vk::BufferUsageFlags usa
 }
 
 Image make_image(const Gpu& gpu, vk::Format format, vk::Extent2D extent, vk::ImageUsageFlags usage,
-                 std::string purpose) {
+                 std::string purpose, uint32_t array_layers) {
   const auto& limits = gpu.limits();
   if (extent.width == 0 || extent.height == 0 || extent.width > limits.maxImageDimension2D ||
       extent.height > limits.maxImageDimension2D)
     throw DeviceError(fmt::format("{} of {}x{} is outside the device's 1..{} pixels", purpose,
                                   extent.width, extent.height, limits.maxImageDimension2D));
+  const uint32_t layers = std::max(array_layers, 1u);
+  if (layers > limits.maxImageArrayLayers)
+    throw DeviceError(fmt::format("{} of {} layers is outside the device's 1..{}", purpose, layers,
+                                  limits.maxImageArrayLayers));
   Image img;
+  img.layers = layers;
   img.format = format;
   img.extent = extent;
   img.purpose = std::move(purpose);
@@ -90,7 +96,7 @@ Image make_image(const Gpu& gpu, vk::Format format, vk::Extent2D extent, vk::Ima
                                              .format = format,
                                              .extent = {extent.width, extent.height, 1},
                                              .mipLevels = 1,
-                                             .arrayLayers = 1,
+                                             .arrayLayers = layers,
                                              .samples = vk::SampleCountFlagBits::e1,
                                              .tiling = vk::ImageTiling::eOptimal,
                                              .usage = usage,
@@ -101,9 +107,9 @@ Image make_image(const Gpu& gpu, vk::Format format, vk::Extent2D extent, vk::Ima
   img.image.bindMemory(*img.memory, 0);
   img.view = vk::raii::ImageView(
       gpu.device(), {.image = *img.image,
-                     .viewType = vk::ImageViewType::e2D,
+                     .viewType = array_layers ? vk::ImageViewType::e2DArray : vk::ImageViewType::e2D,
                      .format = format,
-                     .subresourceRange = {img.aspect, 0, 1, 0, 1}});
+                     .subresourceRange = {img.aspect, 0, 1, 0, layers}});
   return img;
 }
 

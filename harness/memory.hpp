@@ -38,6 +38,7 @@ struct Image {
   vk::Format format = vk::Format::eUndefined;
   vk::Extent2D extent;
   vk::ImageAspectFlags aspect;
+  uint32_t layers = 1;  // array layers, all in its one view
   vk::DeviceSize bytes = 0;
   std::string purpose;
   vk::Image operator*() const { return *image; }
@@ -50,8 +51,9 @@ enum class MemoryUse { kDevice, kReadback, kUpload };
 // a device address, and, when it is not also a storage buffer, only the allocation limit holds.
 Buffer make_buffer(const Gpu& gpu, vk::DeviceSize size, vk::BufferUsageFlags usage,
                    std::string purpose, MemoryUse use = MemoryUse::kDevice);
+// array_layers: 0 for a plain 2D image, else a 2D array image (and view) of that many layers.
 Image make_image(const Gpu& gpu, vk::Format format, vk::Extent2D extent, vk::ImageUsageFlags usage,
-                 std::string purpose);
+                 std::string purpose, uint32_t array_layers = 0);
 
 std::string format_bytes(vk::DeviceSize bytes);
 

@@ -118,7 +118,10 @@ Pipeline make_graphics_pipeline(const Gpu& gpu, const GraphicsPipelineDesc& d) {
                                                       .depthWriteEnable = d.depth_write,
                                                       .depthCompareOp = d.depth_compare};
   const vk::PipelineColorBlendStateCreateInfo blend{
-      .attachmentCount = uint32_t(d.blends.size()), .pAttachments = d.blends.data()};
+      .logicOpEnable = d.logic_op.has_value(),
+      .logicOp = d.logic_op.value_or(vk::LogicOp::eCopy),
+      .attachmentCount = uint32_t(d.blends.size()),
+      .pAttachments = d.blends.data()};
   const vk::DynamicState dynamic_states[] = {vk::DynamicState::eViewport,
                                              vk::DynamicState::eScissor};
   const vk::PipelineDynamicStateCreateInfo dynamic{.dynamicStateCount = 2,
@@ -176,8 +179,8 @@ vk::raii::Sampler make_nearest_sampler(const Gpu& gpu) {
 }
 
 vk::DescriptorSetLayoutBinding binding(uint32_t index, vk::DescriptorType type,
-                                       vk::ShaderStageFlags stages) {
-  return {.binding = index, .descriptorType = type, .descriptorCount = 1, .stageFlags = stages};
+                                       vk::ShaderStageFlags stages, uint32_t count) {
+  return {.binding = index, .descriptorType = type, .descriptorCount = count, .stageFlags = stages};
 }
 
 DescriptorSet::DescriptorSet(const Gpu& gpu, std::vector<vk::DescriptorSetLayoutBinding> bindings)
@@ -217,12 +220,13 @@ void DescriptorSet::write(uint32_t index, const Buffer& buffer) const {
 }
 
 void DescriptorSet::write(uint32_t index, const Image& image, vk::ImageLayout layout,
-                          vk::Sampler sampler) const {
+                          vk::Sampler sampler, uint32_t element) const {
   const vk::DescriptorImageInfo info{
       .sampler = sampler, .imageView = *image.view, .imageLayout = layout};
   gpu_->device().updateDescriptorSets(
       vk::WriteDescriptorSet{.dstSet = *set_,
                              .dstBinding = index,
+                             .dstArrayElement = element,
                              .descriptorCount = 1,
                              .descriptorType = type_of(index),
                              .pImageInfo = &info},

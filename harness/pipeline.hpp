@@ -36,6 +36,7 @@ struct GraphicsPipelineDesc {
   bool depth_write = false;
   vk::CompareOp depth_compare = vk::CompareOp::eLess;
   SpecConstants fragment_constants;
+  std::optional<vk::LogicOp> logic_op;  // for every attachment; needs the logicOp feature
 };
 
 struct Pipeline {
@@ -56,8 +57,9 @@ class DescriptorSet {
   vk::DescriptorSetLayout layout() const { return *layout_; }
   vk::DescriptorSet set() const { return *set_; }
   void write(uint32_t binding, const Buffer& buffer) const;
+  // `element`: the slot within an array binding.
   void write(uint32_t binding, const Image& image, vk::ImageLayout layout,
-             vk::Sampler sampler = nullptr) const;
+             vk::Sampler sampler = nullptr, uint32_t element = 0) const;
 
  private:
   const Gpu* gpu_;
@@ -71,8 +73,9 @@ class DescriptorSet {
 // Nearest filtering, clamped: for passes that read other passes' targets texel by texel.
 vk::raii::Sampler make_nearest_sampler(const Gpu& gpu);
 
+// `count` > 1: an array of descriptors (GLSL: sampler2D name[count]).
 vk::DescriptorSetLayoutBinding binding(uint32_t index, vk::DescriptorType type,
-                                       vk::ShaderStageFlags stages);
+                                       vk::ShaderStageFlags stages, uint32_t count = 1);
 
 // Dynamic rendering over the given attachments, with viewport and scissor set to the extent.
 struct ColorTarget {

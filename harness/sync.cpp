@@ -25,7 +25,7 @@ void image_barrier(vk::CommandBuffer cmd, const Image& image, vk::ImageLayout ol
                                         .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
                                         .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
                                         .image = *image,
-                                        .subresourceRange = {image.aspect, 0, 1, 0, 1}};
+                                        .subresourceRange = {image.aspect, 0, 1, 0, image.layers}};
   cmd.pipelineBarrier2({.imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &barrier});
 }
 
@@ -70,7 +70,7 @@ void clear_storage_image(vk::CommandBuffer cmd, const Image& image, uint32_t val
                 vk::PipelineStageFlagBits2::eTransfer, vk::AccessFlagBits2::eTransferWrite);
   cmd.clearColorImage(*image, vk::ImageLayout::eGeneral,
                       vk::ClearColorValue{std::array<uint32_t, 4>{value, 0, 0, 0}},
-                      vk::ImageSubresourceRange{vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1});
+                      vk::ImageSubresourceRange{vk::ImageAspectFlagBits::eColor, 0, 1, 0, image.layers});
   image_barrier(cmd, image, vk::ImageLayout::eGeneral, vk::ImageLayout::eGeneral,
                 vk::PipelineStageFlagBits2::eTransfer, vk::AccessFlagBits2::eTransferWrite, users,
                 vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite);

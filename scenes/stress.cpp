@@ -15,23 +15,31 @@ Vec3 hue(float h) {  // a saturated color around the hue circle, h in [0, 1)
   return {c(r), c(g), c(b)};
 }
 
-// n screen-filling planes facing the camera: exactly n fragments at every pixel.
-Scene build_layers(const SceneParams& p) {
-  const int n = int(p.at("n"));
+// n screen-filling planes facing the camera: exactly n fragments at every pixel. `spacing`
+// scales the gaps between all but the farthest plane (clustered: packed in front of it).
+Scene build_planes(int n, float alpha, float spacing) {
   Scene s;
   s.camera = {.eye = {0, 0, 0}, .target = {0, 0, -1}, .fov_y = 0.8f, .z_near = 0.5f,
               .z_far = 2.0f + 0.1f * float(n)};
   for (int i = 0; i < n; ++i) {
-    const float d = 1.0f + 0.1f * float(i);
+    const float d = 1.0f + 0.1f * (i == n - 1 ? float(i) : spacing * float(i));
     // Wide enough for aspect ratios up to 3:1 at this field of view.
     const float half = d * std::tan(0.4f) * 3.5f;
     const uint32_t m = add_material(s, {.name = "layer" + std::to_string(i),
                                         .color = hue(float(i) * 0.618034f - std::floor(float(i) * 0.618034f)),
-                                        .alpha = float(p.at("alpha")),
+                                        .alpha = alpha,
                                         .transparent = true});
     add_quad(s, m, {0, 0, -d}, {half, 0, 0}, {0, half, 0}, "layer" + std::to_string(i));
   }
   return s;
+}
+
+Scene build_layers(const SceneParams& p) {
+  return build_planes(int(p.at("n")), float(p.at("alpha")), 1.0f);
+}
+
+Scene build_clustered(const SceneParams& p) {
+  return build_planes(int(p.at("n")), float(p.at("alpha")), float(p.at("spacing")));
 }
 
 // Large triangles through a common volume: no order of primitives is right anywhere.
@@ -123,6 +131,13 @@ OIT_REGISTER_SCENE({.name = "layers",
                     .params = {{"n", 16, 1, 256, "planes, and fragments per pixel"},
                                {"alpha", 0.2, 0, 1, "alpha of every plane"}},
                     .build = build_layers});
+OIT_REGISTER_SCENE({.name = "clustered",
+                    .summary = "layers with the nearer planes packed in front of a far one",
+                    .params = {{"n", 8, 2, 256, "planes, and fragments per pixel"},
+                               {"alpha", 0.2, 0, 1, "alpha of every plane"},
+                               {"spacing", 0.05, 0.01, 1, "gap between the nearer planes, "
+                                                          "relative to layers' (1: no cluster)"}},
+                    .build = build_clustered});
 OIT_REGISTER_SCENE({.name = "intersecting",
                     .summary = "interpenetrating triangles: impossible to sort by primitive",
                     .params = {{"count", 96, 8, 100000, "triangles"}},

@@ -144,6 +144,28 @@ struct PeelCounters {
 #define OIT_BINDING_DUAL_BACK 3          // sampler2D: back accumulation, for the final blend
 #define OIT_BINDING_DUAL_PARAMS 4        // PeelParams
 #define OIT_BINDING_DUAL_COUNTERS 5      // PeelCounters
+
+// ---- Bucket depth peeling (uniform and adaptive) -------------------------------------------------
+// Buckets are the channels of up to kMaxBucketTargets RGBA32F color attachments (MAX blending of
+// depth); the adaptive histogram is as many RGBA32UI attachments, 128 one-bit bins each (OR).
+OIT_CONST kMaxBucketTargets = 8u;
+OIT_CONST kMaxBuckets = 4u * kMaxBucketTargets;
+OIT_CONST kBinsPerTarget = 128u;
+struct BucketCounters {
+  uint total;     // fragments in front of the opaque depth (bounds pass)
+  uint stored;    // occupied buckets, counted by the resolve
+  uint overflow;  // adaptive: fragments whose bin falls past the last bucket
+  uint pad0;
+};
+#define OIT_BINDING_BUCKET_OPAQUE_DEPTH 0  // sampler2D: the opaque depth
+#define OIT_BINDING_BUCKET_BOUNDS 1        // sampler2D: (-nearest, farthest) transparent depth
+#define OIT_BINDING_BUCKET_HISTOGRAM 2     // usampler2D[kMaxBucketTargets]: occupied depth bins
+#define OIT_BINDING_BUCKET_DEPTHS 3        // sampler2D[kMaxBucketTargets]: a depth per bucket, 0: empty
+#define OIT_BINDING_BUCKET_COLORS 4        // r32ui image array, a layer per bucket: packed color
+#define OIT_BINDING_BUCKET_COUNTERS 5      // BucketCounters
+#define OIT_BUCKET_CONSTANT_BUCKETS 0      // specialization: buckets in use
+#define OIT_BUCKET_CONSTANT_HISTOGRAM 1    // specialization: histogram targets, 0 for uniform
+
 // ---- Depth complexity (harness) -----------------------------------------------------------------
 #define OIT_BINDING_COMPLEXITY_COUNTS 0
 
@@ -158,6 +180,7 @@ static_assert(sizeof(ArrayCounters) == 16);
 static_assert(sizeof(PrecalcCounters) == 16);
 static_assert(sizeof(PeelParams) == 16);
 static_assert(sizeof(ScanPush) == 8);
+static_assert(sizeof(BucketCounters) == 16);
 static_assert(OIT_BINDING_PRECALC_COUNTS == OIT_BINDING_COMPLEXITY_COUNTS);
 }  // namespace oit::shaderio
 #endif

@@ -1,0 +1,235 @@
+#include "techniques/bucket_depth_peeling/bucket_depth_peeling.hpp"
+
+#include <fmt/format.h>
+
+#include "harness/sync.hpp"
+#include "shaders/common/interface.h"
+
+namespace oit {
+namespace {
+
+using Stage = vk::PipelineStageFlagBits2;
+using Access = vk::AccessFlagBits2;
+constexpr auto kSampledDepth = vk::ImageLayout::eDepthReadOnlyOptimal;
+constexpr auto kSampled = vk::ImageLayout::eShaderReadOnlyOptimal;
+constexpr auto kBoundsFormat = vk::Format::eR32G32Sfloat;
+constexpr auto kDepthsFormat = vk::Format::eR32G32B32A32Sfloat;
+constexpr auto kHistogramFormat = vk::Format::eR32G32B32A32Uint;
+
+vk::PipelineColorBlendAttachmentState blend_max() {
+  vk::PipelineColorBlendAttachmentState b = blend_over();
+  b.colorBlendOp = b.alphaBlendOp = vk::BlendOp::eMax;
+  b.srcColorBlendFactor = b.srcAlphaBlendFactor = vk::BlendFactor::eOne;
+  b.dstColorBlendFactor = b.dstAlphaBlendFactor = vk::BlendFactor::eOne;
+  return b;
+}
+
+void require_format(const Gpu& gpu, vk::Format format, vk::FormatFeatureFlags needed) {
+  if ((gpu.physical().getFormatProperties(format).optimalTilingFeatures & needed) != needed)
+    throw DeviceError(fmt::format("bucket depth peeling needs {} on {}, which {} lacks",
+                                  vk::to_string(needed), vk::to_string(format), gpu.info().name));
+}
+
+}  // namespace
+
+std::vector<Knob> bucket_knobs() {
+  return {{"buckets", int(shaderio::kMaxBuckets), 1, int(shaderio::kMaxBuckets),
+           "buckets per pixel, 4 per RGBA32F attachment; fewer collide more"}};
+}
+
+MemoryReport BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
+  const uint32_t max_targets = gpu.limits().maxColorAttachments;
+  buckets_ = uint32_t(s.knobs.at("buckets"));
+  depth_targets_ = (buckets_ + 3) / 4;
+  if (depth_targets_ > max_targets)
+    throw DeviceError(fmt::format("{} buckets need {} color attachments; {} has {} (at most {} "
+                                  "buckets)",
+                                  buckets_, depth_targets_, gpu.info().name, max_targets,
+                                  4 * max_targets));
+  using Feature = vk::FormatFeatureFlagBits;
+  require_format(gpu, kBoundsFormat, Feature::eColorAttachmentBlend | Feature::eSampledImage);
+  require_format(gpu, kDepthsFormat, Feature::eColorAttachmentBlend | Feature::eSampledImage);
+  require_format(gpu, vk::Format::eR32Uint, Feature::eStorageImageAtomic);
+  if (adaptive()) {
+    if (!gpu.physical().getFeatures().logicOp)
+      throw DeviceError(fmt::format(
+          "bucket-depth-peeling-adaptive needs logicOp for its histogram, which {} lacks",
+          gpu.info().name));
+    require_format(gpu, kHistogramFormat, Feature::eColorAttachment | Feature::eSampledImage);
+    histogram_targets_ = std::min(max_targets, shaderio::kMaxBucketTargets);
+  }
+
+  const auto target = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
+  bounds_ = make_image(gpu, kBoundsFormat, s.extent.size(), target, "depth bounds");
+  depths_.clear();
+  for (uint32_t t = 0; t < depth_targets_; ++t)
+    depths_.push_back(make_image(gpu, kDepthsFormat, s.extent.size(), target,
+                                 fmt::format("bucket depths {}", t)));
+  histogram_.clear();
+  for (uint32_t t = 0; t < histogram_targets_; ++t)
+    histogram_.push_back(make_image(gpu, kHistogramFormat, s.extent.size(), target,
+                                    fmt::format("depth histogram {}", t)));
+  // The shaders declare the histogram either way; the uniform variant binds a texel there.
+  if (!adaptive())
+    unused_histogram_ = make_image(gpu, kHistogramFormat, {1, 1}, vk::ImageUsageFlagBits::eSampled,
+                                   "unused histogram");
+  colors_ = make_image(gpu, vk::Format::eR32Uint, s.extent.size(),
+                       vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
+                       "bucket colors", buckets_);
+  using Usage = vk::BufferUsageFlagBits;
+  counters_ = make_buffer(gpu, sizeof(shaderio::BucketCounters),
+                          Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
+                          "counters");
+  readback_ = make_buffer(gpu, sizeof(shaderio::BucketCounters), Usage::eTransferDst,
+                          "counter readback", MemoryUse::kReadback);
+  sampler_ = make_nearest_sampler(gpu);
+
+  const auto frag = vk::ShaderStageFlagBits::eFragment;
+  const auto sampler = vk::DescriptorType::eCombinedImageSampler;
+  constexpr uint32_t slots = shaderio::kMaxBucketTargets;
+  set_ = std::make_unique<DescriptorSet>(
+      gpu, std::vector{binding(OIT_BINDING_BUCKET_OPAQUE_DEPTH, sampler, frag),
+                       binding(OIT_BINDING_BUCKET_BOUNDS, sampler, frag),
+                       binding(OIT_BINDING_BUCKET_HISTOGRAM, sampler, frag, slots),
+                       binding(OIT_BINDING_BUCKET_DEPTHS, sampler, frag, slots),
+                       binding(OIT_BINDING_BUCKET_COLORS, vk::DescriptorType::eStorageImage, frag),
+                       binding(OIT_BINDING_BUCKET_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)});
+  set_->write(OIT_BINDING_BUCKET_OPAQUE_DEPTH, s.targets.depth, kSampledDepth, *sampler_);
+  set_->write(OIT_BINDING_BUCKET_BOUNDS, bounds_, kSampled, *sampler_);
+  // Slots past the targets in use repeat the first; the shaders never read them.
+  for (uint32_t i = 0; i < slots; ++i) {
+    set_->write(OIT_BINDING_BUCKET_DEPTHS, depths_[std::min(i, depth_targets_ - 1)], kSampled,
+                *sampler_, i);
+    const Image& h = adaptive() ? histogram_[std::min(i, histogram_targets_ - 1)] : unused_histogram_;
+    set_->write(OIT_BINDING_BUCKET_HISTOGRAM, h, kSampled, *sampler_, i);
+  }
+  set_->write(OIT_BINDING_BUCKET_COLORS, colors_, vk::ImageLayout::eGeneral);
+  set_->write(OIT_BINDING_BUCKET_COUNTERS, counters_);
+
+  const std::vector layouts{s.scene.frame_layout(), set_->layout()};
+  const SpecConstants constants{{OIT_BUCKET_CONSTANT_BUCKETS, buckets_},
+                                {OIT_BUCKET_CONSTANT_HISTOGRAM, histogram_targets_}};
+  auto pipeline = [&](std::string shader, vk::Format format, uint32_t targets,
+                      vk::PipelineColorBlendAttachmentState blend) {
+    GraphicsPipelineDesc d{.fragment = std::move(shader), .set_layouts = layouts,
+                           .fragment_constants = constants};
+    d.color_formats.assign(targets, format);
+    d.blends.assign(targets, blend);
+    return d;
+  };
+  bounds_pass_ = make_graphics_pipeline(
+      gpu, pipeline("bucket_depth_peeling/bounds.frag", kBoundsFormat, 1, blend_max()));
+  if (adaptive()) {
+    auto d = pipeline("bucket_depth_peeling/histogram.frag", kHistogramFormat, histogram_targets_,
+                      blend_none());
+    d.logic_op = vk::LogicOp::eOr;
+    histogram_pass_ = make_graphics_pipeline(gpu, d);
+  }
+  capture_pass_ = make_graphics_pipeline(
+      gpu, pipeline("bucket_depth_peeling/capture.frag", kDepthsFormat, depth_targets_, blend_max()));
+  color_pass_ = make_graphics_pipeline(
+      gpu, pipeline("bucket_depth_peeling/color.frag", kDepthsFormat, 0, blend_none()));
+  auto resolve = pipeline("bucket_depth_peeling/resolve.frag", kColorFormat, 1, blend_over());
+  resolve.vertex = "common/fullscreen.vert";
+  resolve_pass_ = make_graphics_pipeline(gpu, resolve);
+
+  // The uniform variant's stand-in histogram only ever sits in the sampled layout.
+  if (!adaptive())
+    gpu.submit_and_wait([&](vk::CommandBuffer cmd) {
+      image_barrier(cmd, unused_histogram_, vk::ImageLayout::eUndefined, kSampled, Stage::eNone, {},
+                    Stage::eFragmentShader, Access::eShaderSampledRead);
+    });
+
+  MemoryReport m;
+  m.add(bounds_);
+  for (const Image& i : depths_) m.add(i);
+  for (const Image& i : histogram_) m.add(i);
+  m.add(colors_);
+  m.add(counters_);
+  return m;
+}
+
+void BucketDepthPeeling::to_attachment(vk::CommandBuffer cmd, const Image& image) const {
+  image_barrier(cmd, image, vk::ImageLayout::eUndefined, vk::ImageLayout::eColorAttachmentOptimal,
+                Stage::eFragmentShader, {}, Stage::eColorAttachmentOutput,
+                Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
+}
+
+void BucketDepthPeeling::to_sampled(vk::CommandBuffer cmd, const Image& image) const {
+  image_barrier(cmd, image, vk::ImageLayout::eColorAttachmentOptimal, kSampled,
+                Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite,
+                Stage::eFragmentShader, Access::eShaderSampledRead);
+}
+
+void BucketDepthPeeling::record_geometry_pass(const FrameContext& ctx, const Pipeline& pipeline,
+                                              std::span<const ColorTarget> targets) {
+  for (const ColorTarget& t : targets) to_attachment(ctx.cmd, *t.image);
+  begin_rendering(ctx.cmd, ctx.extent.size(), targets, std::nullopt);
+  ctx.cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline);
+  ctx.cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pipeline.layout, OIT_SET_TECHNIQUE,
+                             set_->set(), nullptr);
+  ctx.scene.draw(ctx.cmd, *pipeline.layout, true);
+  ctx.cmd.endRendering();
+  for (const ColorTarget& t : targets) to_sampled(ctx.cmd, *t.image);
+}
+
+void BucketDepthPeeling::record(const FrameContext& ctx, PassTimer& timer) {
+  const vk::CommandBuffer cmd = ctx.cmd;
+  auto cleared = [](const Image& image, vk::ClearColorValue value) {
+    return ColorTarget{.image = &image, .load = vk::AttachmentLoadOp::eClear, .clear = value};
+  };
+  {
+    auto scope = timer.scope(cmd, "bounds");
+    image_barrier(cmd, ctx.targets.depth, vk::ImageLayout::eDepthAttachmentOptimal, kSampledDepth,
+                  Stage::eLateFragmentTests, Access::eDepthStencilAttachmentWrite,
+                  Stage::eFragmentShader, Access::eShaderSampledRead);
+    clear_counters(cmd, counters_, Stage::eFragmentShader);
+    const ColorTarget bounds = cleared(bounds_, vk::ClearColorValue{std::array{-1.0f, -1.0f, 0.0f, 0.0f}});
+    record_geometry_pass(ctx, bounds_pass_, {&bounds, 1});
+  }
+  if (adaptive()) {
+    auto scope = timer.scope(cmd, "histogram");
+    std::vector<ColorTarget> bins;
+    for (const Image& h : histogram_) bins.push_back(cleared(h, vk::ClearColorValue{std::array{0u, 0u, 0u, 0u}}));
+    record_geometry_pass(ctx, histogram_pass_, bins);
+  }
+  {
+    auto scope = timer.scope(cmd, "buckets");
+    std::vector<ColorTarget> buckets;
+    for (const Image& d : depths_) buckets.push_back(cleared(d, vk::ClearColorValue{std::array{0.0f, 0.0f, 0.0f, 0.0f}}));
+    record_geometry_pass(ctx, capture_pass_, buckets);
+  }
+  {
+    auto scope = timer.scope(cmd, "colors");
+    clear_storage_image(cmd, colors_, 0, Stage::eFragmentShader);
+    record_geometry_pass(ctx, color_pass_, {});
+  }
+  auto scope = timer.scope(cmd, "resolve");
+  memory_barrier(cmd, Stage::eFragmentShader, Access::eShaderStorageWrite, Stage::eFragmentShader,
+                 Access::eShaderStorageRead | Access::eShaderStorageWrite);
+  record_composite_pass(ctx, resolve_pass_, set_->set());
+  image_barrier(cmd, ctx.targets.depth, kSampledDepth, vk::ImageLayout::eDepthAttachmentOptimal,
+                Stage::eFragmentShader, {}, Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
+                Access::eDepthStencilAttachmentRead | Access::eDepthStencilAttachmentWrite);
+  copy_to_host(cmd, counters_, readback_, Stage::eFragmentShader, Access::eShaderStorageWrite);
+}
+
+TechniqueStats BucketDepthPeeling::collect(const Gpu&) {
+  const auto c = read_mapped<shaderio::BucketCounters>(readback_);
+  TechniqueStats s;
+  s.fragments = c.total;
+  s.stored = std::min(c.stored, c.total);
+  s.dropped = c.total - s.stored;
+  s.passes = adaptive() ? 4 : 3;  // bounds, (histogram,) buckets, colors
+  const uint64_t overflow = std::min<uint64_t>(c.overflow, s.dropped);
+  s.counters = {{"buckets", buckets_}, {"collisions", s.dropped - overflow}};
+  if (adaptive()) s.counters.emplace_back("past_last_bucket", overflow);
+  return s;
+}
+
+OIT_REGISTER_TECHNIQUE("bucket-depth-peeling", BucketDepthPeeling,
+                       "sorts fragments into depth buckets held in MRT, one geometry pass "
+                       "(Liu et al. 2009)",
+                       bucket_knobs());
+
+}  // namespace oit

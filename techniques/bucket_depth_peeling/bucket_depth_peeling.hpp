@@ -1,0 +1,46 @@
+// bucket-depth-peeling: bucket depth peeling (Liu, Huang, Liu and Wu, HPG 2009). A bounding pass
+// finds each pixel's depth range; the range is split into buckets, the channels of up to eight
+// RGBA32F color attachments, and each fragment writes its depth into its bucket with MAX
+// blending, so one geometry pass sorts up to 32 layers. Fragments that share a bucket collide:
+// one is kept, the others are lost and counted.
+//
+// Where this differs from the paper: a bucket holds a 32-bit depth, not a color, and MAX blending
+// keeps channels independently, so a color packed beside the depth could come from another
+// fragment. Colors therefore take a second geometry pass: the fragment whose depth its bucket
+// kept stores its color into an r32ui image layer per bucket (imageAtomicMax, so ties are
+// deterministic). The paper's multi-pass remedy for collisions is left out; the `buckets` knob
+// trades attachments for collisions instead.
+#pragma once
+
+#include "techniques/technique.hpp"
+
+namespace oit {
+
+std::vector<Knob> bucket_knobs();
+
+class BucketDepthPeeling : public Technique {
+ public:
+  MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& setup) override;
+  void record(const FrameContext& ctx, PassTimer& timer) override;
+  TechniqueStats collect(const Gpu& gpu) override;
+
+ protected:
+  // bucket-depth-peeling-adaptive: the paper's adaptive scheme, with its histogram pass.
+  virtual bool adaptive() const { return false; }
+
+ private:
+  void record_geometry_pass(const FrameContext& ctx, const Pipeline& pipeline,
+                            std::span<const ColorTarget> targets);
+  void to_sampled(vk::CommandBuffer cmd, const Image& image) const;
+  void to_attachment(vk::CommandBuffer cmd, const Image& image) const;
+
+  uint32_t buckets_ = 0, depth_targets_ = 0, histogram_targets_ = 0;
+  Image bounds_, colors_, unused_histogram_;
+  std::vector<Image> depths_, histogram_;
+  Buffer counters_, readback_;
+  vk::raii::Sampler sampler_{nullptr};
+  std::unique_ptr<DescriptorSet> set_;
+  Pipeline bounds_pass_, histogram_pass_, capture_pass_, color_pass_, resolve_pass_;
+};
+
+}  // namespace oit
