@@ -3,10 +3,15 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <map>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
+#include "harness/image.hpp"
 #include "harness/run.hpp"
 
 namespace oit {
@@ -44,9 +49,57 @@ void set_counters(benchmark::State& state, const Result& r) {
   }
 }
 
+// File names from entry names: "teapot:tess=4/freepipe/k:8/160x120" -> "teapot_tess_4-freepipe-k_8-160x120".
+std::string file_stem(const std::string& name) {
+  std::string s;
+  for (char c : name)
+    s += std::isalnum(static_cast<unsigned char>(c)) || c == '.' ? c : c == '/' ? '-' : '_';
+  return s;
+}
+
+// The images behind a report, written as entries finish; the manifest is rewritten (temporary
+// file, then rename) after each, so a run that dies halfway leaves a consistent folder.
+class Artifacts {
+ public:
+  explicit Artifacts(std::filesystem::path dir) : dir_(std::move(dir)) {
+    std::filesystem::create_directories(dir_);
+    manifest_ = {{"entries", nlohmann::json::object()}, {"scenes", nlohmann::json::object()}};
+  }
+
+  void add(Runner& runner, const BenchEntry& e, const Result& r) {
+    const std::string scene_key = fmt::format("{}/{}", r.scene, r.extent.str());
+    if (!manifest_["scenes"].contains(scene_key)) {
+      const std::string stem = file_stem(scene_key);
+      write_image(runner.reference(e.scene, e.extent), (dir_ / (stem + ".reference.png")).string());
+      const DepthComplexity dc = runner.complexity(e.scene, e.extent);
+      write_counts(dc.counts, dc.extent.width, dc.extent.height,
+                   (dir_ / (stem + ".complexity.png")).string());
+      manifest_["scenes"][scene_key] = {{"reference", stem + ".reference.png"},
+                                        {"complexity", stem + ".complexity.png"},
+                                        {"max_depth_complexity", dc.max},
+                                        {"histogram", dc.histogram()}};
+    }
+    const std::string file = file_stem(e.name()) + ".png";
+    write_image(r.image, (dir_ / file).string());
+    manifest_["entries"][e.name()] = {{"image", file}, {"scene", scene_key}};
+    const auto path = dir_ / "manifest.json", tmp = dir_ / "manifest.json.tmp";
+    {
+      std::ofstream out(tmp);
+      out << manifest_.dump(1) << "\n";
+      if (!out) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
+    }
+    std::filesystem::rename(tmp, path);
+  }
+
+ private:
+  std::filesystem::path dir_;
+  nlohmann::json manifest_;
+};
+
 }  // namespace
 
-int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv) {
+int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
+                   const std::string& artifacts_dir) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   const DeviceInfo& d = gpu.info();
@@ -59,6 +112,11 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv) {
   benchmark::AddCustomContext("oitbench_revision", OITBENCH_GIT_REVISION);
 
   Runner runner(gpu);
+  std::unique_ptr<Artifacts> artifacts;
+  if (!artifacts_dir.empty()) {
+    artifacts = std::make_unique<Artifacts>(artifacts_dir);
+    benchmark::AddCustomContext("oitbench_artifacts", artifacts_dir);
+  }
   const auto start = std::chrono::steady_clock::now();
   const size_t total = suite.entries.size();
   size_t done = 0;
@@ -80,7 +138,9 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv) {
           state.SetIterationTime(frames.back().gpu_ms() * 1e-3);
         }
         session->render(true);  // read back once, untimed, for the error
-        set_counters(state, session->finish(frames));
+        const Result r = session->finish(frames);
+        set_counters(state, r);
+        if (artifacts) artifacts->add(runner, e, r);
       } catch (const std::exception& ex) {
         // The device cannot run it (feature, limit) or the entry is bad: data, and the suite
         // goes on.

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up, builds, runs a suite (default: talk) on the default device (lavapipe on a machine
-# without a GPU) and writes the report. Usage: scripts/run.sh [suite] [out-dir]
+# without a GPU) and writes the report beside every committed device's results.
+# Usage: scripts/run.sh [suite] [out-dir]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 suite="${1:-talk}"
@@ -11,12 +12,13 @@ scripts/build.sh release
 mkdir -p "$out"
 results="$out/$suite.json"
 # Google Benchmark writes the file at the end: an interrupted run leaves the last one intact.
-build/release/bin/oitbench bench --suite "$suite" --benchmark_out="$results.tmp" \
-  --benchmark_out_format=json
+build/release/bin/oitbench bench --suite "$suite" --artifacts "$out/$suite.artifacts" \
+  --benchmark_out="$results.tmp" --benchmark_out_format=json
 mv "$results.tmp" "$results"
-extra=()
-for committed in reports/results/*/"$suite".json; do
-  [ -f "$committed" ] && extra+=("$committed")
+committed=()
+for f in reports/results/*/*.json; do
+  [ -f "$f" ] && committed+=("$f")
 done
-python3 reports/table.py "$results" "${extra[@]}" --out "$out/report.md"
-echo "run: report written to $out/report.md (results: $results)" >&2
+build/release/bin/oitbench report "$results" "${committed[@]}" --out "$out/report"
+echo "run: report written to $out/report/report.html and $out/report/report.md" \
+     "(results: $results)" >&2

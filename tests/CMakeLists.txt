@@ -36,3 +36,8 @@ add_test(NAME FetchModels COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch_models_test.
 # oitbench bench and compare, end to end on the smoke suite.
 add_test(NAME BenchAndCompare COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh $<TARGET_FILE:oitbench>)
 set_tests_properties(BenchAndCompare PROPERTIES TIMEOUT 600)
+
+# The report: Python unit tests on fixtures, then a real run's report in headless Chromium.
+add_test(NAME Report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_test.sh $<TARGET_FILE:oitbench>
+         ${CMAKE_SOURCE_DIR})
+set_tests_properties(Report PROPERTIES TIMEOUT 300 ENVIRONMENT OITBENCH_TEST_OUT=${CMAKE_BINARY_DIR})

@@ -13,6 +13,7 @@ namespace {
 struct BenchOptions {
   DeviceOptions device;
   std::string suite = "smoke";
+  std::string artifacts;
   bool list = false;
 };
 
@@ -31,6 +32,9 @@ void setup_bench(CLI::App& app, int& exit_code) {
                   fmt::format("suite name ({}) or path to a suite .json", fmt::join(suite_names(), ", ")))
       ->capture_default_str();
   cmd->add_flag("--list-entries", o->list, "print the suite's entries and exit");
+  cmd->add_option("--artifacts", o->artifacts,
+                  "folder for each entry's image, the references and depth complexity (for the "
+                  "report's gallery and layers charts)");
   add_device_options(*cmd, o->device);
   cmd->allow_extras();  // Google Benchmark's flags
   cmd->footer("Google Benchmark flags: --benchmark_filter=REGEX --benchmark_repetitions=N "
@@ -49,7 +53,7 @@ void setup_bench(CLI::App& app, int& exit_code) {
     for (std::string& a : extras) argv.push_back(a.data());
     argv.push_back(nullptr);
     Gpu gpu(o->device.gpu());
-    exit_code = run_benchmarks(gpu, suite, int(argv.size() - 1), argv.data());
+    exit_code = run_benchmarks(gpu, suite, int(argv.size() - 1), argv.data(), o->artifacts);
     if (gpu.validation_messages())
       throw std::runtime_error(fmt::format("{} validation messages", gpu.validation_messages()));
   });

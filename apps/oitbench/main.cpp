@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   oit::cli::setup_list(app);
   oit::cli::setup_render(app);
   oit::cli::setup_info(app);
+  oit::cli::setup_report(app);
   int exit_code = 0;
   oit::cli::setup_bench(app, exit_code);
   try {

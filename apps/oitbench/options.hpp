@@ -32,5 +32,6 @@ void setup_list(CLI::App& app);
 void setup_render(CLI::App& app);
 void setup_info(CLI::App& app);
 void setup_bench(CLI::App& app, int& exit_code);  // bench and compare
+void setup_report(CLI::App& app);
 
 }  // namespace oit::cli

@@ -1,0 +1,140 @@
+"""Loading results: one Run per results file, its rows one per benchmark entry."""
+import json
+import os
+import re
+
+# The talk's table (McKee, AMD 2011; Radeon HD 5870 era), in fps.
+TALK_FPS = {
+    "linked-list": {"teapot": 743, "dragon": 338},
+    "precalc": {"teapot": 285, "dragon": 143},
+    "depth-peeling": {"teapot": 579, "dragon": 45},
+    "bucket-depth-peeling": {"dragon": 256},
+    "dual-depth-peeling": {"dragon": 94},
+}
+TALK_ROWS = [("Linked List", "linked-list"), ("Precalc", "precalc"),
+             ("Depth Peeling", "depth-peeling"), ("Bucket Depth Peeling", "bucket-depth-peeling"),
+             ("Dual Depth Peeling", "dual-depth-peeling")]
+TALK_SCENES = [("Teapot", "teapot"), ("Dragon", "dragon")]
+EXTRA_ROWS = ["unsorted-blend", "linked-list-aggregated", "freepipe",
+              "bucket-depth-peeling-adaptive"]
+# A technique "fails" a scene when more pixels than this are off by over 2/255.
+FAIL_FRACTION = 0.01
+
+
+class ResultsError(Exception):
+    pass
+
+
+def short_device(name):
+    """'llvmpipe (LLVM 15.0.6, 256 bits)' -> 'llvmpipe'; 'NVIDIA H100 80GB HBM3' stays."""
+    return re.sub(r"\s*\(.*\)$", "", name).strip() or name
+
+
+def base_scene(scene):
+    return scene.split(":")[0]
+
+
+class Row(dict):
+    """One benchmark entry: Google Benchmark's fields and counters, plus the parsed name."""
+
+    @property
+    def failed(self):
+        return bool(self.get("error_occurred"))
+
+    @property
+    def knob_text(self):
+        return ",".join(f"{k}={v}" for k, v in self["knobs"].items())
+
+    @property
+    def label(self):
+        return self["technique"] + (f" {self.knob_text}" if self["knobs"] else "")
+
+    @property
+    def pixels(self):
+        w, h = self["extent"].split("x")[:2]
+        return int(w) * int(h)
+
+    def passes_ms(self):
+        """GPU ms per pass, in recording order, peel passes summed into one."""
+        out = {}
+        for k, v in self.items():
+            if k.startswith("pass_") and k.endswith("_ms"):
+                name = k[5:-3].replace("_", " ")
+                if re.fullmatch(r"peel \d+", name):
+                    name = "peel passes"
+                out[name] = out.get(name, 0.0) + v
+        return out
+
+
+class Run:
+    def __init__(self, path, device, suite, rows, artifacts):
+        self.path, self.device, self.suite, self.rows, self.artifacts = (
+            path, device, suite, rows, artifacts)
+
+    def image_for(self, entry_name):
+        """Path of an entry's image from the artifacts manifest, or None."""
+        if not self.artifacts:
+            return None
+        e = self.artifacts["manifest"]["entries"].get(entry_name)
+        return os.path.join(self.artifacts["dir"], e["image"]) if e else None
+
+
+def parse_name(name):
+    name = re.sub(r"/iterations:\d+|/manual_time|/repeats:\d+|_(mean|median|stddev|cv)$", "", name)
+    parts = name.split("/")
+    if len(parts) < 3:
+        raise ResultsError(f"benchmark name '{name}' is not scene/technique/[knobs/]extent")
+    knobs = {}
+    for p in parts[2:-1]:
+        k, _, v = p.partition(":")
+        knobs[k] = int(v) if v.lstrip("-").isdigit() else v
+    return name, parts[0], parts[1], knobs, parts[-1]
+
+
+def find_artifacts(path, context):
+    candidates = []
+    if context.get("oitbench_artifacts"):
+        a = context["oitbench_artifacts"]
+        candidates += [a, os.path.join(os.path.dirname(path), os.path.basename(a))]
+    candidates.append(os.path.splitext(path)[0] + ".artifacts")
+    for d in candidates:
+        m = os.path.join(d, "manifest.json")
+        if os.path.isfile(m):
+            with open(m) as f:
+                return {"dir": d, "manifest": json.load(f)}
+    return None
+
+
+def load(path):
+    try:
+        with open(path) as f:
+            j = json.load(f)
+    except (OSError, ValueError) as e:
+        raise ResultsError(f"cannot read {path}: {e}") from e
+    if not isinstance(j, dict) or not isinstance(j.get("benchmarks"), list):
+        raise ResultsError(f"{path} is not Google Benchmark JSON (no 'benchmarks' list)")
+    context = j.get("context", {})
+    device = short_device(context.get("oitbench_device", os.path.basename(path)))
+    suite = context.get("oitbench_suite", os.path.splitext(os.path.basename(path))[0])
+    grouped = {}
+    for b in j["benchmarks"]:
+        if b.get("run_type", "iteration") != "iteration":
+            continue
+        name, scene, technique, knobs, extent = parse_name(b.get("run_name", b.get("name", "")))
+        grouped.setdefault(name, []).append(Row(b, name=name, scene=scene, technique=technique,
+                                                knobs=knobs, extent=extent, device=device,
+                                                suite=suite))
+    rows = []
+    for runs in grouped.values():  # repetitions: keep the median GPU time
+        runs.sort(key=lambda r: r.get("real_time", 0))
+        rows.append(runs[len(runs) // 2])
+    return Run(path, device, suite, rows, find_artifacts(path, context))
+
+
+def devices(runs):
+    """Device labels in the order given, each once."""
+    out = []
+    for r in runs:
+        if r.device not in out:
+            out.append(r.device)
+    return out
