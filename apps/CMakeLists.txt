@@ -1,1 +1,2 @@
 add_subdirectory(oitbench)
+add_subdirectory(oitbench-view)

@@ -109,6 +109,7 @@ Gpu::Gpu(const GpuOptions& options) {
         .pfnUserCallback = on_validation_message,
         .pUserData = log_.get()};
   }
+  for (const std::string& e : options.instance_extensions) extensions.push_back(e.c_str());
   instance_ = vk::raii::Instance(
       context_, vk::InstanceCreateInfo{.pNext = options.validation ? &messenger_info : nullptr,
                                        .pApplicationInfo = &app,
@@ -120,6 +121,9 @@ Gpu::Gpu(const GpuOptions& options) {
     messenger_info.pNext = nullptr;
     messenger_ = vk::raii::DebugUtilsMessengerEXT(instance_, messenger_info);
   }
+
+  if (options.make_surface)
+    surface_ = vk::raii::SurfaceKHR(instance_, options.make_surface(*instance_));
 
   // Pick: by name when asked, else the best-ranked device type that has every needed feature.
   vk::raii::PhysicalDevices devices(instance_);
@@ -175,6 +179,9 @@ Gpu::Gpu(const GpuOptions& options) {
   if (family == families.end())
     throw DeviceError(fmt::format("{} has no graphics+compute queue with timestamps", info_.name));
   queue_family_ = uint32_t(family - families.begin());
+  if (*surface_ && !physical_.getSurfaceSupportKHR(queue_family_, *surface_))
+    throw DeviceError(fmt::format("{} cannot present to this window from its graphics queue",
+                                  info_.name));
   timestamp_valid_bits_ = family->timestampValidBits;
 
   // Enable what every pass needs, plus optional features that later techniques check for.
@@ -204,10 +211,13 @@ Gpu::Gpu(const GpuOptions& options) {
   const float priority = 1.0f;
   const vk::DeviceQueueCreateInfo queue_info{
       .queueFamilyIndex = queue_family_, .queueCount = 1, .pQueuePriorities = &priority};
+  const char* swapchain = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
   device_ = vk::raii::Device(physical_,
                              vk::DeviceCreateInfo{.pNext = &enable.get<vk::PhysicalDeviceFeatures2>(),
                                                   .queueCreateInfoCount = 1,
-                                                  .pQueueCreateInfos = &queue_info});
+                                                  .pQueueCreateInfos = &queue_info,
+                                                  .enabledExtensionCount = *surface_ ? 1u : 0u,
+                                                  .ppEnabledExtensionNames = &swapchain});
   queue_ = device_.getQueue(queue_family_, 0);
   pool_ = vk::raii::CommandPool(
       device_, {.flags = vk::CommandPoolCreateFlagBits::eResetCommandBuffer,

@@ -19,6 +19,11 @@ struct GpuOptions {
   std::string device;        // substring of the device name; empty: discrete GPU, else any
   bool validation = false;   // VK_LAYER_KHRONOS_validation with synchronization validation
   bool quiet = false;        // do not print validation messages to stderr
+  // Presentation (the viewer): more instance extensions (the window system's), and a function
+  // that makes a surface on the new instance. The device picked must present to it, and gets
+  // VK_KHR_swapchain.
+  std::vector<std::string> instance_extensions;
+  std::function<VkSurfaceKHR(VkInstance)> make_surface;
 };
 
 struct DeviceInfo {
@@ -53,6 +58,7 @@ class Gpu {
   uint32_t timestamp_valid_bits() const { return timestamp_valid_bits_; }
   bool buffer_device_address() const { return buffer_device_address_; }
   const DeviceInfo& info() const { return info_; }
+  const vk::raii::SurfaceKHR& surface() const { return surface_; }  // null when headless
   bool validation_enabled() const { return log_ != nullptr; }
   // Messages so far (0 when validation is off).
   uint32_t validation_messages() const { return log_ ? log_->count.load() : 0; }
@@ -70,6 +76,7 @@ class Gpu {
   vk::raii::Context context_;
   vk::raii::Instance instance_{nullptr};
   vk::raii::DebugUtilsMessengerEXT messenger_{nullptr};
+  vk::raii::SurfaceKHR surface_{nullptr};
   vk::raii::PhysicalDevice physical_{nullptr};
   vk::raii::Device device_{nullptr};
   vk::raii::Queue queue_{nullptr};

@@ -18,14 +18,15 @@ struct Runner::Prepared {
   std::string spec;
   Extent extent;
   bool reverse;
+  std::optional<Camera> camera;
   Scene scene;
   SceneGpu gpu;
   FrameTargets targets;
   OpaquePass opaque;
   DepthComplexity complexity;
 
-  Prepared(const Gpu& g, const std::string& s, Extent e, bool r, Scene sc)
-      : spec(s), extent(e), reverse(r), scene(std::move(sc)), gpu(g, scene, e), targets(g, e),
+  Prepared(const Gpu& g, const std::string& s, Extent e, bool r, std::optional<Camera> c, Scene sc)
+      : spec(s), extent(e), reverse(r), camera(std::move(c)), scene(std::move(sc)), gpu(g, scene, e), targets(g, e),
         opaque(g, gpu), complexity(measure_depth_complexity(g, gpu, targets, opaque, e)) {}
 };
 
@@ -43,36 +44,55 @@ double median(std::vector<double> v) {
 Runner::Runner(const Gpu& gpu) : gpu_(gpu) {}
 Runner::~Runner() = default;
 
-Runner::Prepared& Runner::prepare(const std::string& spec, Extent extent, bool reverse) {
+const Scene& Runner::scene(const std::string& spec) {
+  if (!built_ || built_spec_ != spec) {
+    built_.reset();
+    built_ = std::make_unique<Scene>(make_scene(spec));
+    built_spec_ = spec;
+  }
+  return *built_;
+}
+
+Runner::Prepared& Runner::prepare(const std::string& spec, Extent extent, bool reverse,
+                                  const std::optional<Camera>& camera) {
   if (!current_ || current_->spec != spec || current_->extent != extent ||
-      current_->reverse != reverse) {
+      current_->reverse != reverse || current_->camera != camera) {
     current_.reset();  // free the previous scene's GPU memory first
-    Scene scene = make_scene(spec);
+    Scene scene = this->scene(spec);
     if (reverse) scene.reverse_draw_order();
-    current_ = std::make_unique<Prepared>(gpu_, spec, extent, reverse, std::move(scene));
+    if (camera) scene.camera = *camera;
+    current_ = std::make_unique<Prepared>(gpu_, spec, extent, reverse, camera, std::move(scene));
   }
   return *current_;
 }
 
-DepthComplexity Runner::complexity(const std::string& scene, Extent extent) {
-  return prepare(scene, extent, false).complexity;
+DepthComplexity Runner::complexity(const std::string& scene, Extent extent,
+                                   const std::optional<Camera>& camera) {
+  return prepare(scene, extent, false, camera).complexity;
 }
 
-const ImageRGBA8& Runner::reference(const std::string& spec, Extent extent) {
-  const auto key = std::make_pair(spec, extent);
-  if (auto it = references_.find(key); it != references_.end()) return it->second;
+const ImageRGBA8& Runner::reference(const std::string& spec, Extent extent,
+                                    const std::optional<Camera>& camera) {
+  const ReferenceKey key{spec, extent, camera};
+  for (const auto& [k, image] : references_)
+    if (k == key) return image;
   RunRequest r{.scene = spec,
                .technique = kReferenceTechnique,
                .knobs = reference_knobs(),
                .extent = extent,
                .warmup = 0,
                .frames = 1,
-               .compare = false};
+               .compare = false,
+               .camera = camera};
   Result res = run(r);
   if (res.stats.dropped != 0)
     throw std::logic_error(fmt::format("the reference dropped {} fragments on {}",
                                        res.stats.dropped, spec));
-  return references_.emplace(key, std::move(res.image)).first->second;
+  // Bounded: a suite asks for a few, but the viewer makes one per camera it stops at.
+  constexpr size_t kKept = 32;
+  if (references_.size() >= kKept) references_.erase(references_.begin());
+  references_.emplace_back(key, std::move(res.image));
+  return references_.back().second;
 }
 
 Runner::Session::Session(const Gpu& gpu, Prepared& p, const RunRequest& req,
@@ -103,6 +123,8 @@ Runner::Session::Session(const Gpu& gpu, Prepared& p, const RunRequest& req,
 }
 
 Runner::Session::~Session() = default;
+
+const DepthComplexity& Runner::Session::complexity() const { return prepared_.complexity; }
 
 Runner::Frame Runner::Session::render(bool read_back) {
   const Extent extent = result_.extent;
@@ -175,8 +197,9 @@ std::unique_ptr<Runner::Session> Runner::open(const RunRequest& req) {
   find_technique(req.technique);  // unknown names fail before any GPU work
   // The reference is rendered (and cached) before this request's scene is prepared, so the
   // request's upload stays current afterwards.
-  const ImageRGBA8* reference = req.compare ? &this->reference(req.scene, req.extent) : nullptr;
-  Prepared& p = prepare(req.scene, req.extent, req.reverse_order);
+  const ImageRGBA8* reference =
+      req.compare ? &this->reference(req.scene, req.extent, req.camera) : nullptr;
+  Prepared& p = prepare(req.scene, req.extent, req.reverse_order, req.camera);
   return std::unique_ptr<Session>(new Session(gpu_, p, req, reference));
 }
 

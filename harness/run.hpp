@@ -29,6 +29,7 @@ struct RunRequest {
   int frames = 3;         // timed frames; timings are their medians
   bool reverse_order = false;
   bool compare = true;    // measure image error against the reference
+  std::optional<Camera> camera;  // replaces the scene's own (the viewer's orbit)
 };
 
 struct SceneStats {
@@ -77,6 +78,11 @@ class Runner {
    public:
     ~Session();
     Frame render(bool read_back);
+    // The last frame read back, the reference it is compared with (null when not compared),
+    // and the scene's exact depth complexity: what the viewer shows.
+    const ImageRGBA8& image() const { return result_.image; }
+    const ImageRGBA8* reference() const { return reference_; }
+    const DepthComplexity& complexity() const;
     // Medians over `frames`, the stats of the last frame, and the error of the last read back.
     Result finish(const std::vector<Frame>& frames);
 
@@ -98,14 +104,27 @@ class Runner {
   // open(), warm-up frames, timed frames (the last read back), finish().
   Result run(const RunRequest& request);
   // A copy: the cache it comes from is replaced when another scene or extent is prepared.
-  DepthComplexity complexity(const std::string& scene, Extent extent);
-  const ImageRGBA8& reference(const std::string& scene, Extent extent);
+  DepthComplexity complexity(const std::string& scene, Extent extent,
+                             const std::optional<Camera>& camera = {});
+  const ImageRGBA8& reference(const std::string& scene, Extent extent,
+                              const std::optional<Camera>& camera = {});
+  // The scene as built from its spec (kept: the viewer asks for its camera and bounds).
+  const Scene& scene(const std::string& spec);
 
  private:
-  Prepared& prepare(const std::string& scene, Extent extent, bool reverse);
+  Prepared& prepare(const std::string& scene, Extent extent, bool reverse,
+                    const std::optional<Camera>& camera);
   const Gpu& gpu_;
   std::unique_ptr<Prepared> current_;  // the last scene uploaded; suites run scene by scene
-  std::map<std::pair<std::string, Extent>, ImageRGBA8> references_;
+  std::unique_ptr<Scene> built_;  // the last scene built, so a new camera does not reload it
+  std::string built_spec_;
+  struct ReferenceKey {
+    std::string scene;
+    Extent extent;
+    std::optional<Camera> camera;
+    bool operator==(const ReferenceKey&) const = default;
+  };
+  std::vector<std::pair<ReferenceKey, ImageRGBA8>> references_;  // newest last, bounded
 };
 
 }  // namespace oit

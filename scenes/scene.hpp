@@ -40,6 +40,7 @@ struct Camera {
   float z_near = 0.1f;
   float z_far = 100.0f;
   Mat4 view_proj(float aspect) const;
+  friend bool operator==(const Camera&, const Camera&) = default;
 };
 
 struct Light {

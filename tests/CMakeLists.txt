@@ -41,3 +41,8 @@ set_tests_properties(BenchAndCompare PROPERTIES TIMEOUT 600)
 add_test(NAME Report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_test.sh $<TARGET_FILE:oitbench>
          ${CMAKE_SOURCE_DIR})
 set_tests_properties(Report PROPERTIES TIMEOUT 300 ENVIRONMENT OITBENCH_TEST_OUT=${CMAKE_BINARY_DIR})
+
+# The viewer under Xvfb: screenshot against render, every technique cycled without a leak.
+add_test(NAME Viewer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.sh $<TARGET_FILE:oitbench-view>
+         $<TARGET_FILE:oitbench>)
+set_tests_properties(Viewer PROPERTIES TIMEOUT 300)

@@ -1,0 +1,371 @@
+// oitbench-view: a window on the harness. Renders a scene with one technique through the same
+// Runner as the suite, shows the final image (or its difference from the reference, or the
+// depth complexity), orbits the camera, flips techniques and scenes, turns knobs, and shows
+// GPU ms per pass, memory, drops and error in the window title twice a second.
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "apps/oitbench-view/swapchain.hpp"
+#include "harness/run.hpp"
+#include "scenes/catalog.hpp"
+
+namespace oit::view {
+namespace {
+
+constexpr const char* kKeys = R"(Keys and mouse:
+  left drag        orbit the camera          scroll       zoom
+  T / shift+T      next / previous technique S / shift+S  next / previous scene
+  K                select the next knob      up / down    the selected knob up / down
+  D                difference from the reference (heat map; again: the image)
+  C                depth complexity (heat map; again: the image)
+  R                reset the camera          Q / escape   quit)";
+
+std::string glfw_error;
+
+enum class View { kImage, kDifference, kComplexity };
+
+ImageRGBA8 complexity_heatmap(const DepthComplexity& dc) {
+  ImageRGBA8 out{dc.extent.width, dc.extent.height, std::vector<uint8_t>(dc.counts.size() * 4)};
+  const float max = float(std::max(dc.max, 1u));
+  for (size_t i = 0; i < dc.counts.size(); ++i) {
+    // Dark blue through green to yellow as the fragment count grows; black where none.
+    const float t = float(dc.counts[i]) / max;
+    uint8_t* p = &out.pixels[i * 4];
+    p[0] = uint8_t(255 * std::clamp(2 * t - 1, 0.0f, 1.0f));
+    p[1] = dc.counts[i] ? uint8_t(64 + 191 * t) : 0;
+    p[2] = dc.counts[i] ? uint8_t(160 * (1 - t)) : 0;
+    p[3] = 255;
+  }
+  return out;
+}
+
+struct Orbit {
+  Vec3 target;
+  float yaw = 0, pitch = 0, distance = 1;
+  Camera base;
+  static Orbit from(const Camera& c) {
+    Orbit o{.target = c.target, .base = c};
+    const Vec3 d = c.eye - c.target;
+    o.distance = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+    o.yaw = std::atan2(d.x, d.z);
+    o.pitch = std::asin(std::clamp(d.y / o.distance, -1.0f, 1.0f));
+    return o;
+  }
+  Camera camera() const {
+    Camera c = base;
+    c.eye = target + Vec3{std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw)} * distance;
+    return c;
+  }
+};
+
+struct Options {
+  std::string scene = "quads", technique = "linked-list", screenshot, device;
+  std::vector<std::string> knobs;
+  uint32_t width = 1024, height = 768;
+  int frames = 0;
+  bool cycle = false, validate = false;
+};
+
+class Viewer {
+ public:
+  Viewer(const Options& o, GLFWwindow* window, const Gpu& gpu)
+      : o_(o), window_(window), gpu_(gpu), runner_(gpu) {
+    for (const SceneInfo& s : scene_catalog()) scenes_.push_back(s.name);
+    for (const TechniqueInfo& t : technique_registry()) techniques_.push_back(t.name);
+    scene_ = o.scene;
+    technique_ = o.cycle ? 0 : index_of(techniques_, o.technique, "technique");
+    Knobs given;
+    for (const std::string& kv : o.knobs) {
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos) throw std::invalid_argument(fmt::format("--knob '{}' is not name=value", kv));
+      given[kv.substr(0, eq)] = std::stoi(kv.substr(eq + 1));
+    }
+    knobs_[techniques_[technique_]] = resolve_knobs(find_technique(techniques_[technique_]), given);
+    glfwSetWindowUserPointer(window, this);
+    glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int mods) {
+      if (action != GLFW_RELEASE) static_cast<Viewer*>(glfwGetWindowUserPointer(w))->on_key(key, mods);
+    });
+    glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) {
+      auto* v = static_cast<Viewer*>(glfwGetWindowUserPointer(w));
+      if (v->orbit_) v->orbit_->distance *= float(std::pow(0.9, dy));
+      v->moved_ = true;
+    });
+  }
+
+  // Returns the process exit code.
+  int run() {
+    int frame = 0, technique_frames = 0;
+    auto last_title = std::chrono::steady_clock::now();
+    while (!glfwWindowShouldClose(window_)) {
+      glfwPollEvents();
+      track_mouse();
+      int w = 0, h = 0;
+      glfwGetFramebufferSize(window_, &w, &h);
+      if (w == 0 || h == 0) {  // minimized
+        glfwWaitEvents();
+        continue;
+      }
+      if (!swapchain_ || swapchain_->extent() != vk::Extent2D{uint32_t(w), uint32_t(h)}) {
+        swapchain_.reset();  // the old one goes first: one swapchain per surface at a time
+        swapchain_ = std::make_unique<Swapchain>(gpu_, vk::Extent2D{uint32_t(w), uint32_t(h)});
+        dirty_ = true;  // a new extent: every buffer of the technique is reallocated
+      }
+      if (moved_ && orbit_) dirty_ = true;
+      if (dirty_) open();
+      const ImageRGBA8 shown = render();
+      ++frame;
+      ++technique_frames;
+      const bool last = o_.frames > 0 && !o_.cycle && frame >= o_.frames;
+      ImageRGBA8 presented;
+      if (!swapchain_->present(shown, last && !o_.screenshot.empty() ? &presented : nullptr)) {
+        swapchain_.reset();
+        continue;
+      }
+      if (last && !o_.screenshot.empty()) {
+        write_image(presented, o_.screenshot);
+        std::cerr << fmt::format("oitbench-view: wrote {} ({}x{}, frame {})\n", o_.screenshot,
+                                 presented.width, presented.height, frame);
+      }
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_title > std::chrono::milliseconds(500) || last) {
+        update_title();
+        last_title = now;
+      }
+      if (last) break;
+      if (o_.cycle && technique_frames >= std::max(o_.frames, 1)) {
+        // Every technique once, each on a fresh session: what leaks would show at exit.
+        update_title();
+        if (size_t(technique_ + 1) == techniques_.size()) break;
+        select_technique(technique_ + 1);
+        technique_frames = 0;
+      }
+    }
+    session_.reset();
+    swapchain_.reset();
+    if (gpu_.validation_messages()) {
+      std::cerr << fmt::format("oitbench-view: error: {} validation messages\n", gpu_.validation_messages());
+      return 1;
+    }
+    return 0;
+  }
+
+ private:
+  static int index_of(const std::vector<std::string>& names, const std::string& name, const char* what) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) throw std::invalid_argument(fmt::format("unknown {} '{}'", what, name));
+    return int(it - names.begin());
+  }
+
+  Knobs& knobs() {
+    const std::string& t = techniques_[technique_];
+    if (!knobs_.count(t)) knobs_[t] = resolve_knobs(find_technique(t), {});
+    return knobs_[t];
+  }
+
+  void open() {
+    dirty_ = moved_ = false;
+    frames_.clear();
+    session_.reset();
+    error_.clear();
+    const vk::Extent2D e = swapchain_->extent();
+    try {
+      session_ = runner_.open({.scene = scene_, .technique = techniques_[technique_],
+                               .knobs = knobs(), .extent = {e.width, e.height, 1},
+                               .camera = orbit_ ? std::optional(orbit_->camera()) : std::nullopt});
+    } catch (const std::exception& ex) {
+      // A scene that cannot load or a technique the device cannot run: said, not fatal.
+      error_ = ex.what();
+      std::cerr << "oitbench-view: " << scene_ << " / " << techniques_[technique_] << ": " << error_ << "\n";
+    }
+  }
+
+  ImageRGBA8 render() {
+    const vk::Extent2D e = swapchain_->extent();
+    if (!session_) return {e.width, e.height, std::vector<uint8_t>(size_t(e.width) * e.height * 4, 40)};
+    frames_.push_back(session_->render(true));
+    if (frames_.size() > 16) frames_.erase(frames_.begin());
+    if (view_ == View::kDifference && session_->reference())
+      return difference_heatmap(session_->image(), *session_->reference());
+    if (view_ == View::kComplexity) return complexity_heatmap(session_->complexity());
+    return session_->image();
+  }
+
+  void update_title() {
+    std::string title = fmt::format("oitbench-view: {} / {}", scene_, techniques_[technique_]);
+    const Knobs& k = knobs();
+    if (!k.empty()) {
+      std::vector<std::string> parts;
+      int i = 0;
+      for (const auto& [name, value] : k)
+        parts.push_back(fmt::format("{}{}={}", i++ == knob_ % int(k.size()) ? "*" : "", name, value));
+      title += " [" + fmt::format("{}", fmt::join(parts, " ")) + "]";
+    }
+    if (!error_.empty()) {
+      title += " | " + error_;
+    } else if (session_ && !frames_.empty()) {
+      const Result r = session_->finish(frames_);
+      std::vector<std::string> passes;
+      for (const PassTime& p : r.passes) passes.push_back(fmt::format("{} {:.2f}", p.name, p.ms));
+      title += fmt::format(" | {:.2f} ms ({}) | {} | dropped {}", r.gpu_ms, fmt::join(passes, ", "),
+                           format_bytes(r.memory.total()), r.stats.dropped);
+      if (r.error)
+        title += fmt::format(" | rmse {:.4f} max {:.0f}/255", r.error->rms, r.error->max * 255);
+      title += view_ == View::kDifference ? " | difference" : view_ == View::kComplexity ? " | complexity" : "";
+      frames_.clear();
+    }
+    glfwSetWindowTitle(window_, title.c_str());
+    if (o_.frames > 0) std::cerr << title << "\n";  // scripted runs: progress on stderr
+  }
+
+  void select_technique(int i) {
+    technique_ = (i + int(techniques_.size())) % int(techniques_.size());
+    knob_ = 0;
+    dirty_ = true;
+  }
+
+  void on_key(int key, int mods) {
+    const bool shift = mods & GLFW_MOD_SHIFT;
+    switch (key) {
+      case GLFW_KEY_T: select_technique(technique_ + (shift ? -1 : 1)); break;
+      case GLFW_KEY_S: {
+        int i = 0;
+        const auto it = std::find(scenes_.begin(), scenes_.end(), scene_.substr(0, scene_.find(':')));
+        if (it != scenes_.end()) i = int(it - scenes_.begin());
+        scene_ = scenes_[(i + (shift ? -1 : 1) + scenes_.size()) % scenes_.size()];
+        orbit_.reset();
+        dirty_ = true;
+        break;
+      }
+      case GLFW_KEY_K: ++knob_; break;
+      case GLFW_KEY_UP:
+      case GLFW_KEY_DOWN: turn_knob(key == GLFW_KEY_UP); break;
+      case GLFW_KEY_D: view_ = view_ == View::kDifference ? View::kImage : View::kDifference; break;
+      case GLFW_KEY_C: view_ = view_ == View::kComplexity ? View::kImage : View::kComplexity; break;
+      case GLFW_KEY_R: orbit_.reset(); dirty_ = true; break;
+      case GLFW_KEY_Q:
+      case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window_, GLFW_TRUE); break;
+      default: break;
+    }
+    update_title();
+  }
+
+  void turn_knob(bool up) {
+    Knobs& k = knobs();
+    if (k.empty()) return;
+    auto it = std::next(k.begin(), knob_ % int(k.size()));
+    const TechniqueInfo& info = find_technique(techniques_[technique_]);
+    const Knob& spec = *std::find_if(info.knobs.begin(), info.knobs.end(),
+                                     [&](const Knob& kb) { return kb.name == it->first; });
+    const int v = it->second;
+    it->second = std::clamp(up ? (v == 0 ? 1 : v * 2) : v / 2, spec.min, spec.max);
+    dirty_ = it->second != v;
+  }
+
+  void track_mouse() {
+    double x = 0, y = 0;
+    glfwGetCursorPos(window_, &x, &y);
+    if (glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && dragging_) {
+      if (x != mouse_x_ || y != mouse_y_) {
+        if (!orbit_) orbit_ = Orbit::from(runner_.scene(scene_).camera);
+        orbit_->yaw -= float(x - mouse_x_) * 0.01f;
+        orbit_->pitch = std::clamp(orbit_->pitch + float(y - mouse_y_) * 0.01f, -1.5f, 1.5f);
+        moved_ = true;
+      }
+    }
+    dragging_ = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    mouse_x_ = x;
+    mouse_y_ = y;
+  }
+
+  const Options& o_;
+  GLFWwindow* window_;
+  const Gpu& gpu_;
+  Runner runner_;
+  std::unique_ptr<Swapchain> swapchain_;
+  std::unique_ptr<Runner::Session> session_;
+  std::vector<Runner::Frame> frames_;
+  std::vector<std::string> scenes_, techniques_;
+  std::map<std::string, Knobs> knobs_;
+  std::string scene_, error_;
+  int technique_ = 0, knob_ = 0;
+  View view_ = View::kImage;
+  std::optional<Orbit> orbit_;
+  bool dirty_ = true, moved_ = false, dragging_ = false;
+  double mouse_x_ = 0, mouse_y_ = 0;
+};
+
+int run(const Options& o) {
+  glfwSetErrorCallback([](int, const char* message) { glfw_error = message; });
+  if (!glfwInit())
+    throw DeviceError(fmt::format("cannot open a window: {} (no display? run under xvfb-run)", glfw_error));
+  struct Terminate {
+    ~Terminate() { glfwTerminate(); }
+  } terminate;
+  if (!glfwVulkanSupported()) throw DeviceError("GLFW finds no Vulkan loader for windows");
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+  GLFWwindow* window = glfwCreateWindow(int(o.width), int(o.height), "oitbench-view", nullptr, nullptr);
+  if (!window) throw DeviceError(fmt::format("cannot create a window: {}", glfw_error));
+  struct Destroy {
+    GLFWwindow* w;
+    ~Destroy() { glfwDestroyWindow(w); }
+  } destroy{window};
+  uint32_t count = 0;
+  const char** names = glfwGetRequiredInstanceExtensions(&count);
+  GpuOptions g{.device = o.device, .validation = o.validate};
+  for (uint32_t i = 0; i < count; ++i) g.instance_extensions.emplace_back(names[i]);
+  g.make_surface = [window](VkInstance instance) {
+    VkSurfaceKHR surface = VK_NULL_HANDLE;
+    if (const VkResult r = glfwCreateWindowSurface(instance, window, nullptr, &surface); r != VK_SUCCESS)
+      throw DeviceError(fmt::format("cannot make a Vulkan surface for the window: {} ({})",
+                                    vk::to_string(vk::Result(r)), glfw_error));
+    return surface;
+  };
+  int code = 0;
+  {
+    Gpu gpu(g);
+    std::cerr << fmt::format("oitbench-view: {} ({})\n", gpu.info().name, gpu.info().driver);
+    Viewer viewer(o, window, gpu);
+    code = viewer.run();
+  }
+  return code;
+}
+
+}  // namespace
+}  // namespace oit::view
+
+int main(int argc, char** argv) {
+  oit::view::Options o;
+  CLI::App app{"oitbench-view: look at a scene through any oitbench technique"};
+  app.add_option("--scene", o.scene, "scene spec (see 'oitbench list')")->capture_default_str();
+  app.add_option("--technique", o.technique, "technique name")->capture_default_str();
+  app.add_option("--knob", o.knobs, "technique knob as name=value; repeatable");
+  app.add_option("--width", o.width, "window width")->capture_default_str()->check(CLI::Range(16u, 16384u));
+  app.add_option("--height", o.height, "window height")->capture_default_str()->check(CLI::Range(16u, 16384u));
+  app.add_option("--screenshot", o.screenshot, "after --frames frames, write the last presented image");
+  app.add_option("--frames", o.frames, "frames to render, then exit (0: until closed); with --cycle, per technique")
+      ->check(CLI::Range(0, 100000));
+  app.add_flag("--cycle", o.cycle, "render every technique in turn (from the first), then exit");
+  app.add_option("--device", o.device, "Vulkan device whose name contains this");
+  app.add_flag("--validate", o.validate, "Khronos validation with synchronization validation");
+  app.footer(oit::view::kKeys);
+  try {
+    app.parse(argc, argv);
+    if (!o.screenshot.empty() && o.frames == 0) o.frames = 1;
+    return oit::view::run(o);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "oitbench-view: error: " << e.what() << "\n";
+    return 1;
+  }
+}

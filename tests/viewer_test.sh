@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# oitbench-view under Xvfb on lavapipe: its screenshot after 30 frames matches `oitbench render`
+# of the same view within 1/255, and cycling through every technique with validation on ends
+# with no validation message (none at exit: nothing leaked). Usage: viewer_test.sh VIEW OITBENCH
+set -euo pipefail
+view="$1"
+oitbench="$2"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+xvfb() { xvfb-run -a -s "-screen 0 1280x1024x24" "$@"; }
+
+xvfb "$view" --scene quads --technique linked-list --width 320 --height 240 \
+  --screenshot "$work/v.png" --frames 30 --validate 2>"$work/view.log" ||
+  { cat "$work/view.log"; exit 1; }
+"$oitbench" render --scene quads --technique linked-list --width 320 --height 240 \
+  --out "$work/r.png" >/dev/null
+/usr/bin/python3 - "$work/v.png" "$work/r.png" <<'PY'
+import sys
+import numpy as np
+from PIL import Image
+v, r = (np.asarray(Image.open(p).convert("RGBA"), dtype=np.int16) for p in sys.argv[1:])
+assert v.shape == r.shape, (v.shape, r.shape)
+worst = int(np.abs(v - r).max())
+print(f"viewer screenshot against render: max difference {worst}/255")
+assert worst <= 1, worst
+assert (r[..., :3].max() > 0), "blank render"
+PY
+if grep -q "^validation:" "$work/view.log"; then cat "$work/view.log"; exit 1; fi
+
+xvfb "$view" --scene quads --cycle --frames 2 --width 160 --height 120 --validate \
+  2>"$work/cycle.log" || { cat "$work/cycle.log"; exit 1; }
+if grep -q "^validation:" "$work/cycle.log"; then
+  echo "FAIL: validation messages while cycling"; cat "$work/cycle.log"; exit 1
+fi
+techniques=$("$oitbench" list --json | /usr/bin/python3 -c "import json,sys; print(len(json.load(sys.stdin)['techniques']))")
+seen=$(grep -c "^oitbench-view: quads / " "$work/cycle.log" | tr -d ' ')
+shown=$(grep "^oitbench-view: quads / " "$work/cycle.log" | sed 's|^oitbench-view: quads / \([a-z-]*\).*|\1|' | sort -u | wc -l)
+[ "$shown" -eq "$techniques" ] || { echo "FAIL: cycled $shown of $techniques techniques"; cat "$work/cycle.log"; exit 1; }
+echo "viewer: screenshot matches render; cycled $shown techniques ($seen title updates), no validation message"
+
+# No display: a clear error, not a crash.
+if DISPLAY= WAYLAND_DISPLAY= "$view" --frames 1 2>"$work/nodisplay.log"; then
+  echo "FAIL: viewer ran without a display"; exit 1
+fi
+grep -q "oitbench-view: error: cannot open a window" "$work/nodisplay.log" ||
+  { cat "$work/nodisplay.log"; exit 1; }
