@@ -32,6 +32,7 @@ void set_counters(benchmark::State& state, const Result& r) {
   for (const PassTime& p : r.passes) c["pass_" + counter_name(p.name) + "_ms"] = p.ms;
   c["bytes"] = double(r.memory.total());
   for (const auto& [purpose, bytes] : r.memory.items) c["bytes_" + counter_name(purpose)] += double(bytes);
+  c["bytes_shared"] = double(r.shared_memory.total());  // scene and frame targets (MSAA ones too)
   c["bytes_per_fragment"] = r.stats.stored ? double(r.memory.total()) / double(r.stats.stored) : 0.0;
   c["fragments"] = double(r.scene_stats.fragments);
   c["stored"] = double(r.stats.stored);

@@ -30,14 +30,26 @@ DepthComplexity measure_depth_complexity(const Gpu& gpu, const SceneGpu& scene,
   Buffer readback = make_buffer(gpu, extent.pixels() * sizeof(uint32_t),
                                 vk::BufferUsageFlagBits::eTransferDst, "depth complexity readback",
                                 MemoryUse::kReadback);
-  DescriptorSet set(gpu, {binding(OIT_BINDING_COMPLEXITY_COUNTS, vk::DescriptorType::eStorageImage,
-                                  vk::ShaderStageFlagBits::eFragment)});
+  const bool multisampled = extent.samples > 1;
+  const auto frag = vk::ShaderStageFlagBits::eFragment;
+  std::vector bindings{binding(OIT_BINDING_COMPLEXITY_COUNTS, vk::DescriptorType::eStorageImage, frag)};
+  // Declared only where written: llvmpipe crashes binding a set with an unwritten sampler.
+  if (multisampled)
+    bindings.push_back(binding(OIT_BINDING_COMPLEXITY_DEPTH, vk::DescriptorType::eCombinedImageSampler, frag));
+  DescriptorSet set(gpu, std::move(bindings));
   set.write(OIT_BINDING_COMPLEXITY_COUNTS, counts, vk::ImageLayout::eGeneral);
+  const vk::raii::Sampler sampler = make_nearest_sampler(gpu);
+  if (multisampled)
+    set.write(OIT_BINDING_COMPLEXITY_DEPTH, targets.depth, vk::ImageLayout::eDepthReadOnlyOptimal,
+              *sampler);
+  // One sample: the depth attachment's early test. More: the shader's per-sample test, as the
+  // multisampled captures do (record_capture_pass).
   const Pipeline count = make_graphics_pipeline(
-      gpu, {.fragment = "harness/complexity.frag",
+      gpu, {.fragment = multisampled ? "harness/complexity_ms.frag" : "harness/complexity.frag",
             .set_layouts = {scene.frame_layout(), set.layout()},
-            .depth_format = kDepthFormat,
-            .depth_test = true});
+            .depth_format = multisampled ? vk::Format::eUndefined : kDepthFormat,
+            .depth_test = !multisampled,
+            .samples = extent.samples});
   PassTimer timer(gpu, 4);
 
   gpu.submit_and_wait([&](vk::CommandBuffer cmd) {
@@ -45,12 +57,7 @@ DepthComplexity measure_depth_complexity(const Gpu& gpu, const SceneGpu& scene,
     const FrameContext ctx{cmd, gpu, scene, targets, extent};
     opaque.record(ctx, timer);
     clear_storage_image(cmd, counts, 0, vk::PipelineStageFlagBits2::eFragmentShader);
-    begin_rendering(cmd, extent.size(), {}, DepthTarget{.image = &targets.depth});
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *count);
-    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *count.layout, OIT_SET_TECHNIQUE,
-                           set.set(), nullptr);
-    scene.draw(cmd, *count.layout, true);
-    cmd.endRendering();
+    record_capture_pass(ctx, count, set.set());
     image_barrier(cmd, counts, vk::ImageLayout::eGeneral, vk::ImageLayout::eTransferSrcOptimal,
                   vk::PipelineStageFlagBits2::eFragmentShader,
                   vk::AccessFlagBits2::eShaderStorageWrite, vk::PipelineStageFlagBits2::eCopy,

@@ -101,36 +101,68 @@ MemoryReport SceneGpu::memory() const {
   return r;
 }
 
-FrameTargets::FrameTargets(const Gpu& gpu, Extent extent)
-    : color(make_image(gpu, kColorFormat, extent.size(),
-                       vk::ImageUsageFlagBits::eColorAttachment |
-                           vk::ImageUsageFlagBits::eTransferSrc |
-                           vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eStorage,
-                       "opaque color")),
-      depth(make_image(gpu, kDepthFormat, extent.size(),
-                       vk::ImageUsageFlagBits::eDepthStencilAttachment |
-                           vk::ImageUsageFlagBits::eSampled,
-                       "opaque depth")) {
-  if (extent.samples != 1)
-    throw DeviceError(fmt::format("{} samples per pixel requested; only 1 is supported so far",
-                                  extent.samples));
+void check_samples(const Gpu& gpu, uint32_t samples) {
+  if (samples != 1 && samples != 2 && samples != 4 && samples != 8)
+    throw DeviceError(fmt::format("{} samples per pixel: oitbench takes 1, 2, 4 or 8", samples));
+  if (samples == 1) return;
+  const auto& l = gpu.limits();
+  const auto bit = vk::SampleCountFlagBits(samples);
+  if (!(l.framebufferColorSampleCounts & bit) || !(l.framebufferDepthSampleCounts & bit) ||
+      !(l.sampledImageDepthSampleCounts & bit) || !(l.framebufferNoAttachmentsSampleCounts & bit))
+    throw DeviceError(fmt::format("{} cannot render {} samples per pixel", gpu.info().name, samples));
+  if (!l.standardSampleLocations)
+    throw DeviceError(fmt::format("{} lacks the standard sample positions", gpu.info().name));
+}
+
+FrameTargets::FrameTargets(const Gpu& gpu, Extent extent) : samples(extent.samples) {
+  check_samples(gpu, samples);
+  using Usage = vk::ImageUsageFlagBits;
+  // Storage on a multisampled image would need shaderStorageImageMultisample; nothing uses it.
+  color = make_image(gpu, kColorFormat, extent.size(),
+                     Usage::eColorAttachment | Usage::eTransferSrc | Usage::eSampled |
+                         (samples == 1 ? Usage::eStorage : Usage{}),
+                     samples == 1 ? "opaque color" : "multisampled color", 0, samples);
+  depth = make_image(gpu, kDepthFormat, extent.size(),
+                     Usage::eDepthStencilAttachment | Usage::eSampled,
+                     samples == 1 ? "opaque depth" : "multisampled depth", 0, samples);
+  if (samples > 1)
+    resolved = make_image(gpu, kColorFormat, extent.size(),
+                          Usage::eTransferDst | Usage::eTransferSrc | Usage::eSampled, "resolved color");
 }
 
 MemoryReport FrameTargets::memory() const {
   MemoryReport r;
   r.add(color);
   r.add(depth);
+  if (samples > 1) r.add(resolved);
   return r;
 }
 
 void record_capture_pass(const FrameContext& ctx, const Pipeline& pipeline,
                          vk::DescriptorSet technique_set) {
-  begin_rendering(ctx.cmd, ctx.extent.size(), {}, DepthTarget{.image = &ctx.targets.depth});
+  using Stage = vk::PipelineStageFlagBits2;
+  using Access = vk::AccessFlagBits2;
+  const bool multisampled = ctx.targets.samples > 1;
+  // Multisampled: no depth attachment; the shader tests each sample against the opaque depth
+  // itself (common/msaa.glsl), reading it as a texture.
+  if (multisampled)
+    image_barrier(ctx.cmd, ctx.targets.depth, vk::ImageLayout::eDepthAttachmentOptimal,
+                  vk::ImageLayout::eDepthReadOnlyOptimal, Stage::eLateFragmentTests,
+                  Access::eDepthStencilAttachmentWrite, Stage::eFragmentShader,
+                  Access::eShaderSampledRead);
+  begin_rendering(ctx.cmd, ctx.extent.size(), {},
+                  multisampled ? std::nullopt
+                               : std::optional(DepthTarget{.image = &ctx.targets.depth}));
   ctx.cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline);
   ctx.cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pipeline.layout,
                              OIT_SET_TECHNIQUE, technique_set, nullptr);
   ctx.scene.draw(ctx.cmd, *pipeline.layout, true);
   ctx.cmd.endRendering();
+  if (multisampled)
+    image_barrier(ctx.cmd, ctx.targets.depth, vk::ImageLayout::eDepthReadOnlyOptimal,
+                  vk::ImageLayout::eDepthAttachmentOptimal, Stage::eFragmentShader, {},
+                  Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
+                  Access::eDepthStencilAttachmentRead | Access::eDepthStencilAttachmentWrite);
 }
 
 void record_composite_pass(const FrameContext& ctx, const Pipeline& pipeline,
@@ -151,7 +183,8 @@ OpaquePass::OpaquePass(const Gpu& gpu, const SceneGpu& scene)
                                              .blends = {blend_none()},
                                              .depth_format = kDepthFormat,
                                              .depth_test = true,
-                                             .depth_write = true})) {}
+                                             .depth_write = true,
+                                             .samples = scene.samples()})) {}
 
 void OpaquePass::record(const FrameContext& ctx, PassTimer& timer) const {
   const vk::CommandBuffer cmd = ctx.cmd;

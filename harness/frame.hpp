@@ -5,7 +5,8 @@
 // COLOR_ATTACHMENT_OPTIMAL and `targets.depth` the opaque depth in DEPTH_ATTACHMENT_OPTIMAL, both
 // visible to fragment tests, fragment shaders and color attachment access. On exit the
 // technique's composite is in `targets.color`, still COLOR_ATTACHMENT_OPTIMAL, and depth is left
-// in DEPTH_ATTACHMENT_OPTIMAL.
+// in DEPTH_ATTACHMENT_OPTIMAL. With samples > 1 both are multisampled, and pipelines that render
+// with them take samples = targets.samples; the harness resolves color afterwards.
 #pragma once
 
 #include <cstdint>
@@ -26,8 +27,7 @@ namespace oit {
 inline constexpr vk::Format kColorFormat = vk::Format::eR8G8B8A8Unorm;
 inline constexpr vk::Format kDepthFormat = vk::Format::eD32Sfloat;
 
-// The frame description: anti-aliasing is part of it from the start (samples), even while only
-// one sample per pixel is supported.
+// The frame description: size and samples per pixel (1, 2, 4 or 8 where the device has them).
 struct Extent {
   uint32_t width = 1024, height = 768, samples = 1;
   vk::Extent2D size() const { return {width, height}; }
@@ -54,6 +54,7 @@ class SceneGpu {
   const shaderio::FrameData& frame_data() const { return data_; }
   MemoryReport memory() const;
   size_t draw_count(bool transparent) const;
+  uint32_t samples() const { return data_.extent.z; }
 
  private:
   Buffer vertices_, indices_, frame_;
@@ -62,12 +63,22 @@ class SceneGpu {
   shaderio::FrameData data_{};
 };
 
+// With samples > 1, color and depth are multisampled (the opaque pass renders them, techniques
+// composite into color per sample or per pixel) and the harness resolves color into `resolved`
+// after the technique: the final image.
 struct FrameTargets {
   FrameTargets(const Gpu& gpu, Extent extent);
-  Image color;  // opaque color, then the final composite
-  Image depth;  // opaque depth, read-only for transparent passes
+  uint32_t samples = 1;
+  Image color;     // opaque color, then the composite
+  Image depth;     // opaque depth, read-only for transparent passes
+  Image resolved;  // samples > 1: the resolved color
+  const Image& final_color() const { return samples > 1 ? resolved : color; }
   MemoryReport memory() const;
 };
+
+// Throws DeviceError unless the device renders and samples color and depth at this count with
+// the standard sample positions (which shaders/common/msaa.glsl and the CPU reference assume).
+void check_samples(const Gpu& gpu, uint32_t samples);
 
 struct FrameContext {
   vk::CommandBuffer cmd;

@@ -74,7 +74,7 @@ Buffer make_buffer(const Gpu& gpu, vk::DeviceSize size, vk::BufferUsageFlags usa
 }
 
 Image make_image(const Gpu& gpu, vk::Format format, vk::Extent2D extent, vk::ImageUsageFlags usage,
-                 std::string purpose, uint32_t array_layers) {
+                 std::string purpose, uint32_t array_layers, uint32_t samples) {
   const auto& limits = gpu.limits();
   if (extent.width == 0 || extent.height == 0 || extent.width > limits.maxImageDimension2D ||
       extent.height > limits.maxImageDimension2D)
@@ -86,6 +86,7 @@ Image make_image(const Gpu& gpu, vk::Format format, vk::Extent2D extent, vk::Ima
                                   limits.maxImageArrayLayers));
   Image img;
   img.layers = layers;
+  img.samples = samples;
   img.format = format;
   img.extent = extent;
   img.purpose = std::move(purpose);
@@ -97,7 +98,7 @@ Image make_image(const Gpu& gpu, vk::Format format, vk::Extent2D extent, vk::Ima
                                              .extent = {extent.width, extent.height, 1},
                                              .mipLevels = 1,
                                              .arrayLayers = layers,
-                                             .samples = vk::SampleCountFlagBits::e1,
+                                             .samples = vk::SampleCountFlagBits(samples),
                                              .tiling = vk::ImageTiling::eOptimal,
                                              .usage = usage,
                                              .initialLayout = vk::ImageLayout::eUndefined});

@@ -39,6 +39,7 @@ struct Image {
   vk::Extent2D extent;
   vk::ImageAspectFlags aspect;
   uint32_t layers = 1;  // array layers, all in its one view
+  uint32_t samples = 1;
   vk::DeviceSize bytes = 0;
   std::string purpose;
   vk::Image operator*() const { return *image; }
@@ -53,7 +54,7 @@ Buffer make_buffer(const Gpu& gpu, vk::DeviceSize size, vk::BufferUsageFlags usa
                    std::string purpose, MemoryUse use = MemoryUse::kDevice);
 // array_layers: 0 for a plain 2D image, else a 2D array image (and view) of that many layers.
 Image make_image(const Gpu& gpu, vk::Format format, vk::Extent2D extent, vk::ImageUsageFlags usage,
-                 std::string purpose, uint32_t array_layers = 0);
+                 std::string purpose, uint32_t array_layers = 0, uint32_t samples = 1);
 
 std::string format_bytes(vk::DeviceSize bytes);
 

@@ -113,7 +113,7 @@ Pipeline make_graphics_pipeline(const Gpu& gpu, const GraphicsPipelineDesc& d) {
                                                         .frontFace = vk::FrontFace::eCounterClockwise,
                                                         .lineWidth = 1.0f};
   const vk::PipelineMultisampleStateCreateInfo multisample{
-      .rasterizationSamples = vk::SampleCountFlagBits::e1};
+      .rasterizationSamples = vk::SampleCountFlagBits(d.samples)};
   const vk::PipelineDepthStencilStateCreateInfo depth{.depthTestEnable = d.depth_test,
                                                       .depthWriteEnable = d.depth_write,
                                                       .depthCompareOp = d.depth_compare};

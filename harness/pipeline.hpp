@@ -37,6 +37,7 @@ struct GraphicsPipelineDesc {
   vk::CompareOp depth_compare = vk::CompareOp::eLess;
   SpecConstants fragment_constants;
   std::optional<vk::LogicOp> logic_op;  // for every attachment; needs the logicOp feature
+  uint32_t samples = 1;                 // rasterization samples: the frame's, for its targets
 };
 
 struct Pipeline {

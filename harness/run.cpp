@@ -136,13 +136,37 @@ Runner::Frame Runner::Session::render(bool read_back) {
   const FrameContext ctx{cmd, gpu_, prepared_.gpu, targets, extent};
   prepared_.opaque.record(ctx, timer_);
   technique_->record(ctx, timer_);
-  if (read_back) {
+  using Stage = vk::PipelineStageFlagBits2;
+  using Access = vk::AccessFlagBits2;
+  if (targets.samples > 1) {
+    // The multisample resolve is part of the frame, and timed as such.
+    auto scope = timer_.scope(cmd, "sample resolve");
     image_barrier(cmd, targets.color, vk::ImageLayout::eColorAttachmentOptimal,
+                  vk::ImageLayout::eTransferSrcOptimal, Stage::eColorAttachmentOutput,
+                  Access::eColorAttachmentWrite, Stage::eResolve, Access::eTransferRead);
+    image_barrier(cmd, targets.resolved, vk::ImageLayout::eUndefined,
+                  vk::ImageLayout::eTransferDstOptimal, Stage::eCopy, {}, Stage::eResolve,
+                  Access::eTransferWrite);
+    const vk::ImageSubresourceLayers layer{vk::ImageAspectFlagBits::eColor, 0, 0, 1};
+    cmd.resolveImage(*targets.color, vk::ImageLayout::eTransferSrcOptimal, *targets.resolved,
+                     vk::ImageLayout::eTransferDstOptimal,
+                     vk::ImageResolve{.srcSubresource = layer, .dstSubresource = layer,
+                                      .extent = {extent.width, extent.height, 1}});
+    // Back to the contract's layout for the next frame's opaque pass (which discards it).
+    image_barrier(cmd, targets.color, vk::ImageLayout::eTransferSrcOptimal,
+                  vk::ImageLayout::eColorAttachmentOptimal, Stage::eResolve, {},
+                  Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite);
+  }
+  if (read_back) {
+    const bool resolved = targets.samples > 1;
+    image_barrier(cmd, targets.final_color(),
+                  resolved ? vk::ImageLayout::eTransferDstOptimal
+                           : vk::ImageLayout::eColorAttachmentOptimal,
                   vk::ImageLayout::eTransferSrcOptimal,
-                  vk::PipelineStageFlagBits2::eColorAttachmentOutput,
-                  vk::AccessFlagBits2::eColorAttachmentWrite, vk::PipelineStageFlagBits2::eCopy,
-                  vk::AccessFlagBits2::eTransferRead);
-    cmd.copyImageToBuffer(*targets.color, vk::ImageLayout::eTransferSrcOptimal, *readback_,
+                  resolved ? Stage::eResolve : Stage::eColorAttachmentOutput,
+                  resolved ? Access::eTransferWrite : Access::eColorAttachmentWrite, Stage::eCopy,
+                  Access::eTransferRead);
+    cmd.copyImageToBuffer(*targets.final_color(), vk::ImageLayout::eTransferSrcOptimal, *readback_,
                           vk::BufferImageCopy{
                               .imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
                               .imageExtent = {extent.width, extent.height, 1}});

@@ -1,6 +1,6 @@
 // An independent software rasterizer for small test scenes. It exists to prove the GPU
 // reference right, so it shares no code with the GPU path beyond the scene model: half-space
-// rasterization at pixel centers with the top-left rule on 8-bit subpixel-snapped vertices,
+// rasterization at pixel centers (or sample positions) with the top-left rule on 8-bit subpixel-snapped vertices,
 // perspective-correct attributes, screen-linear depth, the shading formula of
 // shaders/common/shading.glsl, an exact sort on (depth, color) and the front-to-back composite.
 #pragma once
@@ -18,6 +18,10 @@ struct CpuFrame {
   std::vector<uint32_t> depth_complexity;  // transparent fragments per pixel
 };
 
-CpuFrame render_cpu_reference(const Scene& scene, uint32_t width, uint32_t height);
+// samples > 1: coverage and depth at Vulkan's standard sample positions, shading at the pixel
+// center, each sample composited from the fragments covering it (sorted by center depth, as
+// GPU lists are), and the samples averaged.
+CpuFrame render_cpu_reference(const Scene& scene, uint32_t width, uint32_t height,
+                              uint32_t samples = 1);
 
 }  // namespace oit

@@ -6,6 +6,11 @@
 #include <fmt/format.h>
 
 namespace oit {
+
+void require_single_sample(const TechniqueSetup& setup, const std::string& why) {
+  if (setup.extent.samples > 1)
+    throw UnsupportedError(fmt::format("not supported at {} samples: {}", setup.extent.samples, why));
+}
 namespace {
 
 std::vector<TechniqueInfo>& registry() {

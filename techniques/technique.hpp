@@ -61,6 +61,14 @@ class Technique {
   virtual TechniqueStats collect(const Gpu& gpu) = 0;
 };
 
+// Thrown by allocate() when the technique cannot run at the frame's sample count: the message
+// starts "not supported at N samples", and reports count it as unsupported, not as a failure.
+struct UnsupportedError : DeviceError {
+  using DeviceError::DeviceError;
+};
+// Throws UnsupportedError unless the frame has one sample per pixel.
+void require_single_sample(const TechniqueSetup& setup, const std::string& why);
+
 struct TechniqueInfo {
   std::string name;
   std::string summary;

@@ -11,6 +11,7 @@ add_executable(oitbench_tests
   technique_arrays.cpp
   technique_peeling.cpp
   technique_bucket_peeling.cpp
+  technique_msaa.cpp
   cli.cpp)
 target_link_libraries(oitbench_tests PRIVATE oit_run oit_techniques oit_scenes oit_reference
                       GTest::gtest)

@@ -22,8 +22,9 @@ void add_extent_options(CLI::App& app, ExtentOptions& o) {
   app.add_option("--height", o.height, "image height in pixels")
       ->check(CLI::Range(1u, 16384u))
       ->capture_default_str();
-  app.add_option("--samples", o.samples, "samples per pixel (only 1 so far)")
-      ->check(CLI::IsMember({1u}))
+  app.add_option("--samples", o.samples,
+                 "samples per pixel (MSAA); techniques that cannot say 'not supported'")
+      ->check(CLI::IsMember({1u, 2u, 4u, 8u}))
       ->capture_default_str();
 }
 

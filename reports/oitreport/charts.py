@@ -279,3 +279,53 @@ def gallery(runs, out_dir):
             out.append((scene_key, ref_file, items))
         return run.device, out
     return None, []
+
+
+def aa_edges(runs, out_dir, samples=4):
+    """Per talk scene: an edge crop of the linked list at one sample, at `samples` resolved per
+    sample and per pixel, and the per-pixel minus per-sample difference (the gallery's AA view)."""
+    charts = []
+    for run in runs:
+        if not run.artifacts:
+            continue
+        for label, scene in TALK_SCENES:
+            names = {"1 sample": f"{scene}/linked-list/1024x768",
+                     f"{samples} samples, per sample": f"{scene}/linked-list/1024x768x{samples}",
+                     f"{samples} samples, per pixel":
+                         f"{scene}/linked-list/per_pixel_resolve:1/1024x768x{samples}"}
+            paths = {k: run.image_for(v) for k, v in names.items()}
+            if not all(paths.values()):
+                continue
+            imgs = {k: np.asarray(Image.open(p).convert("RGB"), dtype=np.float32) / 255
+                    for k, p in paths.items()}
+            one, per_sample, per_pixel = imgs.values()
+            # The crop: around the pixel where anti-aliasing changes the image most.
+            change = np.abs(per_sample - one).max(axis=2)
+            h, w = change.shape
+            y, x = np.unravel_index(np.argmax(change), change.shape)
+            cw, ch = 48, 36
+            x0, y0 = int(np.clip(x - cw // 2, 0, w - cw)), int(np.clip(y - ch // 2, 0, h - ch))
+            crop = lambda a: a[y0:y0 + ch, x0:x0 + cw]  # noqa: E731
+            chart = Chart(f"aa-edges-{slug(run.device)}-{scene}",
+                          f"Anti-aliasing, edge crop: {label}, {run.device}",
+                          f"Linked list, {cw}x{ch} pixels at ({x0}, {y0}) of 1024x768, where "
+                          f"{samples} samples change the image most; right: per pixel minus per "
+                          f"sample, 16/255 or more at full scale.")
+            fig, axes = plt.subplots(1, 4, figsize=(14, 3.2))
+            for ax, (name, img) in zip(axes, imgs.items()):
+                ax.imshow(crop(img), interpolation="nearest")
+                ax.set_title(name)
+            diff = np.abs(per_pixel - per_sample).max(axis=2)
+            im = axes[3].imshow(crop(diff) * 255 / 16, cmap="inferno", vmin=0, vmax=1,
+                                interpolation="nearest")
+            axes[3].set_title(f"|per pixel - per sample| (max {255 * diff.max():.0f}/255)")
+            for ax in axes:
+                ax.set_xlabel("x (pixels)")
+                ax.set_ylabel("y (pixels)")
+                ax.grid(False)
+            fig.colorbar(im, ax=axes[3], label="difference (x16/255)")
+            fig.suptitle(chart.title)
+            charts.append(save(fig, out_dir, chart))
+        if charts:
+            break
+    return charts

@@ -42,6 +42,16 @@ class Row(dict):
         return bool(self.get("error_occurred"))
 
     @property
+    def unsupported(self):
+        """The technique said it cannot run at this sample count: data, not a failure."""
+        return self.failed and self.get("error_message", "").startswith("not supported")
+
+    @property
+    def samples(self):
+        parts = self["extent"].split("x")
+        return int(parts[2]) if len(parts) > 2 else 1
+
+    @property
     def knob_text(self):
         return ",".join(f"{k}={v}" for k, v in self["knobs"].items())
 

@@ -20,6 +20,8 @@ def build(runs, out_dir):
         "talk": tables.talk_table(talk_runs),
         "extra": tables.talk_table(talk_runs, extra=True),
         "memory": tables.memory_table(talk_runs),
+        "aa": tables.aa_table(talk_runs),
+        "aa_charts": charts.aa_edges(runs, out_dir),
         "pareto": charts.speed_accuracy(runs, out_dir),
         "layers": charts.layers(runs, out_dir),
         "scaling": charts.scaling(runs, out_dir),
@@ -43,7 +45,10 @@ def markdown(s):
            "## Our extra rows\n", "Techniques the talk's table does not have, same frame.\n",
            s["extra"].markdown(),
            "## Memory per technique\n", "The technique's own buffers and images (not the scene "
-           "or the opaque targets), and per fragment it stored.\n", s["memory"].markdown()]
+           "or the opaque targets), and per fragment it stored.\n", s["memory"].markdown(),
+           "## The cost of anti-aliasing\n", s["aa"].note + "\n", s["aa"].markdown()]
+    for c in s["aa_charts"]:
+        out.append(f"![{c.title}]({c.png})\n\n{c.caption} ([SVG]({c.svg}))\n")
 
     def chart_section(title, items, empty):
         out.append(f"## {title}\n")

@@ -18,11 +18,14 @@ class Table:
         return "\n".join(lines) + "\n"
 
 
-def default_row(runs, device, technique, scene, prefer_extent="1024x768"):
-    """The entry of a technique on a scene with default knobs; the preferred extent first."""
+def default_row(runs, device, technique, scene, prefer_extent="1024x768", knobs=None,
+                samples=1, failed=False):
+    """The entry of a technique on a scene with default knobs (or these), one sample per pixel
+    (or these), the preferred extent first; with `failed`, failed entries too."""
     picks = [r for run in runs if run.device == device for r in run.rows
              if r["technique"] == technique and r["scene"] == scene
-             and not r["knobs"] and not r.failed and r.get("gpu_ms")]
+             and r["knobs"] == (knobs or {}) and r.samples == samples
+             and (failed or (not r.failed and r.get("gpu_ms")))]
     picks.sort(key=lambda r: (r["extent"] != prefer_extent, r["suite"] != "talk"))
     return picks[0] if picks else None
 
@@ -80,6 +83,37 @@ def memory_table(runs):
     return Table(header, rows)
 
 
+AA_ROWS = [(t, {}) for _, t in TALK_ROWS] + [(t, {}) for t in EXTRA_ROWS] + [
+    ("linked-list", {"per_pixel_resolve": 1})]
+
+
+def aa_table(runs, samples=4):
+    """The cost of anti-aliasing: time and memory at `samples` against one sample, per device
+    and talk scene. Memory counts the technique's own and the frame targets (multisampled)."""
+    header = ["technique"] + [f"{label}: {d}" for label, _ in TALK_SCENES for d in devices(runs)]
+    rows = []
+    for tech, knobs in AA_ROWS:
+        line = [tech + "".join(f" {k}={v}" for k, v in knobs.items())]
+        for _, scene in TALK_SCENES:
+            for d in devices(runs):
+                one = default_row(runs, d, tech, scene)
+                many = default_row(runs, d, tech, scene, prefer_extent=f"1024x768x{samples}",
+                                   knobs=knobs, samples=samples, failed=True)
+                if many is not None and many.unsupported:
+                    line.append("unsupported")
+                elif one is None or many is None or many.failed:
+                    line.append(MISSING)
+                else:
+                    mem = lambda r: r.get("bytes", 0) + r.get("bytes_shared", 0)  # noqa: E731
+                    line.append(f"x{many['gpu_ms'] / one['gpu_ms']:.2f} time, "
+                                f"x{mem(many) / max(mem(one), 1):.2f} memory")
+        rows.append(line)
+    note = (f"GPU frame time and memory (the technique's own plus the frame targets) at "
+            f"{samples} samples per pixel over the same at one sample, 1024x768. unsupported: the "
+            f"technique says it cannot run multisampled; `---`: not measured.")
+    return Table(header, rows, note=note)
+
+
 def pareto_front(points):
     """Indices of the points no other point beats on both (time, error), sorted by time.
     A point is dominated when another is no slower and no less exact, and better in one."""
@@ -93,7 +127,7 @@ def pareto_front(points):
 
 
 def fails(row):
-    return row.failed or row.get("frac_over_2_255", 0) > FAIL_FRACTION
+    return (row.failed and not row.unsupported) or row.get("frac_over_2_255", 0) > FAIL_FRACTION
 
 
 def stability_table(run):
@@ -108,6 +142,8 @@ def stability_table(run):
             r = by.get((t, s))
             if r is None:
                 line.append(MISSING)
+            elif r.unsupported:
+                line.append("unsupported")
             elif r.failed:
                 line.append("FAILS: " + (r.get("error_message", "") or "error")[:60])
             else:

@@ -69,6 +69,21 @@ class TalkTableTest(unittest.TestCase):
         self.assertEqual(len(md.splitlines()), 2 + len(data.TALK_ROWS))
 
 
+class AntiAliasingTest(unittest.TestCase):
+    def test_cost_of_four_samples_and_unsupported_cells(self):
+        runs = [data.load(fixture("talk_a.json")), data.load(fixture("talk_b.json"))]
+        c = cells_of(tables.aa_table(runs))
+        # 6 ms at 4 samples over 2 ms at one; 1 MiB own + 3 MiB targets over 1 + 1 MiB.
+        self.assertEqual(c[("linked-list", "Teapot: Device A")], "x3.00 time, x2.00 memory")
+        self.assertEqual(c[("linked-list per_pixel_resolve=1", "Teapot: Device A")],
+                         "x1.50 time, x2.00 memory")
+        self.assertEqual(c[("precalc", "Teapot: Device A")], "unsupported")
+        self.assertEqual(c[("linked-list", "Teapot: Device B")], "---")
+        # The 4-sample entries stay out of the talk's table.
+        t = cells_of(tables.talk_table(runs))
+        self.assertEqual(t[("Linked List", "Teapot: Device A")], "500 fps (x1.00)")
+
+
 class ParetoTest(unittest.TestCase):
     def test_front_of_the_knobs_fixture(self):
         run = data.load(fixture("knobs_a.json"))
@@ -89,6 +104,7 @@ class StabilityTest(unittest.TestCase):
         self.assertTrue(c[("depth-peeling", "coplanar")].startswith("FAILS 40.00% px, 500 lost, 3 pass"))
         self.assertEqual(c[("linked-list", "coplanar")], "0.00% px, 0 lost, 1 pass")
         self.assertEqual(c[("linked-list", "layers:n=64")], "---")
+        self.assertEqual(c[("freepipe", "coplanar")], "unsupported")  # not a failure
 
 
 class BadInputTest(unittest.TestCase):

@@ -63,9 +63,15 @@ struct ListParams {
 #define OIT_BINDING_LIST_HEADS 0
 #define OIT_BINDING_LIST_PARAMS 1
 #define OIT_BINDING_LIST_COUNTERS 2
+#define OIT_BINDING_LIST_OPAQUE_DEPTH 3  // sampler2DMS: the opaque depth, at samples > 1
+// At samples > 1 a node's coverage mask takes the top 8 bits of its `next` (the node stays 12
+// bytes), so node indices have 24 bits and kNodeIndexEnd ends a list.
+OIT_CONST kNodeIndexBits = 24u;
+OIT_CONST kNodeIndexEnd = (1u << kNodeIndexBits) - 1u;
 
 // Specialization constants of the resolve passes.
 #define OIT_SPEC_RESOLVE_ARRAY 0  // local array size of the per-pixel sort
+#define OIT_SPEC_SAMPLES 2        // samples per pixel, in multisampled builds and resolves
 
 // Most fragments a resolve composites per pixel, the reference included (array_size knob up to
 // this; 0 means this); beyond it fragments are counted as overflow.
@@ -168,6 +174,7 @@ struct BucketCounters {
 
 // ---- Depth complexity (harness) -----------------------------------------------------------------
 #define OIT_BINDING_COMPLEXITY_COUNTS 0
+#define OIT_BINDING_COMPLEXITY_DEPTH 1  // sampler2DMS: the opaque depth, at samples > 1
 
 #ifdef __cplusplus
 static_assert(sizeof(FrameData) == 112);

@@ -37,6 +37,15 @@ vec4 composite_front_to_back(vec4 acc, vec4 premultiplied) {
 // longer than kMaxResolveWalk ends the resolve (the rest is dropped), so no list hangs it.
 const uvec3 kKeyMax = uvec3(0xFFFFFFFFu);
 
+// What a chunk's fragment does to the accumulation, and its type: by default one premultiplied
+// color composited under the rest. Multisampled resolves define these before including this file
+// (linked_list/resolve_ms.glsl: per-sample coverage).
+#ifndef OIT_COMPOSITE
+#define OIT_ACC_TYPE vec4
+#define OIT_ACC_ZERO vec4(0.0)
+#define OIT_COMPOSITE(ACC, KEY) ACC = composite_front_to_back(ACC, unpackUnorm4x8((KEY).y))
+#endif
+
 #define OIT_RESOLVE(CURSOR, FIRST, VALID, KEY, NEXT, LIMIT, ACC, DROPPED)              \
   {                                                                                    \
     const uint limit_ = (LIMIT) == 0u ? kMaxResolveArray : min(LIMIT, kMaxResolveArray); \
@@ -45,7 +54,7 @@ const uvec3 kKeyMax = uvec3(0xFFFFFFFFu);
     uvec3 after_ = uvec3(0u);                                                          \
     bool started_ = false;                                                             \
     uint seen_ = 0u, done_ = 0u, count_ = 0u, steps_ = 0u;                             \
-    vec4 acc_ = vec4(0.0);                                                             \
+    OIT_ACC_TYPE acc_ = OIT_ACC_ZERO;                                                  \
     uint CURSOR = (FIRST);                                                             \
     for (;;) {                                                                         \
       if ((VALID) && steps_ < kMaxResolveWalk) {                                       \
@@ -65,7 +74,7 @@ const uvec3 kKeyMax = uvec3(0xFFFFFFFFu);
         const uint take_ = min(min(count_, kResolveChunk), limit_ - done_);            \
         [[unroll]] for (uint i_ = 0u; i_ < kResolveChunk; ++i_) {                      \
           if (i_ < take_) {                                                            \
-            acc_ = composite_front_to_back(acc_, unpackUnorm4x8(chunk_[i_].y));        \
+            OIT_COMPOSITE(acc_, chunk_[i_]);                                           \
             after_ = chunk_[i_];                                                       \
           }                                                                            \
         }                                                                              \

@@ -6,8 +6,15 @@
 #include "linked_list/list.glsl"
 
 // The opaque depth test runs before this shader, so hidden fragments never take a node.
+// Multisampled (OIT_MSAA), there is no depth attachment: the shader tests each sample itself
+// and stores the coverage mask of those in front in the top bits of the node's `next`.
 layout(early_fragment_tests) in;
 layout(location = 0) in vec3 in_normal;
+#ifdef OIT_MSAA
+#include "common/msaa.glsl"
+layout(constant_id = OIT_SPEC_SAMPLES) const uint kSamples = 4u;
+layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_LIST_OPAQUE_DEPTH) uniform sampler2DMS opaque_depth;
+#endif
 
 #ifdef OIT_AGGREGATED_COUNTER
 // The Vulkan counterpart of the DX11 append counter: the subgroup's fragments take their nodes
@@ -34,6 +41,10 @@ uint take_node() {
 #endif
 
 void main() {
+#ifdef OIT_MSAA
+  const uint coverage = msaa_coverage(opaque_depth, kSamples);
+  if (coverage == 0u) return;  // every sample hidden: no node
+#endif
   const uint node = take_node();
   // The talk's FRAGMENT_LIST_NULL check: past the capacity the fragment is dropped. The drop is
   // counted after the frame as allocated - capacity, so no second atomic is needed here.
@@ -44,5 +55,10 @@ void main() {
   // Note that this is thread-safe: the order in which invocations reach this exchange decides
   // the order of the list; the resolve sorts, so the image does not depend on it.
   const uint next = imageAtomicExchange(heads, ivec2(gl_FragCoord.xy), node);
+#ifdef OIT_MSAA
+  store_node(node, ListNode(color, floatBitsToUint(gl_FragCoord.z),
+                            (coverage << kNodeIndexBits) | (next & kNodeIndexEnd)));
+#else
   store_node(node, ListNode(color, floatBitsToUint(gl_FragCoord.z), next));
+#endif
 }

@@ -38,6 +38,8 @@ std::vector<Knob> bucket_knobs() {
 }
 
 MemoryReport BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
+  require_single_sample(s, "its buckets are single-sampled render targets; per-sample buckets "
+                           "would need 4x the attachments the device has");
   const uint32_t max_targets = gpu.limits().maxColorAttachments;
   buckets_ = uint32_t(s.knobs.at("buckets"));
   depth_targets_ = (buckets_ + 3) / 4;

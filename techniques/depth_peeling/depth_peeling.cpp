@@ -29,6 +29,7 @@ constexpr auto kSampled = vk::ImageLayout::eShaderReadOnlyOptimal;
 class DepthPeeling : public Technique {
  public:
   MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& s) override {
+    require_single_sample(s, "its peel depths and layer colors are single-sampled");
     max_passes_ = uint32_t(s.knobs.at("max_passes"));
     const auto depth_usage = vk::ImageUsageFlagBits::eDepthStencilAttachment |
                              vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst;

@@ -38,6 +38,7 @@ vk::PipelineColorBlendAttachmentState blend(vk::BlendOp op, vk::BlendFactor src,
 class DualDepthPeeling : public Technique {
  public:
   MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& s) override {
+    require_single_sample(s, "its min-max depths and accumulations are single-sampled");
     max_passes_ = uint32_t(s.knobs.at("max_passes"));
     if (!gpu.physical().getFeatures().independentBlend)
       throw DeviceError(fmt::format("dual-depth-peeling needs independentBlend, which {} lacks",

@@ -14,6 +14,7 @@ namespace {
 class FreePipe : public Technique {
  public:
   MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& s) override {
+    require_single_sample(s, "its 8-byte slots have no room for coverage yet");
     k_ = uint32_t(s.knobs.at("k"));
     using Usage = vk::BufferUsageFlagBits;
     counts_ = make_image(gpu, vk::Format::eR32Uint, s.extent.size(),

@@ -19,8 +19,18 @@ MemoryReport LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   capacity_ = absolute > 0     ? uint64_t(absolute)
               : per_pixel > 0 ? uint64_t(per_pixel) * s.extent.pixels()
                               : std::max<uint64_t>(s.complexity.total, 1);
+  const uint32_t samples = s.extent.samples;
   if (capacity_ >= shaderio::kListEnd)
     throw DeviceError(fmt::format("{} nodes do not fit 32-bit node indices", capacity_));
+  // The cost of coverage in a 12-byte node: at samples > 1, 24-bit node indices.
+  if (samples > 1 && capacity_ >= shaderio::kNodeIndexEnd)
+    throw DeviceError(fmt::format("{} nodes: at {} samples a list holds at most {} (coverage takes "
+                                  "the top 8 bits of each node's next)",
+                                  capacity_, samples, shaderio::kNodeIndexEnd - 1));
+  const bool per_pixel_resolve = s.knobs.at("per_pixel_resolve") != 0;
+  if (samples > 1 && !per_pixel_resolve && !gpu.physical().getFeatures().sampleRateShading)
+    throw DeviceError(fmt::format("per-sample resolve needs sampleRateShading, which {} lacks "
+                                  "(per_pixel_resolve=1 does without)", gpu.info().name));
   const uint32_t array_size = uint32_t(s.knobs.at("array_size"));  // 0: composite all
 
   using Usage = vk::BufferUsageFlagBits;
@@ -42,28 +52,42 @@ MemoryReport LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
                           "counter readback", MemoryUse::kReadback);
 
   const auto frag = vk::ShaderStageFlagBits::eFragment;
-  set_ = std::make_unique<DescriptorSet>(
-      gpu, std::vector{binding(OIT_BINDING_LIST_HEADS, vk::DescriptorType::eStorageImage, frag),
+  std::vector bindings{binding(OIT_BINDING_LIST_HEADS, vk::DescriptorType::eStorageImage, frag),
                        binding(OIT_BINDING_LIST_PARAMS, vk::DescriptorType::eUniformBuffer, frag),
-                       binding(OIT_BINDING_LIST_COUNTERS, vk::DescriptorType::eStorageBuffer,
-                               frag)});
+                       binding(OIT_BINDING_LIST_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)};
+  // Only the multisampled build reads the depth (an unwritten binding crashes llvmpipe).
+  if (samples > 1)
+    bindings.push_back(binding(OIT_BINDING_LIST_OPAQUE_DEPTH,
+                               vk::DescriptorType::eCombinedImageSampler, frag));
+  set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
   set_->write(OIT_BINDING_LIST_HEADS, heads_, vk::ImageLayout::eGeneral);
+  sampler_ = make_nearest_sampler(gpu);
+  if (samples > 1)  // read by the multisampled build's per-sample depth test
+    set_->write(OIT_BINDING_LIST_OPAQUE_DEPTH, s.targets.depth,
+                vk::ImageLayout::eDepthReadOnlyOptimal, *sampler_);
   set_->write(OIT_BINDING_LIST_PARAMS, params_);
   set_->write(OIT_BINDING_LIST_COUNTERS, counters_);
 
   const std::vector layouts{s.scene.frame_layout(), set_->layout()};
-  // Build: tested against the opaque depth, no depth writes, no color attachments at all.
-  build_ = make_graphics_pipeline(gpu, {.fragment = build_shader(),
+  // Build: tested against the opaque depth, no depth writes, no color attachments at all
+  // (multisampled: no depth attachment either; the shader tests each sample).
+  build_ = make_graphics_pipeline(gpu, {.fragment = build_shader(samples > 1),
                                         .set_layouts = layouts,
-                                        .depth_format = kDepthFormat,
-                                        .depth_test = true});
+                                        .depth_format = samples > 1 ? vk::Format::eUndefined : kDepthFormat,
+                                        .depth_test = samples == 1,
+                                        .fragment_constants = {{OIT_SPEC_SAMPLES, samples}},
+                                        .samples = samples});
+  const char* resolve = samples == 1        ? "linked_list/resolve.frag"
+                        : per_pixel_resolve ? "linked_list/resolve_pixel.frag"
+                                            : "linked_list/resolve_sample.frag";
   resolve_ = make_graphics_pipeline(
       gpu, {.vertex = "common/fullscreen.vert",
-            .fragment = "linked_list/resolve.frag",
+            .fragment = resolve,
             .set_layouts = layouts,
             .color_formats = {kColorFormat},
             .blends = {blend_over()},
-            .fragment_constants = {{OIT_SPEC_RESOLVE_ARRAY, array_size}}});
+            .fragment_constants = {{OIT_SPEC_RESOLVE_ARRAY, array_size}, {OIT_SPEC_SAMPLES, samples}},
+            .samples = samples});
 
   MemoryReport m;
   m.add(heads_);
@@ -113,7 +137,9 @@ std::vector<Knob> linked_list_knobs() {
   return {{"nodes_per_pixel", 8, 0, 256, "node buffer size per pixel; 0 = exact (reference mode)"},
           {"node_capacity", 0, 0, 1 << 30, "absolute node count; overrides nodes_per_pixel when > 0"},
           {"array_size", 64, 0, int(shaderio::kMaxResolveArray),
-           "most fragments the resolve composites per pixel; 0 = all (reference mode)"}};
+           "most fragments the resolve composites per pixel; 0 = all (reference mode)"},
+          {"per_pixel_resolve", 0, 0, 1,
+           "at samples > 1: 0 resolves per sample, 1 once per pixel averaging the samples"}};
 }
 
 OIT_REGISTER_TECHNIQUE("linked-list", LinkedList,

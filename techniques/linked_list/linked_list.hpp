@@ -19,13 +19,16 @@ class LinkedList : public Technique {
 
  protected:
   // The build shader; linked-list-aggregated swaps in its subgroup-aggregated counter.
-  virtual std::string build_shader() const { return "linked_list/build.frag"; }
+  virtual std::string build_shader(bool multisampled) const {
+    return multisampled ? "linked_list/build_ms.frag" : "linked_list/build.frag";
+  }
   virtual void check_device(const Gpu&) const {}
 
  private:
   Image heads_;
   Buffer nodes_, params_, counters_, readback_;
   std::unique_ptr<DescriptorSet> set_;
+  vk::raii::Sampler sampler_{nullptr};
   Pipeline build_, resolve_;
   uint64_t capacity_ = 0;
 };

@@ -11,7 +11,9 @@ namespace {
 
 class LinkedListAggregated : public LinkedList {
  protected:
-  std::string build_shader() const override { return "linked_list/build_aggregated.frag"; }
+  std::string build_shader(bool multisampled) const override {
+    return multisampled ? "linked_list/build_aggregated_ms.frag" : "linked_list/build_aggregated.frag";
+  }
   void check_device(const Gpu& gpu) const override {
     const auto& sg = gpu.subgroup();
     const auto needed = vk::SubgroupFeatureFlagBits::eBallot | vk::SubgroupFeatureFlagBits::eArithmetic;

@@ -21,6 +21,7 @@ constexpr auto kAllStages = vk::ShaderStageFlagBits::eFragment | vk::ShaderStage
 class PreCalc : public Technique {
  public:
   MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& s) override {
+    require_single_sample(s, "its 8-byte slots have no room for coverage yet");
     pixels_ = uint32_t(s.extent.pixels());
     blocks_count_ = (pixels_ + shaderio::kScanBlock - 1) / shaderio::kScanBlock;
     const auto image_usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst;

@@ -1,5 +1,6 @@
 // unsorted-blend: transparent geometry blended with fixed-function "over" in draw order. It is
 // not order-independent; it is the speed-of-light baseline every technique is compared with.
+// Multisampled, it is plain MSAA: fixed-function coverage, depth test and blend per sample.
 #include "harness/sync.hpp"
 #include "techniques/technique.hpp"
 
@@ -14,7 +15,8 @@ class UnsortedBlend : public Technique {
                                           .color_formats = {kColorFormat},
                                           .blends = {blend_over()},
                                           .depth_format = kDepthFormat,
-                                          .depth_test = true});
+                                          .depth_test = true,
+                                          .samples = s.extent.samples});
     // Fixed-function blending composites every fragment that passes the opaque depth test.
     fragments_ = s.complexity.total;
     return {};  // draws straight into the shared targets: no memory of its own
