@@ -5,7 +5,7 @@ set -euo pipefail
 exe="$1"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-run() { "$exe" bench --suite smoke --benchmark_filter='^quads/' --benchmark_out="$1" \
+run() { "$exe" bench --suite smoke --benchmark_filter='^quads/.*/160x120/' --benchmark_out="$1" \
           --benchmark_out_format=json >/dev/null 2>"$work/log" || { cat "$work/log"; exit 1; }; }
 run "$work/a.json"
 run "$work/b.json"

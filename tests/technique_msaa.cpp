@@ -1,6 +1,7 @@
 // Anti-aliasing: the linked list at 4 samples against the CPU rasterizer at the standard sample
-// positions, per-pixel against per-sample resolve, every technique either exact against the
-// 4-sample reference or saying it is not supported, and what coverage costs the node.
+// positions, per-pixel against per-sample resolve (linked list, precalc, freepipe), every
+// technique either exact against the 4-sample reference or saying it is not supported, and what
+// coverage costs the node.
 #include <cctype>
 
 #include "reference/cpu_rasterizer.hpp"
@@ -65,14 +66,19 @@ TEST_P(MsaaTest, PerPixelResolveIsWithinItsToleranceOfPerSample) {
   // Per pixel composites the averaged transparency over the averaged opaque color, which equals
   // per sample except where coverage and the opaque color both change inside a pixel (edges of
   // transparent surfaces over opaque edges): stated tolerance, 1% of pixels over 2/255.
-  const Result per_pixel = run("linked-list", {{"per_pixel_resolve", 1}, {"nodes_per_pixel", 0},
-                                               {"array_size", 0}});
-  ASSERT_TRUE(per_pixel.error);
-  std::cout << GetParam() << ": per-pixel vs per-sample resolve: max "
-            << per_pixel.error->max * 255 << "/255, " << 100 * per_pixel.error->fraction_over
-            << "% pixels over 2/255\n";
-  EXPECT_LE(per_pixel.error->fraction_over, 0.01);
-  EXPECT_EQ(per_pixel.stats.dropped, 0u);
+  const std::pair<const char*, Knobs> runs[] = {
+      {"linked-list", {{"nodes_per_pixel", 0}, {"array_size", 0}}}, {"precalc", {}}, {"freepipe", {{"k", 64}}}};
+  for (auto [technique, knobs] : runs) {
+    knobs["per_pixel_resolve"] = 1;
+    const Result per_pixel = run(technique, knobs);
+    ASSERT_TRUE(per_pixel.error);
+    std::cout << GetParam() << " " << technique << ": per-pixel vs per-sample resolve: max "
+              << per_pixel.error->max * 255 << "/255, " << 100 * per_pixel.error->fraction_over
+              << "% pixels over 2/255\n";
+    EXPECT_LE(per_pixel.error->fraction_over, 0.01) << technique;
+    EXPECT_EQ(per_pixel.stats.dropped, 0u) << technique;
+    EXPECT_EQ(per_pixel.stats.fragments, per_pixel.scene_stats.fragments) << technique;
+  }
 }
 
 TEST_P(MsaaTest, EveryTechniqueIsExactOrSaysItIsNotSupported) {
@@ -81,6 +87,7 @@ TEST_P(MsaaTest, EveryTechniqueIsExactOrSaysItIsNotSupported) {
     Knobs knobs;
     for (const Knob& k : t.knobs)  // each technique's exact setting, where it has one
       if (k.name == "nodes_per_pixel" || k.name == "array_size") knobs[k.name] = 0;
+      else if (k.name == "k") knobs[k.name] = k.max;  // freepipe: as many slots as it takes
     try {
       const Result r = run(t.name, knobs);
       ASSERT_TRUE(r.error) << t.name;

@@ -99,6 +99,10 @@ struct ArrayCounters {
 #define OIT_BINDING_ARRAY_SLOTS 1     // FragmentSlot[pixels * k], pixel-major
 #define OIT_BINDING_ARRAY_COUNTERS 2
 #define OIT_SPEC_ARRAY_K 1            // slots per pixel
+// At samples > 1: each slot's coverage mask, in a parallel array (the 8-byte slot has no room:
+// 4 more bytes per slot), and the opaque depth for the build's per-sample test.
+#define OIT_BINDING_ARRAY_COVERAGE 3     // uint[pixels * k]
+#define OIT_BINDING_ARRAY_OPAQUE_DEPTH 4  // sampler2DMS
 
 // ---- Prefix-sum arrays (PreCalc) ------------------------------------------------------------
 // Set 1 of precalc. Binding 0 is the per-pixel count image, as in the harness's counting pass,
@@ -109,6 +113,8 @@ struct ArrayCounters {
 #define OIT_BINDING_PRECALC_FRAGMENTS 3  // FragmentSlot[total], pixel after pixel
 #define OIT_BINDING_PRECALC_FILL 4       // r32ui: per-pixel slot counter of the fill pass
 #define OIT_BINDING_PRECALC_COUNTERS 5   // PrecalcCounters
+#define OIT_BINDING_PRECALC_COVERAGE 6   // samples > 1: uint[total], each fragment's coverage
+#define OIT_BINDING_PRECALC_OPAQUE_DEPTH 7  // samples > 1: sampler2DMS
 struct PrecalcCounters {
   uint total;    // fragments counted in the frame (the scan's total)
   uint dropped;  // fragments that found the array too small (before it grew)

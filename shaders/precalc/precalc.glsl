@@ -18,6 +18,13 @@ layout(std430, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_PRECALC_COUNTERS) 
   PrecalcCounters counters;
 };
 
+#ifdef OIT_MSAA
+layout(std430, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_PRECALC_COVERAGE) buffer CoverageBlock {
+  uint coverage[];
+};
+layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_PRECALC_OPAQUE_DEPTH) uniform sampler2DMS opaque_depth;
+#endif
+
 uint pixel_index(ivec2 p) { return uint(p.y) * frame.extent.x + uint(p.x); }
 ivec2 pixel_of(uint i) { return ivec2(i % frame.extent.x, i / frame.extent.x); }
 #endif

@@ -2,7 +2,10 @@
 // and a per-pixel atomic counter; a fragment past k is dropped and counted. Memory is
 // k x 8 bytes x pixels whatever the scene. The paper keeps fragments in arrival order and sorts
 // at the end, as here; it stores (color, depth) per slot, as here, with no next pointer.
+// Multisampled, each slot's coverage goes in a parallel array (+4 bytes per slot).
 #include <cstring>
+
+#include <fmt/format.h>
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
@@ -14,44 +17,70 @@ namespace {
 class FreePipe : public Technique {
  public:
   MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& s) override {
-    require_single_sample(s, "its 8-byte slots have no room for coverage yet");
     k_ = uint32_t(s.knobs.at("k"));
+    const uint32_t samples = s.extent.samples;
+    const bool per_pixel_resolve = s.knobs.at("per_pixel_resolve") != 0;
+    if (samples > 1 && !per_pixel_resolve && !gpu.physical().getFeatures().sampleRateShading)
+      throw DeviceError(fmt::format("per-sample resolve needs sampleRateShading, which {} lacks "
+                                    "(per_pixel_resolve=1 does without)", gpu.info().name));
     using Usage = vk::BufferUsageFlagBits;
     counts_ = make_image(gpu, vk::Format::eR32Uint, s.extent.size(),
                          vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
                          "per-pixel counters");
     slots_ = make_buffer(gpu, s.extent.pixels() * k_ * sizeof(shaderio::FragmentSlot),
                          Usage::eStorageBuffer, "fragment arrays");
+    // The cost of coverage: 4 more bytes per slot, beside it.
+    if (samples > 1)
+      coverage_ = make_buffer(gpu, s.extent.pixels() * k_ * sizeof(uint32_t), Usage::eStorageBuffer,
+                              "slot coverage");
     counters_ = make_buffer(gpu, sizeof(shaderio::ArrayCounters),
                             Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
                             "counters");
     readback_ = make_buffer(gpu, sizeof(shaderio::ArrayCounters), Usage::eTransferDst,
                             "counter readback", MemoryUse::kReadback);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
-    set_ = std::make_unique<DescriptorSet>(
-        gpu, std::vector{binding(OIT_BINDING_ARRAY_COUNTS, vk::DescriptorType::eStorageImage, frag),
+    std::vector bindings{binding(OIT_BINDING_ARRAY_COUNTS, vk::DescriptorType::eStorageImage, frag),
                          binding(OIT_BINDING_ARRAY_SLOTS, vk::DescriptorType::eStorageBuffer, frag),
-                         binding(OIT_BINDING_ARRAY_COUNTERS, vk::DescriptorType::eStorageBuffer,
-                                 frag)});
+                         binding(OIT_BINDING_ARRAY_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)};
+    if (samples > 1) {  // declared only where written: an unwritten sampler crashes llvmpipe
+      bindings.push_back(binding(OIT_BINDING_ARRAY_COVERAGE, vk::DescriptorType::eStorageBuffer, frag));
+      bindings.push_back(binding(OIT_BINDING_ARRAY_OPAQUE_DEPTH,
+                                 vk::DescriptorType::eCombinedImageSampler, frag));
+    }
+    set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
     set_->write(OIT_BINDING_ARRAY_COUNTS, counts_, vk::ImageLayout::eGeneral);
     set_->write(OIT_BINDING_ARRAY_SLOTS, slots_);
     set_->write(OIT_BINDING_ARRAY_COUNTERS, counters_);
+    if (samples > 1) {
+      sampler_ = make_nearest_sampler(gpu);
+      set_->write(OIT_BINDING_ARRAY_COVERAGE, coverage_);
+      set_->write(OIT_BINDING_ARRAY_OPAQUE_DEPTH, s.targets.depth,
+                  vk::ImageLayout::eDepthReadOnlyOptimal, *sampler_);
+    }
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
-    const SpecConstants k{{OIT_SPEC_ARRAY_K, k_}};
-    build_ = make_graphics_pipeline(gpu, {.fragment = "freepipe/build.frag",
-                                          .set_layouts = layouts,
-                                          .depth_format = kDepthFormat,
-                                          .depth_test = true,
-                                          .fragment_constants = k});
+    const SpecConstants k{{OIT_SPEC_ARRAY_K, k_}, {OIT_SPEC_SAMPLES, samples}};
+    // Multisampled: no depth attachment; the build tests each sample (common/msaa.glsl).
+    build_ = make_graphics_pipeline(
+        gpu, {.fragment = samples > 1 ? "freepipe/build_ms.frag" : "freepipe/build.frag",
+              .set_layouts = layouts,
+              .depth_format = samples > 1 ? vk::Format::eUndefined : kDepthFormat,
+              .depth_test = samples == 1,
+              .fragment_constants = k,
+              .samples = samples});
+    const char* resolve = samples == 1        ? "freepipe/resolve.frag"
+                          : per_pixel_resolve ? "freepipe/resolve_pixel.frag"
+                                              : "freepipe/resolve_sample.frag";
     resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
-                                            .fragment = "freepipe/resolve.frag",
+                                            .fragment = resolve,
                                             .set_layouts = layouts,
                                             .color_formats = {kColorFormat},
                                             .blends = {blend_over()},
-                                            .fragment_constants = k});
+                                            .fragment_constants = k,
+                                            .samples = samples});
     MemoryReport m;
     m.add(counts_);
     m.add(slots_);
+    if (samples > 1) m.add(coverage_);
     m.add(counters_);
     return m;
   }
@@ -93,7 +122,8 @@ class FreePipe : public Technique {
  private:
   uint32_t k_ = 16;
   Image counts_;
-  Buffer slots_, counters_, readback_;
+  Buffer slots_, coverage_, counters_, readback_;
+  vk::raii::Sampler sampler_{nullptr};
   std::unique_ptr<DescriptorSet> set_;
   Pipeline build_, resolve_;
 };
@@ -102,6 +132,8 @@ class FreePipe : public Technique {
 
 OIT_REGISTER_TECHNIQUE("freepipe", FreePipe,
                        "fixed k-slot array per pixel with a per-pixel counter (Liu et al. 2010)",
-                       {{"k", 16, 1, 64, "slots per pixel; fragments past k are dropped"}});
+                       {{"k", 16, 1, 64, "slots per pixel; fragments past k are dropped"},
+                        {"per_pixel_resolve", 0, 0, 1,
+                         "at samples > 1: 0 resolves per sample, 1 once per pixel averaging the samples"}});
 
 }  // namespace oit

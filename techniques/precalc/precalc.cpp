@@ -21,8 +21,12 @@ constexpr auto kAllStages = vk::ShaderStageFlagBits::eFragment | vk::ShaderStage
 class PreCalc : public Technique {
  public:
   MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& s) override {
-    require_single_sample(s, "its 8-byte slots have no room for coverage yet");
     pixels_ = uint32_t(s.extent.pixels());
+    samples_ = s.extent.samples;
+    const bool per_pixel_resolve = s.knobs.at("per_pixel_resolve") != 0;
+    if (samples_ > 1 && !per_pixel_resolve && !gpu.physical().getFeatures().sampleRateShading)
+      throw DeviceError(fmt::format("per-sample resolve needs sampleRateShading, which {} lacks "
+                                    "(per_pixel_resolve=1 does without)", gpu.info().name));
     blocks_count_ = (pixels_ + shaderio::kScanBlock - 1) / shaderio::kScanBlock;
     const auto image_usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst;
     counts_ = make_image(gpu, vk::Format::eR32Uint, s.extent.size(), image_usage, "per-pixel counts");
@@ -34,41 +38,59 @@ class PreCalc : public Technique {
                             "counters");
     readback_ = make_buffer(gpu, sizeof(shaderio::PrecalcCounters), Usage::eTransferDst,
                             "counter readback", MemoryUse::kReadback);
-    set_ = std::make_unique<DescriptorSet>(
-        gpu, std::vector{
-                 binding(OIT_BINDING_PRECALC_COUNTS, vk::DescriptorType::eStorageImage, kAllStages),
-                 binding(OIT_BINDING_PRECALC_OFFSETS, vk::DescriptorType::eStorageBuffer, kAllStages),
-                 binding(OIT_BINDING_PRECALC_BLOCKS, vk::DescriptorType::eStorageBuffer, kAllStages),
-                 binding(OIT_BINDING_PRECALC_FRAGMENTS, vk::DescriptorType::eStorageBuffer,
-                         kAllStages),
-                 binding(OIT_BINDING_PRECALC_FILL, vk::DescriptorType::eStorageImage, kAllStages),
-                 binding(OIT_BINDING_PRECALC_COUNTERS, vk::DescriptorType::eStorageBuffer,
-                         kAllStages)});
+    std::vector bindings{
+        binding(OIT_BINDING_PRECALC_COUNTS, vk::DescriptorType::eStorageImage, kAllStages),
+        binding(OIT_BINDING_PRECALC_OFFSETS, vk::DescriptorType::eStorageBuffer, kAllStages),
+        binding(OIT_BINDING_PRECALC_BLOCKS, vk::DescriptorType::eStorageBuffer, kAllStages),
+        binding(OIT_BINDING_PRECALC_FRAGMENTS, vk::DescriptorType::eStorageBuffer, kAllStages),
+        binding(OIT_BINDING_PRECALC_FILL, vk::DescriptorType::eStorageImage, kAllStages),
+        binding(OIT_BINDING_PRECALC_COUNTERS, vk::DescriptorType::eStorageBuffer, kAllStages)};
+    if (samples_ > 1) {  // declared only where written: an unwritten sampler crashes llvmpipe
+      bindings.push_back(binding(OIT_BINDING_PRECALC_COVERAGE, vk::DescriptorType::eStorageBuffer, kAllStages));
+      bindings.push_back(binding(OIT_BINDING_PRECALC_OPAQUE_DEPTH,
+                                 vk::DescriptorType::eCombinedImageSampler, kAllStages));
+    }
+    set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
     set_->write(OIT_BINDING_PRECALC_COUNTS, counts_, vk::ImageLayout::eGeneral);
     set_->write(OIT_BINDING_PRECALC_OFFSETS, offsets_);
     set_->write(OIT_BINDING_PRECALC_BLOCKS, blocks_);
     set_->write(OIT_BINDING_PRECALC_FILL, fill_, vk::ImageLayout::eGeneral);
     set_->write(OIT_BINDING_PRECALC_COUNTERS, counters_);
+    if (samples_ > 1) {
+      sampler_ = make_nearest_sampler(gpu);
+      set_->write(OIT_BINDING_PRECALC_OPAQUE_DEPTH, s.targets.depth,
+                  vk::ImageLayout::eDepthReadOnlyOptimal, *sampler_);
+    }
+    // Multisampled: no depth attachment in count and fill; each tests every sample itself.
+    const bool ms = samples_ > 1;
+    const vk::Format depth_format = ms ? vk::Format::eUndefined : kDepthFormat;
 
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
-    count_ = make_graphics_pipeline(gpu, {.fragment = "harness/complexity.frag",
+    count_ = make_graphics_pipeline(gpu, {.fragment = ms ? "precalc/count_ms.frag" : "harness/complexity.frag",
                                           .set_layouts = layouts,
-                                          .depth_format = kDepthFormat,
-                                          .depth_test = true});
+                                          .depth_format = depth_format,
+                                          .depth_test = !ms,
+                                          .samples = samples_});
     const auto& sg = gpu.subgroup();
     const bool subgroups = (sg.supportedStages & vk::ShaderStageFlagBits::eCompute) &&
                            (sg.supportedOperations & vk::SubgroupFeatureFlagBits::eArithmetic);
     scan_ = make_compute_pipeline(gpu, subgroups ? "precalc/scan.comp" : "precalc/scan_shared.comp",
                                   layouts, {}, sizeof(shaderio::ScanPush));
-    fill_pass_ = make_graphics_pipeline(gpu, {.fragment = "precalc/fill.frag",
+    fill_pass_ = make_graphics_pipeline(gpu, {.fragment = ms ? "precalc/fill_ms.frag" : "precalc/fill.frag",
                                               .set_layouts = layouts,
-                                              .depth_format = kDepthFormat,
-                                              .depth_test = true});
+                                              .depth_format = depth_format,
+                                              .depth_test = !ms,
+                                              .samples = samples_});
+    const char* resolve = !ms                 ? "precalc/resolve.frag"
+                          : per_pixel_resolve ? "precalc/resolve_pixel.frag"
+                                              : "precalc/resolve_sample.frag";
     resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
-                                            .fragment = "precalc/resolve.frag",
+                                            .fragment = resolve,
                                             .set_layouts = layouts,
                                             .color_formats = {kColorFormat},
-                                            .blends = {blend_over()}});
+                                            .blends = {blend_over()},
+                                            .fragment_constants = {{OIT_SPEC_SAMPLES, samples_}},
+                                            .samples = samples_});
 
     // Pre-count: the opaque pass, the count pass and the scan, once, to size the array exactly.
     resize_fragments(gpu, 1);
@@ -86,6 +108,7 @@ class PreCalc : public Technique {
     MemoryReport m;
     for (const Image* i : {&counts_, &fill_}) m.add(*i);
     for (const Buffer* b : {&offsets_, &blocks_, &fragments_, &counters_}) m.add(*b);
+    if (samples_ > 1) m.add(coverage_);
     return m;
   }
 
@@ -158,16 +181,22 @@ class PreCalc : public Technique {
     fragments_ = make_buffer(gpu, capacity_ * sizeof(shaderio::FragmentSlot),
                              Usage::eStorageBuffer, "fragment array");
     set_->write(OIT_BINDING_PRECALC_FRAGMENTS, fragments_);
+    if (samples_ > 1) {  // the cost of coverage: 4 more bytes per fragment, beside it
+      coverage_ = make_buffer(gpu, capacity_ * sizeof(uint32_t), Usage::eStorageBuffer,
+                              "fragment coverage");
+      set_->write(OIT_BINDING_PRECALC_COVERAGE, coverage_);
+    }
   }
 
   shaderio::PrecalcCounters read_counters() const {
     return read_mapped<shaderio::PrecalcCounters>(readback_);
   }
 
-  uint32_t pixels_ = 0, blocks_count_ = 0;
+  uint32_t pixels_ = 0, blocks_count_ = 0, samples_ = 1;
   uint64_t capacity_ = 0, growths_ = 0;
   Image counts_, fill_;
-  Buffer offsets_, blocks_, fragments_, counters_, readback_;
+  Buffer offsets_, blocks_, fragments_, coverage_, counters_, readback_;
+  vk::raii::Sampler sampler_{nullptr};
   std::unique_ptr<DescriptorSet> set_;
   Pipeline count_, scan_, fill_pass_, resolve_;
 };
@@ -175,6 +204,8 @@ class PreCalc : public Technique {
 }  // namespace
 
 OIT_REGISTER_TECHNIQUE("precalc", PreCalc,
-                       "count, prefix sum, exact per-pixel arrays (DX11 SDK OIT11, PreCalc)", {});
+                       "count, prefix sum, exact per-pixel arrays (DX11 SDK OIT11, PreCalc)",
+                       {{"per_pixel_resolve", 0, 0, 1,
+                         "at samples > 1: 0 resolves per sample, 1 once per pixel averaging the samples"}});
 
 }  // namespace oit
