@@ -69,6 +69,13 @@ struct UnsupportedError : DeviceError {
 // Throws UnsupportedError unless the frame has one sample per pixel.
 void require_single_sample(const TechniqueSetup& setup, const std::string& why);
 
+// Multisampled resolves (shaders/common/msaa_resolve.glsl), shared by the array techniques: the
+// knob that picks per-sample or per-pixel, and the resolve shader for the frame,
+// "<folder>/resolve.frag" at one sample, else its resolve_sample or resolve_pixel variant.
+// Throws DeviceError when per-sample needs sampleRateShading and the device lacks it.
+Knob per_pixel_resolve_knob();
+std::string resolve_shader(const Gpu& gpu, const TechniqueSetup& setup, const std::string& folder);
+
 struct TechniqueInfo {
   std::string name;
   std::string summary;

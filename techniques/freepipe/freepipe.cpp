@@ -19,10 +19,6 @@ class FreePipe : public Technique {
   MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& s) override {
     k_ = uint32_t(s.knobs.at("k"));
     const uint32_t samples = s.extent.samples;
-    const bool per_pixel_resolve = s.knobs.at("per_pixel_resolve") != 0;
-    if (samples > 1 && !per_pixel_resolve && !gpu.physical().getFeatures().sampleRateShading)
-      throw DeviceError(fmt::format("per-sample resolve needs sampleRateShading, which {} lacks "
-                                    "(per_pixel_resolve=1 does without)", gpu.info().name));
     using Usage = vk::BufferUsageFlagBits;
     counts_ = make_image(gpu, vk::Format::eR32Uint, s.extent.size(),
                          vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
@@ -67,9 +63,7 @@ class FreePipe : public Technique {
               .depth_test = samples == 1,
               .fragment_constants = k,
               .samples = samples});
-    const char* resolve = samples == 1        ? "freepipe/resolve.frag"
-                          : per_pixel_resolve ? "freepipe/resolve_pixel.frag"
-                                              : "freepipe/resolve_sample.frag";
+    const std::string resolve = resolve_shader(gpu, s, "freepipe");
     resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
                                             .fragment = resolve,
                                             .set_layouts = layouts,
@@ -133,7 +127,6 @@ class FreePipe : public Technique {
 OIT_REGISTER_TECHNIQUE("freepipe", FreePipe,
                        "fixed k-slot array per pixel with a per-pixel counter (Liu et al. 2010)",
                        {{"k", 16, 1, 64, "slots per pixel; fragments past k are dropped"},
-                        {"per_pixel_resolve", 0, 0, 1,
-                         "at samples > 1: 0 resolves per sample, 1 once per pixel averaging the samples"}});
+                        per_pixel_resolve_knob()});
 
 }  // namespace oit

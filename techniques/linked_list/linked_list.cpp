@@ -27,10 +27,6 @@ MemoryReport LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
     throw DeviceError(fmt::format("{} nodes: at {} samples a list holds at most {} (coverage takes "
                                   "the top 8 bits of each node's next)",
                                   capacity_, samples, shaderio::kNodeIndexEnd - 1));
-  const bool per_pixel_resolve = s.knobs.at("per_pixel_resolve") != 0;
-  if (samples > 1 && !per_pixel_resolve && !gpu.physical().getFeatures().sampleRateShading)
-    throw DeviceError(fmt::format("per-sample resolve needs sampleRateShading, which {} lacks "
-                                  "(per_pixel_resolve=1 does without)", gpu.info().name));
   const uint32_t array_size = uint32_t(s.knobs.at("array_size"));  // 0: composite all
 
   using Usage = vk::BufferUsageFlagBits;
@@ -77,9 +73,7 @@ MemoryReport LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
                                         .depth_test = samples == 1,
                                         .fragment_constants = {{OIT_SPEC_SAMPLES, samples}},
                                         .samples = samples});
-  const char* resolve = samples == 1        ? "linked_list/resolve.frag"
-                        : per_pixel_resolve ? "linked_list/resolve_pixel.frag"
-                                            : "linked_list/resolve_sample.frag";
+  const std::string resolve = resolve_shader(gpu, s, "linked_list");
   resolve_ = make_graphics_pipeline(
       gpu, {.vertex = "common/fullscreen.vert",
             .fragment = resolve,
@@ -138,8 +132,7 @@ std::vector<Knob> linked_list_knobs() {
           {"node_capacity", 0, 0, 1 << 30, "absolute node count; overrides nodes_per_pixel when > 0"},
           {"array_size", 64, 0, int(shaderio::kMaxResolveArray),
            "most fragments the resolve composites per pixel; 0 = all (reference mode)"},
-          {"per_pixel_resolve", 0, 0, 1,
-           "at samples > 1: 0 resolves per sample, 1 once per pixel averaging the samples"}};
+          per_pixel_resolve_knob()};
 }
 
 OIT_REGISTER_TECHNIQUE("linked-list", LinkedList,

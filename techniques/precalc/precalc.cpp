@@ -23,10 +23,6 @@ class PreCalc : public Technique {
   MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& s) override {
     pixels_ = uint32_t(s.extent.pixels());
     samples_ = s.extent.samples;
-    const bool per_pixel_resolve = s.knobs.at("per_pixel_resolve") != 0;
-    if (samples_ > 1 && !per_pixel_resolve && !gpu.physical().getFeatures().sampleRateShading)
-      throw DeviceError(fmt::format("per-sample resolve needs sampleRateShading, which {} lacks "
-                                    "(per_pixel_resolve=1 does without)", gpu.info().name));
     blocks_count_ = (pixels_ + shaderio::kScanBlock - 1) / shaderio::kScanBlock;
     const auto image_usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst;
     counts_ = make_image(gpu, vk::Format::eR32Uint, s.extent.size(), image_usage, "per-pixel counts");
@@ -81,9 +77,7 @@ class PreCalc : public Technique {
                                               .depth_format = depth_format,
                                               .depth_test = !ms,
                                               .samples = samples_});
-    const char* resolve = !ms                 ? "precalc/resolve.frag"
-                          : per_pixel_resolve ? "precalc/resolve_pixel.frag"
-                                              : "precalc/resolve_sample.frag";
+    const std::string resolve = resolve_shader(gpu, s, "precalc");
     resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
                                             .fragment = resolve,
                                             .set_layouts = layouts,
@@ -205,7 +199,6 @@ class PreCalc : public Technique {
 
 OIT_REGISTER_TECHNIQUE("precalc", PreCalc,
                        "count, prefix sum, exact per-pixel arrays (DX11 SDK OIT11, PreCalc)",
-                       {{"per_pixel_resolve", 0, 0, 1,
-                         "at samples > 1: 0 resolves per sample, 1 once per pixel averaging the samples"}});
+                       {per_pixel_resolve_knob()});
 
 }  // namespace oit
