@@ -235,16 +235,20 @@ def per_pass(runs, out_dir):
             for r in rows:
                 names += [n for n in r.passes_ms() if n not in names]
             cmap = plt.get_cmap("tab20")
-            fig, ax = plt.subplots(figsize=(10, 0.45 * len(rows) + 1.8))
-            left = np.zeros(len(rows))
-            for k, n in enumerate(names):
-                v = np.array([r.passes_ms().get(n, 0.0) for r in rows])
-                ax.barh(range(len(rows)), v, left=left, color=cmap(k % 20), label=n)
-                left += v
+            color = {n: cmap(k % 20) for k, n in enumerate(names)}
+            fig, ax = plt.subplots(figsize=(11, 0.45 * len(rows) + 1.8))
+            labelled = set()
+            for i, r in enumerate(rows):  # each bar in its own recording order
+                left = 0.0
+                for n, v in r.passes_ms().items():
+                    ax.barh(i, v, left=left, color=color[n],
+                            label=None if n in labelled else n)
+                    labelled.add(n)
+                    left += v
             ax.set_yticks(range(len(rows)), [r["technique"] for r in rows])
             ax.set_xlabel("GPU time (ms)")
             ax.set_title(chart.title)
-            ax.legend(fontsize=7, ncol=2, loc="lower right")
+            ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), title="pass")
             charts.append(save(fig, out_dir, chart))
     return charts
 
@@ -318,7 +322,7 @@ def aa_edges(runs, out_dir, samples=4):
             diff = np.abs(per_pixel - per_sample).max(axis=2)
             im = axes[3].imshow(crop(diff) * 255 / 16, cmap="inferno", vmin=0, vmax=1,
                                 interpolation="nearest")
-            axes[3].set_title(f"|per pixel - per sample| (max {255 * diff.max():.0f}/255)")
+            axes[3].set_title(f"per pixel - per sample\n(max {255 * diff.max():.0f}/255)")
             for ax in axes:
                 ax.set_xlabel("x (pixels)")
                 ax.set_ylabel("y (pixels)")

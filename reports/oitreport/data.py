@@ -21,6 +21,12 @@ EXTRA_ROWS = ["unsorted-blend", "linked-list-aggregated", "freepipe",
 FAIL_FRACTION = 0.01
 
 
+# The passes techniques record, in the order a frame runs them.
+PASS_ORDER = ["opaque", "clear", "count", "scan", "bounds", "histogram", "init", "build",
+              "buckets", "fill", "blend", "colors", "peel passes", "composite", "resolve",
+              "sample resolve"]
+
+
 class ResultsError(Exception):
     pass
 
@@ -65,7 +71,8 @@ class Row(dict):
         return int(w) * int(h)
 
     def passes_ms(self):
-        """GPU ms per pass, in recording order, peel passes summed into one."""
+        """GPU ms per pass in frame order, peel passes summed into one. (Google Benchmark
+        writes counters sorted by name, so the order is oitbench's pass order, known here.)"""
         out = {}
         for k, v in self.items():
             if k.startswith("pass_") and k.endswith("_ms"):
@@ -73,7 +80,8 @@ class Row(dict):
                 if re.fullmatch(r"peel \d+", name):
                     name = "peel passes"
                 out[name] = out.get(name, 0.0) + v
-        return out
+        rank = {n: i for i, n in enumerate(PASS_ORDER)}
+        return dict(sorted(out.items(), key=lambda kv: (rank.get(kv[0], len(rank)), kv[0])))
 
 
 class Run:
