@@ -27,6 +27,21 @@ assert (r[..., :3].max() > 0), "blank render"
 PY
 if grep -q "^validation:" "$work/view.log"; then cat "$work/view.log"; exit 1; fi
 
+# Multisampled: the resolved image, as render writes it.
+xvfb "$view" --scene teapot --technique linked-list --samples 4 --width 160 --height 120 \
+  --screenshot "$work/v4.png" --frames 3 --validate 2>"$work/view4.log" ||
+  { cat "$work/view4.log"; exit 1; }
+"$oitbench" render --scene teapot --technique linked-list --samples 4 --width 160 --height 120 \
+  --out "$work/r4.png" >/dev/null
+/usr/bin/python3 - "$work/v4.png" "$work/r4.png" <<'PY'
+import sys
+import numpy as np
+from PIL import Image
+v, r = (np.asarray(Image.open(p).convert("RGBA"), dtype=np.int16) for p in sys.argv[1:])
+assert v.shape == r.shape and int(np.abs(v - r).max()) <= 1, int(np.abs(v - r).max())
+PY
+if grep -q "^validation:" "$work/view4.log"; then cat "$work/view4.log"; exit 1; fi
+
 xvfb "$view" --scene quads --cycle --frames 2 --width 160 --height 120 --validate \
   2>"$work/cycle.log" || { cat "$work/cycle.log"; exit 1; }
 if grep -q "^validation:" "$work/cycle.log"; then

@@ -71,7 +71,7 @@ struct Orbit {
 struct Options {
   std::string scene = "quads", technique = "linked-list", screenshot, device;
   std::vector<std::string> knobs;
-  uint32_t width = 1024, height = 768;
+  uint32_t width = 1024, height = 768, samples = 1;
   int frames = 0;
   bool cycle = false, validate = false;
 };
@@ -180,7 +180,7 @@ class Viewer {
     const vk::Extent2D e = swapchain_->extent();
     try {
       session_ = runner_.open({.scene = scene_, .technique = techniques_[technique_],
-                               .knobs = knobs(), .extent = {e.width, e.height, 1},
+                               .knobs = knobs(), .extent = {e.width, e.height, o_.samples},
                                .camera = orbit_ ? std::optional(orbit_->camera()) : std::nullopt});
     } catch (const std::exception& ex) {
       // A scene that cannot load or a technique the device cannot run: said, not fatal.
@@ -351,6 +351,9 @@ int main(int argc, char** argv) {
   app.add_option("--knob", o.knobs, "technique knob as name=value; repeatable");
   app.add_option("--width", o.width, "window width")->capture_default_str()->check(CLI::Range(16u, 16384u));
   app.add_option("--height", o.height, "window height")->capture_default_str()->check(CLI::Range(16u, 16384u));
+  app.add_option("--samples", o.samples, "samples per pixel (MSAA)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({1u, 2u, 4u, 8u}));
   app.add_option("--screenshot", o.screenshot, "after --frames frames, write the last presented image");
   app.add_option("--frames", o.frames, "frames to render, then exit (0: until closed); with --cycle, per technique")
       ->check(CLI::Range(0, 100000));
