@@ -38,10 +38,7 @@ DepthComplexity measure_depth_complexity(const Gpu& gpu, const SceneGpu& scene,
     bindings.push_back(binding(OIT_BINDING_COMPLEXITY_DEPTH, vk::DescriptorType::eCombinedImageSampler, frag));
   DescriptorSet set(gpu, std::move(bindings));
   set.write(OIT_BINDING_COMPLEXITY_COUNTS, counts, vk::ImageLayout::eGeneral);
-  const vk::raii::Sampler sampler = make_nearest_sampler(gpu);
-  if (multisampled)
-    set.write(OIT_BINDING_COMPLEXITY_DEPTH, targets.depth, vk::ImageLayout::eDepthReadOnlyOptimal,
-              *sampler);
+  if (multisampled) write_opaque_depth(set, OIT_BINDING_COMPLEXITY_DEPTH, targets);
   // One sample: the depth attachment's early test. More: the shader's per-sample test, as the
   // multisampled captures do (record_capture_pass).
   const Pipeline count = make_graphics_pipeline(

@@ -125,6 +125,7 @@ FrameTargets::FrameTargets(const Gpu& gpu, Extent extent) : samples(extent.sampl
   depth = make_image(gpu, kDepthFormat, extent.size(),
                      Usage::eDepthStencilAttachment | Usage::eSampled,
                      samples == 1 ? "opaque depth" : "multisampled depth", 0, samples);
+  nearest = make_nearest_sampler(gpu);
   if (samples > 1)
     resolved = make_image(gpu, kColorFormat, extent.size(),
                           Usage::eTransferDst | Usage::eTransferSrc | Usage::eSampled, "resolved color");
@@ -138,18 +139,36 @@ MemoryReport FrameTargets::memory() const {
   return r;
 }
 
-void record_capture_pass(const FrameContext& ctx, const Pipeline& pipeline,
-                         vk::DescriptorSet technique_set) {
+void opaque_depth_to_sampled(vk::CommandBuffer cmd, const FrameTargets& targets) {
   using Stage = vk::PipelineStageFlagBits2;
   using Access = vk::AccessFlagBits2;
+  // Read-only depth may still be tested as an attachment (depth peeling's count pass).
+  image_barrier(cmd, targets.depth, vk::ImageLayout::eDepthAttachmentOptimal, kSampledDepthLayout,
+                Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
+                Access::eDepthStencilAttachmentWrite,
+                Stage::eFragmentShader | Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
+                Access::eShaderSampledRead | Access::eDepthStencilAttachmentRead);
+}
+
+void write_opaque_depth(const DescriptorSet& set, uint32_t binding, const FrameTargets& targets) {
+  set.write(binding, targets.depth, kSampledDepthLayout, *targets.nearest);
+}
+
+void opaque_depth_to_attachment(vk::CommandBuffer cmd, const FrameTargets& targets) {
+  using Stage = vk::PipelineStageFlagBits2;
+  using Access = vk::AccessFlagBits2;
+  image_barrier(cmd, targets.depth, kSampledDepthLayout, vk::ImageLayout::eDepthAttachmentOptimal,
+                Stage::eFragmentShader | Stage::eEarlyFragmentTests | Stage::eLateFragmentTests, {},
+                Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
+                Access::eDepthStencilAttachmentRead | Access::eDepthStencilAttachmentWrite);
+}
+
+void record_capture_pass(const FrameContext& ctx, const Pipeline& pipeline,
+                         vk::DescriptorSet technique_set) {
   const bool multisampled = ctx.targets.samples > 1;
   // Multisampled: no depth attachment; the shader tests each sample against the opaque depth
   // itself (common/msaa.glsl), reading it as a texture.
-  if (multisampled)
-    image_barrier(ctx.cmd, ctx.targets.depth, vk::ImageLayout::eDepthAttachmentOptimal,
-                  vk::ImageLayout::eDepthReadOnlyOptimal, Stage::eLateFragmentTests,
-                  Access::eDepthStencilAttachmentWrite, Stage::eFragmentShader,
-                  Access::eShaderSampledRead);
+  if (multisampled) opaque_depth_to_sampled(ctx.cmd, ctx.targets);
   begin_rendering(ctx.cmd, ctx.extent.size(), {},
                   multisampled ? std::nullopt
                                : std::optional(DepthTarget{.image = &ctx.targets.depth}));
@@ -158,11 +177,7 @@ void record_capture_pass(const FrameContext& ctx, const Pipeline& pipeline,
                              OIT_SET_TECHNIQUE, technique_set, nullptr);
   ctx.scene.draw(ctx.cmd, *pipeline.layout, true);
   ctx.cmd.endRendering();
-  if (multisampled)
-    image_barrier(ctx.cmd, ctx.targets.depth, vk::ImageLayout::eDepthReadOnlyOptimal,
-                  vk::ImageLayout::eDepthAttachmentOptimal, Stage::eFragmentShader, {},
-                  Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
-                  Access::eDepthStencilAttachmentRead | Access::eDepthStencilAttachmentWrite);
+  if (multisampled) opaque_depth_to_attachment(ctx.cmd, ctx.targets);
 }
 
 void record_composite_pass(const FrameContext& ctx, const Pipeline& pipeline,

@@ -72,6 +72,7 @@ struct FrameTargets {
   Image color;     // opaque color, then the composite
   Image depth;     // opaque depth, read-only for transparent passes
   Image resolved;  // samples > 1: the resolved color
+  vk::raii::Sampler nearest{nullptr};  // for passes that read these targets texel by texel
   const Image& final_color() const { return samples > 1 ? resolved : color; }
   MemoryReport memory() const;
 };
@@ -94,6 +95,14 @@ struct FrameContext {
 // onto the opaque color. `technique_set` is bound as set 1.
 void record_capture_pass(const FrameContext& ctx, const Pipeline& pipeline,
                          vk::DescriptorSet technique_set);
+
+// The opaque depth read as a texture, by passes that test it in the shader (peeling; every
+// capture at samples > 1), in this layout; and back to the attachment layout record() ends with.
+inline constexpr vk::ImageLayout kSampledDepthLayout = vk::ImageLayout::eDepthReadOnlyOptimal;
+void opaque_depth_to_sampled(vk::CommandBuffer cmd, const FrameTargets& targets);
+// Writes the opaque depth, read that way, into `binding` (a sampler2D or sampler2DMS) of `set`.
+void write_opaque_depth(const DescriptorSet& set, uint32_t binding, const FrameTargets& targets);
+void opaque_depth_to_attachment(vk::CommandBuffer cmd, const FrameTargets& targets);
 void record_composite_pass(const FrameContext& ctx, const Pipeline& pipeline,
                            vk::DescriptorSet technique_set);
 

@@ -66,6 +66,14 @@ vk::PipelineColorBlendAttachmentState blend_none() {
                             vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA};
 }
 
+vk::PipelineColorBlendAttachmentState blend_op(vk::BlendOp op, vk::BlendFactor src, vk::BlendFactor dst) {
+  vk::PipelineColorBlendAttachmentState b = blend_over();
+  b.colorBlendOp = b.alphaBlendOp = op;
+  b.srcColorBlendFactor = b.srcAlphaBlendFactor = src;
+  b.dstColorBlendFactor = b.dstAlphaBlendFactor = dst;
+  return b;
+}
+
 Pipeline make_graphics_pipeline(const Gpu& gpu, const GraphicsPipelineDesc& d) {
   if (d.blends.size() != d.color_formats.size())
     throw std::logic_error("one blend state per color attachment");

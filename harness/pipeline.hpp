@@ -24,6 +24,8 @@ using SpecConstants = std::vector<std::pair<uint32_t, uint32_t>>;  // constant_i
 // Blend states for the one blend equation of oitbench: premultiplied-alpha "over".
 vk::PipelineColorBlendAttachmentState blend_over();
 vk::PipelineColorBlendAttachmentState blend_none();
+// One operation and factor pair for color and alpha alike, e.g. MAX (ONE, ONE) for min-max depth.
+vk::PipelineColorBlendAttachmentState blend_op(vk::BlendOp op, vk::BlendFactor src, vk::BlendFactor dst);
 
 struct GraphicsPipelineDesc {
   std::string vertex = "common/scene.vert";  // scene geometry; "common/fullscreen.vert" for resolves

@@ -1,11 +1,27 @@
 #include "techniques/technique.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 namespace oit {
+
+Knobs parse_knobs(const std::vector<std::string>& pairs) {
+  Knobs knobs;
+  for (const std::string& p : pairs) {
+    const size_t eq = p.find('=');
+    int value = 0;
+    const char* begin = eq == std::string::npos ? nullptr : p.data() + eq + 1;
+    const char* end = p.data() + p.size();
+    if (eq == std::string::npos || eq == 0 ||
+        std::from_chars(begin, end, value).ptr != end || begin == end)
+      throw std::invalid_argument(fmt::format("--knob '{}' is not name=integer", p));
+    knobs[p.substr(0, eq)] = value;
+  }
+  return knobs;
+}
 
 Knob per_pixel_resolve_knob() {
   return {"per_pixel_resolve", 0, 0, 1,

@@ -88,6 +88,8 @@ const TechniqueInfo& find_technique(const std::string& name);  // throws std::in
 bool register_technique(TechniqueInfo info);
 // Fills defaults, rejects unknown knobs and values out of range (std::invalid_argument).
 Knobs resolve_knobs(const TechniqueInfo& info, const Knobs& given);
+// "name=value" pairs (the --knob options), as integers; throws std::invalid_argument on bad syntax.
+Knobs parse_knobs(const std::vector<std::string>& pairs);
 // "nodes_per_pixel:8/array_size:64", the knob part of benchmark names.
 std::string knob_string(const Knobs& knobs);
 

@@ -84,13 +84,8 @@ class Viewer {
     for (const TechniqueInfo& t : technique_registry()) techniques_.push_back(t.name);
     scene_ = o.scene;
     technique_ = o.cycle ? 0 : index_of(techniques_, o.technique, "technique");
-    Knobs given;
-    for (const std::string& kv : o.knobs) {
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos) throw std::invalid_argument(fmt::format("--knob '{}' is not name=value", kv));
-      given[kv.substr(0, eq)] = std::stoi(kv.substr(eq + 1));
-    }
-    knobs_[techniques_[technique_]] = resolve_knobs(find_technique(techniques_[technique_]), given);
+    knobs_[techniques_[technique_]] =
+        resolve_knobs(find_technique(techniques_[technique_]), parse_knobs(o.knobs));
     glfwSetWindowUserPointer(window, this);
     glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int mods) {
       if (action != GLFW_RELEASE) static_cast<Viewer*>(glfwGetWindowUserPointer(w))->on_key(key, mods);
@@ -122,7 +117,7 @@ class Viewer {
       }
       if (moved_ && orbit_) dirty_ = true;
       if (dirty_) open();
-      const ImageRGBA8 shown = render();
+      const ImageRGBA8& shown = render();
       ++frame;
       ++technique_frames;
       const bool last = o_.frames > 0 && !o_.cycle && frame >= o_.frames;
@@ -176,6 +171,7 @@ class Viewer {
     dirty_ = moved_ = false;
     frames_.clear();
     session_.reset();
+    complexity_image_ = {};
     error_.clear();
     const vk::Extent2D e = swapchain_->extent();
     try {
@@ -189,14 +185,24 @@ class Viewer {
     }
   }
 
-  ImageRGBA8 render() {
+  // The image to present: the frame's, or a heat map of it (kept in view_image_).
+  const ImageRGBA8& render() {
     const vk::Extent2D e = swapchain_->extent();
-    if (!session_) return {e.width, e.height, std::vector<uint8_t>(size_t(e.width) * e.height * 4, 40)};
+    if (!session_) {  // nothing to show: grey
+      view_image_ = {e.width, e.height, std::vector<uint8_t>(size_t(e.width) * e.height * 4, 40)};
+      return view_image_;
+    }
     frames_.push_back(session_->render(true));
     if (frames_.size() > 16) frames_.erase(frames_.begin());
-    if (view_ == View::kDifference && session_->reference())
-      return difference_heatmap(session_->image(), *session_->reference());
-    if (view_ == View::kComplexity) return complexity_heatmap(session_->complexity());
+    if (view_ == View::kDifference && session_->reference()) {
+      view_image_ = difference_heatmap(session_->image(), *session_->reference());
+      return view_image_;
+    }
+    if (view_ == View::kComplexity) {
+      // The session's depth complexity does not change from frame to frame.
+      if (complexity_image_.pixels.empty()) complexity_image_ = complexity_heatmap(session_->complexity());
+      return complexity_image_;
+    }
     return session_->image();
   }
 
@@ -294,6 +300,7 @@ class Viewer {
   std::unique_ptr<Swapchain> swapchain_;
   std::unique_ptr<Runner::Session> session_;
   std::vector<Runner::Frame> frames_;
+  ImageRGBA8 view_image_, complexity_image_;
   std::vector<std::string> scenes_, techniques_;
   std::map<std::string, Knobs> knobs_;
   std::string scene_, error_;

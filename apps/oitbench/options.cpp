@@ -1,6 +1,5 @@
 #include "apps/oitbench/options.hpp"
 
-#include <charconv>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -26,21 +25,6 @@ void add_extent_options(CLI::App& app, ExtentOptions& o) {
                  "samples per pixel (MSAA); techniques that cannot say 'not supported'")
       ->check(CLI::IsMember({1u, 2u, 4u, 8u}))
       ->capture_default_str();
-}
-
-Knobs parse_knobs(const std::vector<std::string>& pairs) {
-  Knobs knobs;
-  for (const std::string& p : pairs) {
-    const size_t eq = p.find('=');
-    int value = 0;
-    const char* begin = eq == std::string::npos ? nullptr : p.data() + eq + 1;
-    const char* end = p.data() + p.size();
-    if (eq == std::string::npos || eq == 0 ||
-        std::from_chars(begin, end, value).ptr != end || begin == end)
-      throw std::invalid_argument(fmt::format("--knob '{}' is not name=integer", p));
-    knobs[p.substr(0, eq)] = value;
-  }
-  return knobs;
 }
 
 }  // namespace oit::cli

@@ -25,8 +25,6 @@ struct ExtentOptions {
 };
 void add_extent_options(CLI::App& app, ExtentOptions& options);
 
-// "name=value" pairs from --knob, as integers; throws std::invalid_argument on bad syntax.
-Knobs parse_knobs(const std::vector<std::string>& pairs);
 
 void setup_list(CLI::App& app);
 void setup_render(CLI::App& app);

@@ -14,13 +14,12 @@ TALK_NOTE = ("fps from GPU timestamps (our frame: the opaque pass plus the techn
 
 
 def build(runs, out_dir):
-    talk_runs = [r for r in runs if any(row["technique"] for row in r.rows)]
     gallery_device, gallery = charts.gallery(runs, out_dir)
     sections = {
-        "talk": tables.talk_table(talk_runs),
-        "extra": tables.talk_table(talk_runs, extra=True),
-        "memory": tables.memory_table(talk_runs),
-        "aa": tables.aa_table(talk_runs),
+        "talk": tables.talk_table(runs),
+        "extra": tables.talk_table(runs, extra=True),
+        "memory": tables.memory_table(runs),
+        "aa": tables.aa_table(runs),
         "aa_charts": charts.aa_edges(runs, out_dir),
         "pareto": charts.speed_accuracy(runs, out_dir),
         "layers": charts.layers(runs, out_dir),

@@ -3,10 +3,10 @@
 // the samples it covers. Per sample (OIT_PER_SAMPLE): the shader runs at every sample and keeps
 // the one accumulation of gl_SampleID; the composite blends over that sample's opaque color,
 // exactly what single-sample rendering does per sample. Per pixel: one invocation keeps all
-// samples' accumulations and writes their average (msaa_result), blended over the pixel's
+// samples' accumulations and writes their average (oit_output), blended over the pixel's
 // (averaged, after the resolve) opaque color: it walks the fragments once per pixel instead of
 // once per sample, and differs from per sample only where both the coverage and the opaque color
-// vary inside one pixel. Include instead of common/oit.glsl.
+// vary inside one pixel. Included for OIT_MSAA instead of common/oit.glsl.
 #ifndef OIT_MSAA_RESOLVE_GLSL
 #define OIT_MSAA_RESOLVE_GLSL
 #include "common/interface.h"
@@ -51,7 +51,7 @@ SampleAccumulations composite_samples(SampleAccumulations a, uvec3 key) {
 // shader; per pixel, a pixel may still get two invocations with complementary sample masks where
 // the full-screen triangle is split (llvmpipe splits it after clipping). The one with sample 0
 // counts.
-bool msaa_tallies() {
+bool oit_tallies() {
 #ifdef OIT_PER_SAMPLE
   return gl_SampleID == 0;
 #else
@@ -63,9 +63,9 @@ OIT_CONST kCoverageShift = 24u;
 uint key_id(uint coverage, uint id) { return (coverage << kCoverageShift) | id; }
 
 #ifdef OIT_PER_SAMPLE
-vec4 msaa_result(vec4 acc) { return acc; }
+vec4 oit_output(vec4 acc) { return acc; }
 #else
-vec4 msaa_result(SampleAccumulations acc) {
+vec4 oit_output(SampleAccumulations acc) {
   vec4 sum = vec4(0.0);
   [[unroll]] for (uint i = 0u; i < 8u; ++i)
     if (i < kSamples) sum += acc.s[i];

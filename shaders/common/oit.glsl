@@ -40,10 +40,14 @@ const uvec3 kKeyMax = uvec3(0xFFFFFFFFu);
 // What a chunk's fragment does to the accumulation, and its type: by default one premultiplied
 // color composited under the rest. Multisampled resolves define these before including this file
 // (linked_list/resolve_ms.glsl: per-sample coverage).
+// oit_output turns the accumulation into the pass's output; oit_tallies says whether this
+// invocation counts the pixel's fragments (multisampled: one of several per pixel).
 #ifndef OIT_COMPOSITE
 #define OIT_ACC_TYPE vec4
 #define OIT_ACC_ZERO vec4(0.0)
 #define OIT_COMPOSITE(ACC, KEY) ACC = composite_front_to_back(ACC, unpackUnorm4x8((KEY).y))
+vec4 oit_output(vec4 acc) { return acc; }
+bool oit_tallies() { return true; }
 #endif
 
 #define OIT_RESOLVE(CURSOR, FIRST, VALID, KEY, NEXT, LIMIT, ACC, DROPPED)              \

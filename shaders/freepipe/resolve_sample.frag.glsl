@@ -1,4 +1,5 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#define OIT_MSAA
 #define OIT_PER_SAMPLE
-#include "freepipe/resolve_ms.glsl"
+#include "freepipe/resolve.glsl"

@@ -1,3 +1,4 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-#include "linked_list/resolve_ms.glsl"
+#define OIT_MSAA
+#include "linked_list/resolve.glsl"

@@ -10,18 +10,13 @@ namespace {
 
 using Stage = vk::PipelineStageFlagBits2;
 using Access = vk::AccessFlagBits2;
-constexpr auto kSampledDepth = vk::ImageLayout::eDepthReadOnlyOptimal;
 constexpr auto kSampled = vk::ImageLayout::eShaderReadOnlyOptimal;
 constexpr auto kBoundsFormat = vk::Format::eR32G32Sfloat;
 constexpr auto kDepthsFormat = vk::Format::eR32G32B32A32Sfloat;
 constexpr auto kHistogramFormat = vk::Format::eR32G32B32A32Uint;
 
 vk::PipelineColorBlendAttachmentState blend_max() {
-  vk::PipelineColorBlendAttachmentState b = blend_over();
-  b.colorBlendOp = b.alphaBlendOp = vk::BlendOp::eMax;
-  b.srcColorBlendFactor = b.srcAlphaBlendFactor = vk::BlendFactor::eOne;
-  b.dstColorBlendFactor = b.dstAlphaBlendFactor = vk::BlendFactor::eOne;
-  return b;
+  return blend_op(vk::BlendOp::eMax, vk::BlendFactor::eOne, vk::BlendFactor::eOne);
 }
 
 void require_format(const Gpu& gpu, vk::Format format, vk::FormatFeatureFlags needed) {
@@ -96,7 +91,7 @@ MemoryReport BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& 
                        binding(OIT_BINDING_BUCKET_DEPTHS, sampler, frag, slots),
                        binding(OIT_BINDING_BUCKET_COLORS, vk::DescriptorType::eStorageImage, frag),
                        binding(OIT_BINDING_BUCKET_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)});
-  set_->write(OIT_BINDING_BUCKET_OPAQUE_DEPTH, s.targets.depth, kSampledDepth, *sampler_);
+  write_opaque_depth(*set_, OIT_BINDING_BUCKET_OPAQUE_DEPTH, s.targets);
   set_->write(OIT_BINDING_BUCKET_BOUNDS, bounds_, kSampled, *sampler_);
   // Slots past the targets in use repeat the first; the shaders never read them.
   for (uint32_t i = 0; i < slots; ++i) {
@@ -182,9 +177,7 @@ void BucketDepthPeeling::record(const FrameContext& ctx, PassTimer& timer) {
   };
   {
     auto scope = timer.scope(cmd, "bounds");
-    image_barrier(cmd, ctx.targets.depth, vk::ImageLayout::eDepthAttachmentOptimal, kSampledDepth,
-                  Stage::eLateFragmentTests, Access::eDepthStencilAttachmentWrite,
-                  Stage::eFragmentShader, Access::eShaderSampledRead);
+    opaque_depth_to_sampled(cmd, ctx.targets);
     clear_counters(cmd, counters_, Stage::eFragmentShader);
     const ColorTarget bounds = cleared(bounds_, vk::ClearColorValue{std::array{-1.0f, -1.0f, 0.0f, 0.0f}});
     record_geometry_pass(ctx, bounds_pass_, {&bounds, 1});
@@ -210,9 +203,7 @@ void BucketDepthPeeling::record(const FrameContext& ctx, PassTimer& timer) {
   memory_barrier(cmd, Stage::eFragmentShader, Access::eShaderStorageWrite, Stage::eFragmentShader,
                  Access::eShaderStorageRead | Access::eShaderStorageWrite);
   record_composite_pass(ctx, resolve_pass_, set_->set());
-  image_barrier(cmd, ctx.targets.depth, kSampledDepth, vk::ImageLayout::eDepthAttachmentOptimal,
-                Stage::eFragmentShader, {}, Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
-                Access::eDepthStencilAttachmentRead | Access::eDepthStencilAttachmentWrite);
+  opaque_depth_to_attachment(cmd, ctx.targets);
   copy_to_host(cmd, counters_, readback_, Stage::eFragmentShader, Access::eShaderStorageWrite);
 }
 

@@ -16,14 +16,13 @@
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
-#include "techniques/technique.hpp"
+#include "techniques/depth_peeling/peel_loop.hpp"
 
 namespace oit {
 namespace {
 
 using Stage = vk::PipelineStageFlagBits2;
 using Access = vk::AccessFlagBits2;
-constexpr auto kSampledDepth = vk::ImageLayout::eDepthReadOnlyOptimal;
 constexpr auto kSampled = vk::ImageLayout::eShaderReadOnlyOptimal;
 
 class DepthPeeling : public Technique {
@@ -66,10 +65,10 @@ class DepthPeeling : public Technique {
                            binding(OIT_BINDING_PEEL_ACCUMULATION, sampler, frag),
                            binding(OIT_BINDING_PEEL_PARAMS, vk::DescriptorType::eUniformBuffer, frag),
                            binding(OIT_BINDING_PEEL_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)});
-      sets_[i]->write(OIT_BINDING_PEEL_OPAQUE_DEPTH, s.targets.depth, kSampledDepth, *sampler_);
-      sets_[i]->write(OIT_BINDING_PEEL_PREVIOUS, depth_[1 - i], kSampledDepth, *sampler_);
+      write_opaque_depth(*sets_[i], OIT_BINDING_PEEL_OPAQUE_DEPTH, s.targets);
+      sets_[i]->write(OIT_BINDING_PEEL_PREVIOUS, depth_[1 - i], kSampledDepthLayout, *sampler_);
       sets_[i]->write(OIT_BINDING_PEEL_LAYER_COLOR, layer_, kSampled, *sampler_);
-      sets_[i]->write(OIT_BINDING_PEEL_LAYER_DEPTH, depth_[i], kSampledDepth, *sampler_);
+      sets_[i]->write(OIT_BINDING_PEEL_LAYER_DEPTH, depth_[i], kSampledDepthLayout, *sampler_);
       sets_[i]->write(OIT_BINDING_PEEL_ACCUMULATION, accumulation_, kSampled, *sampler_);
       sets_[i]->write(OIT_BINDING_PEEL_PARAMS, params_);
       sets_[i]->write(OIT_BINDING_PEEL_COUNTERS, counters_);
@@ -82,9 +81,8 @@ class DepthPeeling : public Technique {
                                          .depth_format = kDepthFormat,
                                          .depth_test = true,
                                          .depth_write = true});
-    vk::PipelineColorBlendAttachmentState under = blend_over();  // dst + (1 - dst.a) * src
-    under.srcColorBlendFactor = under.srcAlphaBlendFactor = vk::BlendFactor::eOneMinusDstAlpha;
-    under.dstColorBlendFactor = under.dstAlphaBlendFactor = vk::BlendFactor::eOne;
+    // Under: dst + (1 - dst.a) * src.
+    const auto under = blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eOneMinusDstAlpha, vk::BlendFactor::eOne);
     under_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
                                           .fragment = "depth_peeling/under.frag",
                                           .set_layouts = layouts,
@@ -118,17 +116,7 @@ class DepthPeeling : public Technique {
   }
 
   TechniqueStats collect(const Gpu&) override {
-    const shaderio::PeelCounters c = read_counters();
-    uint64_t stored = 0;
-    for (uint32_t i = 0; i < passes_; ++i) stored += c.peeled[i];
-    TechniqueStats s;
-    s.fragments = total_;
-    s.stored = stored;
-    s.dropped = total_ - std::min(total_, stored);
-    s.passes = passes_;
-    s.counters = {{"peel_passes", passes_}, {"unpeeled", s.dropped},
-                  {"stopped_by_cap", passes_ == max_passes_ && c.peeled[passes_ - 1] > 0}};
-    return s;
+    return peel_stats(read_counters(), total_, passes_, max_passes_, passes_);
   }
 
  private:
@@ -142,16 +130,14 @@ class DepthPeeling : public Technique {
   void begin_frame(const FrameContext& ctx) {
     const vk::CommandBuffer cmd = ctx.cmd;
     clear_counters(cmd, counters_, Stage::eFragmentShader);
-    image_barrier(cmd, ctx.targets.depth, vk::ImageLayout::eDepthAttachmentOptimal, kSampledDepth,
-                  Stage::eLateFragmentTests, Access::eDepthStencilAttachmentWrite,
-                  Stage::eFragmentShader | Stage::eEarlyFragmentTests, Access::eShaderSampledRead);
+    opaque_depth_to_sampled(cmd, ctx.targets);
     image_barrier(cmd, depth_[1], vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
                   Stage::eFragmentShader | Stage::eLateFragmentTests, {}, Stage::eTransfer,
                   Access::eTransferWrite);
     cmd.clearDepthStencilImage(*depth_[1], vk::ImageLayout::eTransferDstOptimal,
                                vk::ClearDepthStencilValue{0.0f, 0},
                                vk::ImageSubresourceRange{vk::ImageAspectFlagBits::eDepth, 0, 1, 0, 1});
-    image_barrier(cmd, depth_[1], vk::ImageLayout::eTransferDstOptimal, kSampledDepth,
+    image_barrier(cmd, depth_[1], vk::ImageLayout::eTransferDstOptimal, kSampledDepthLayout,
                   Stage::eTransfer, Access::eTransferWrite, Stage::eFragmentShader,
                   Access::eShaderSampledRead);
   }
@@ -161,7 +147,7 @@ class DepthPeeling : public Technique {
     const Image& depth = depth_[i % 2];
     const vk::DescriptorSet set = sets_[i % 2]->set();
     // Pass 0 takes the cleared depth_[0]; later passes the one read as "previous" two passes ago.
-    image_barrier(cmd, depth, i == 0 ? vk::ImageLayout::eUndefined : kSampledDepth,
+    image_barrier(cmd, depth, i == 0 ? vk::ImageLayout::eUndefined : kSampledDepthLayout,
                   vk::ImageLayout::eDepthAttachmentOptimal, Stage::eFragmentShader, {},
                   Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
                   Access::eDepthStencilAttachmentWrite | Access::eDepthStencilAttachmentRead);
@@ -177,7 +163,7 @@ class DepthPeeling : public Technique {
                            nullptr);
     ctx.scene.draw(cmd, *peel_.layout, true);
     cmd.endRendering();
-    image_barrier(cmd, depth, vk::ImageLayout::eDepthAttachmentOptimal, kSampledDepth,
+    image_barrier(cmd, depth, vk::ImageLayout::eDepthAttachmentOptimal, kSampledDepthLayout,
                   Stage::eLateFragmentTests, Access::eDepthStencilAttachmentWrite,
                   Stage::eFragmentShader, Access::eShaderSampledRead);
     image_barrier(cmd, layer_, vk::ImageLayout::eColorAttachmentOptimal, kSampled,
@@ -206,47 +192,32 @@ class DepthPeeling : public Technique {
                   Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite,
                   Stage::eFragmentShader, Access::eShaderSampledRead);
     record_composite_pass(ctx, final_, sets_[0]->set());
-    image_barrier(cmd, ctx.targets.depth, kSampledDepth, vk::ImageLayout::eDepthAttachmentOptimal,
-                  Stage::eFragmentShader, {}, Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
-                  Access::eDepthStencilAttachmentRead | Access::eDepthStencilAttachmentWrite);
+    opaque_depth_to_attachment(cmd, ctx.targets);
     copy_to_host(cmd, counters_, readback_, Stage::eFragmentShader, Access::eShaderStorageWrite);
   }
 
-  // The paper's loop: peel, read the occlusion query, stop at zero or at the cap. Run once; the
-  // first submission also counts the fragments in front of the opaque depth.
+  // The pass count, once; the first submission also counts the fragments in front of the
+  // opaque depth with the occlusion query.
   void discover_passes(const Gpu& gpu, const TechniqueSetup& s) {
-    PassTimer unused(gpu, 4);
-    vk::raii::CommandBuffer cmd = gpu.allocate_command_buffer();
-    passes_ = 0;
-    for (uint32_t i = 0; i < std::min(max_passes_, shaderio::kMaxPeelPasses); ++i) {
-      cmd.reset();
-      cmd.begin({.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
-      const FrameContext ctx{*cmd, gpu, s.scene, s.targets, s.extent};
-      if (i == 0) {
-        cmd.resetQueryPool(*queries_, 0, 1);
-        unused.reset(*cmd);
-        s.opaque.record(ctx, unused);
-        begin_rendering(*cmd, s.extent.size(), {}, DepthTarget{.image = &s.targets.depth});
-        cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *count_);
-        cmd.beginQuery(*queries_, 0, vk::QueryControlFlagBits::ePrecise);
-        s.scene.draw(*cmd, *count_.layout, true);
-        cmd.endQuery(*queries_, 0);
-        cmd.endRendering();
-        begin_frame(ctx);
-      }
-      record_peel(ctx, i);
-      copy_to_host(*cmd, counters_, readback_, Stage::eFragmentShader, Access::eShaderStorageWrite);
-      cmd.end();
-      gpu.submit_and_wait(*cmd);
-      if (i == 0) total_ = query(0);
-      ++passes_;
-      if (read_counters().peeled[i] == 0) break;  // nothing peeled: done
-    }
-    // Leave the shared depth as the record contract wants it.
-    gpu.submit_and_wait([&](vk::CommandBuffer c) {
-      image_barrier(c, s.targets.depth, kSampledDepth, vk::ImageLayout::eDepthAttachmentOptimal,
-                    Stage::eFragmentShader, {}, Stage::eEarlyFragmentTests, {});
-    });
+    passes_ = discover_peel_passes(
+        gpu, s, max_passes_,
+        [&](const FrameContext& ctx) {
+          ctx.cmd.resetQueryPool(*queries_, 0, 1);
+          begin_rendering(ctx.cmd, s.extent.size(), {}, DepthTarget{.image = &s.targets.depth});
+          ctx.cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *count_);
+          ctx.cmd.beginQuery(*queries_, 0, vk::QueryControlFlagBits::ePrecise);
+          s.scene.draw(ctx.cmd, *count_.layout, true);
+          ctx.cmd.endQuery(*queries_, 0);
+          ctx.cmd.endRendering();
+          begin_frame(ctx);
+        },
+        [&](const FrameContext& ctx, uint32_t i) {
+          record_peel(ctx, i);
+          copy_to_host(ctx.cmd, counters_, readback_, Stage::eFragmentShader,
+                       Access::eShaderStorageWrite);
+        },
+        [&](uint32_t i) { return read_counters().peeled[i]; });
+    total_ = query(0);
   }
 
   shaderio::PeelCounters read_counters() const { return read_mapped<shaderio::PeelCounters>(readback_); }

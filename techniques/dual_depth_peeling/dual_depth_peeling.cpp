@@ -15,25 +15,16 @@
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
-#include "techniques/technique.hpp"
+#include "techniques/depth_peeling/peel_loop.hpp"
 
 namespace oit {
 namespace {
 
 using Stage = vk::PipelineStageFlagBits2;
 using Access = vk::AccessFlagBits2;
-constexpr auto kSampledDepth = vk::ImageLayout::eDepthReadOnlyOptimal;
 constexpr auto kSampled = vk::ImageLayout::eShaderReadOnlyOptimal;
 constexpr auto kMinMaxFormat = vk::Format::eR32G32Sfloat;
 constexpr auto kAccumulationFormat = vk::Format::eR32G32B32A32Sfloat;
-
-vk::PipelineColorBlendAttachmentState blend(vk::BlendOp op, vk::BlendFactor src, vk::BlendFactor dst) {
-  vk::PipelineColorBlendAttachmentState b = blend_over();
-  b.colorBlendOp = b.alphaBlendOp = op;
-  b.srcColorBlendFactor = b.srcAlphaBlendFactor = src;
-  b.dstColorBlendFactor = b.dstAlphaBlendFactor = dst;
-  return b;
-}
 
 class DualDepthPeeling : public Technique {
  public:
@@ -72,7 +63,7 @@ class DualDepthPeeling : public Technique {
                            binding(OIT_BINDING_DUAL_BACK, sampler, frag),
                            binding(OIT_BINDING_DUAL_PARAMS, vk::DescriptorType::eUniformBuffer, frag),
                            binding(OIT_BINDING_DUAL_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)});
-      sets_[i]->write(OIT_BINDING_DUAL_OPAQUE_DEPTH, s.targets.depth, kSampledDepth, *sampler_);
+      write_opaque_depth(*sets_[i], OIT_BINDING_DUAL_OPAQUE_DEPTH, s.targets);
       sets_[i]->write(OIT_BINDING_DUAL_MINMAX, minmax_[i], kSampled, *sampler_);
       sets_[i]->write(OIT_BINDING_DUAL_FRONT, front_, kSampled, *sampler_);
       sets_[i]->write(OIT_BINDING_DUAL_BACK, back_, kSampled, *sampler_);
@@ -80,7 +71,7 @@ class DualDepthPeeling : public Technique {
       sets_[i]->write(OIT_BINDING_DUAL_COUNTERS, counters_);
     }
     const std::vector layouts{s.scene.frame_layout(), sets_[0]->layout()};
-    const auto max = blend(vk::BlendOp::eMax, vk::BlendFactor::eOne, vk::BlendFactor::eOne);
+    const auto max = blend_op(vk::BlendOp::eMax, vk::BlendFactor::eOne, vk::BlendFactor::eOne);
     init_ = make_graphics_pipeline(gpu, {.fragment = "dual_depth_peeling/init.frag",
                                          .set_layouts = layouts,
                                          .color_formats = {kMinMaxFormat},
@@ -90,7 +81,7 @@ class DualDepthPeeling : public Technique {
               .set_layouts = layouts,
               .color_formats = {kMinMaxFormat, kAccumulationFormat, kAccumulationFormat},
               .blends = {max,
-                         blend(vk::BlendOp::eAdd, vk::BlendFactor::eOneMinusDstAlpha, vk::BlendFactor::eOne),
+                         blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eOneMinusDstAlpha, vk::BlendFactor::eOne),
                          blend_over()}});
     final_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
                                           .fragment = "dual_depth_peeling/final.frag",
@@ -120,24 +111,13 @@ class DualDepthPeeling : public Technique {
 
   TechniqueStats collect(const Gpu&) override {
     const shaderio::PeelCounters c = read_counters();
-    uint64_t stored = 0;
-    for (uint32_t i = 0; i < passes_; ++i) stored += c.peeled[i];
-    TechniqueStats s;
-    s.fragments = c.total;
-    s.stored = stored;
-    s.dropped = c.total - std::min<uint64_t>(c.total, stored);
-    s.passes = passes_ + 1;  // the min-max pass and the peels
-    s.counters = {{"peel_passes", passes_}, {"unpeeled", s.dropped},
-                  {"stopped_by_cap", passes_ == max_passes_ && c.peeled[passes_ - 1] > 0}};
-    return s;
+    return peel_stats(c, c.total, passes_, max_passes_, passes_ + 1);  // + the min-max pass
   }
 
  private:
   void record_init(const FrameContext& ctx) {
     const vk::CommandBuffer cmd = ctx.cmd;
-    image_barrier(cmd, ctx.targets.depth, vk::ImageLayout::eDepthAttachmentOptimal, kSampledDepth,
-                  Stage::eLateFragmentTests, Access::eDepthStencilAttachmentWrite,
-                  Stage::eFragmentShader, Access::eShaderSampledRead);
+    opaque_depth_to_sampled(cmd, ctx.targets);
     clear_counters(cmd, counters_, Stage::eFragmentShader);
     image_barrier(cmd, minmax_[0], vk::ImageLayout::eUndefined, vk::ImageLayout::eColorAttachmentOptimal,
                   Stage::eFragmentShader, {}, Stage::eColorAttachmentOutput,
@@ -194,36 +174,19 @@ class DualDepthPeeling : public Technique {
     to_sampled(cmd, front_);
     to_sampled(cmd, back_);
     record_composite_pass(ctx, final_, sets_[0]->set());
-    image_barrier(cmd, ctx.targets.depth, kSampledDepth, vk::ImageLayout::eDepthAttachmentOptimal,
-                  Stage::eFragmentShader, {}, Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
-                  Access::eDepthStencilAttachmentRead | Access::eDepthStencilAttachmentWrite);
+    opaque_depth_to_attachment(cmd, ctx.targets);
     copy_to_host(cmd, counters_, readback_, Stage::eFragmentShader, Access::eShaderStorageWrite);
   }
 
   void discover_passes(const Gpu& gpu, const TechniqueSetup& s) {
-    PassTimer unused(gpu, 4);
-    vk::raii::CommandBuffer cmd = gpu.allocate_command_buffer();
-    passes_ = 0;
-    for (uint32_t i = 0; i < std::min(max_passes_, shaderio::kMaxPeelPasses); ++i) {
-      cmd.reset();
-      cmd.begin({.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
-      const FrameContext ctx{*cmd, gpu, s.scene, s.targets, s.extent};
-      if (i == 0) {
-        unused.reset(*cmd);
-        s.opaque.record(ctx, unused);
-        record_init(ctx);
-      }
-      record_peel(ctx, i);
-      copy_to_host(*cmd, counters_, readback_, Stage::eFragmentShader, Access::eShaderStorageWrite);
-      cmd.end();
-      gpu.submit_and_wait(*cmd);
-      ++passes_;
-      if (read_counters().peeled[i] == 0) break;
-    }
-    gpu.submit_and_wait([&](vk::CommandBuffer c) {
-      image_barrier(c, s.targets.depth, kSampledDepth, vk::ImageLayout::eDepthAttachmentOptimal,
-                    Stage::eFragmentShader, {}, Stage::eEarlyFragmentTests, {});
-    });
+    passes_ = discover_peel_passes(
+        gpu, s, max_passes_, [&](const FrameContext& ctx) { record_init(ctx); },
+        [&](const FrameContext& ctx, uint32_t i) {
+          record_peel(ctx, i);
+          copy_to_host(ctx.cmd, counters_, readback_, Stage::eFragmentShader,
+                       Access::eShaderStorageWrite);
+        },
+        [&](uint32_t i) { return read_counters().peeled[i]; });
   }
 
   shaderio::PeelCounters read_counters() const { return read_mapped<shaderio::PeelCounters>(readback_); }

@@ -48,10 +48,8 @@ class FreePipe : public Technique {
     set_->write(OIT_BINDING_ARRAY_SLOTS, slots_);
     set_->write(OIT_BINDING_ARRAY_COUNTERS, counters_);
     if (samples > 1) {
-      sampler_ = make_nearest_sampler(gpu);
       set_->write(OIT_BINDING_ARRAY_COVERAGE, coverage_);
-      set_->write(OIT_BINDING_ARRAY_OPAQUE_DEPTH, s.targets.depth,
-                  vk::ImageLayout::eDepthReadOnlyOptimal, *sampler_);
+      write_opaque_depth(*set_, OIT_BINDING_ARRAY_OPAQUE_DEPTH, s.targets);
     }
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
     const SpecConstants k{{OIT_SPEC_ARRAY_K, k_}, {OIT_SPEC_SAMPLES, samples}};
@@ -117,7 +115,6 @@ class FreePipe : public Technique {
   uint32_t k_ = 16;
   Image counts_;
   Buffer slots_, coverage_, counters_, readback_;
-  vk::raii::Sampler sampler_{nullptr};
   std::unique_ptr<DescriptorSet> set_;
   Pipeline build_, resolve_;
 };

@@ -57,10 +57,8 @@ MemoryReport LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
                                vk::DescriptorType::eCombinedImageSampler, frag));
   set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
   set_->write(OIT_BINDING_LIST_HEADS, heads_, vk::ImageLayout::eGeneral);
-  sampler_ = make_nearest_sampler(gpu);
   if (samples > 1)  // read by the multisampled build's per-sample depth test
-    set_->write(OIT_BINDING_LIST_OPAQUE_DEPTH, s.targets.depth,
-                vk::ImageLayout::eDepthReadOnlyOptimal, *sampler_);
+    write_opaque_depth(*set_, OIT_BINDING_LIST_OPAQUE_DEPTH, s.targets);
   set_->write(OIT_BINDING_LIST_PARAMS, params_);
   set_->write(OIT_BINDING_LIST_COUNTERS, counters_);
 

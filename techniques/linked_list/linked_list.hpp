@@ -28,7 +28,6 @@ class LinkedList : public Technique {
   Image heads_;
   Buffer nodes_, params_, counters_, readback_;
   std::unique_ptr<DescriptorSet> set_;
-  vk::raii::Sampler sampler_{nullptr};
   Pipeline build_, resolve_;
   uint64_t capacity_ = 0;
 };

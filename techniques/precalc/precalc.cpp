@@ -53,9 +53,7 @@ class PreCalc : public Technique {
     set_->write(OIT_BINDING_PRECALC_FILL, fill_, vk::ImageLayout::eGeneral);
     set_->write(OIT_BINDING_PRECALC_COUNTERS, counters_);
     if (samples_ > 1) {
-      sampler_ = make_nearest_sampler(gpu);
-      set_->write(OIT_BINDING_PRECALC_OPAQUE_DEPTH, s.targets.depth,
-                  vk::ImageLayout::eDepthReadOnlyOptimal, *sampler_);
+      write_opaque_depth(*set_, OIT_BINDING_PRECALC_OPAQUE_DEPTH, s.targets);
     }
     // Multisampled: no depth attachment in count and fill; each tests every sample itself.
     const bool ms = samples_ > 1;
@@ -190,7 +188,6 @@ class PreCalc : public Technique {
   uint64_t capacity_ = 0, growths_ = 0;
   Image counts_, fill_;
   Buffer offsets_, blocks_, fragments_, coverage_, counters_, readback_;
-  vk::raii::Sampler sampler_{nullptr};
   std::unique_ptr<DescriptorSet> set_;
   Pipeline count_, scan_, fill_pass_, resolve_;
 };

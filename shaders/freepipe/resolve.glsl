@@ -1,0 +1,30 @@
+// FreePipe resolve: sort the pixel's stored slots and composite them front to back.
+// Multisampled (OIT_MSAA: resolve_sample, resolve_pixel): common/msaa_resolve.glsl, each slot's
+// coverage from the parallel array; the slot's index within the pixel keeps keys unique.
+#ifdef OIT_MSAA
+#include "common/msaa_resolve.glsl"
+#else
+#include "common/oit.glsl"
+#endif
+#include "freepipe/freepipe.glsl"
+
+layout(location = 0) out vec4 out_color;
+
+void main() {
+  const ivec2 pixel = ivec2(gl_FragCoord.xy);
+  const uint arrived = imageLoad(counts, pixel).r;
+  const uint stored = min(arrived, kSlots);
+  const uint base = first_slot(pixel);
+  OIT_ACC_TYPE acc;
+  uint left_out;  // none: at most k slots are stored
+#ifdef OIT_MSAA
+#define OIT_SLOT_ID(i) key_id(coverage[i], (i) - base)
+#else
+#define OIT_SLOT_ID(i) (i)
+#endif
+  OIT_RESOLVE(i, base, i < base + stored,
+              make_key(slots[i].depth, slots[i].color, OIT_SLOT_ID(i)), i + 1u, 0u, acc, left_out)
+  if (oit_tallies() && arrived > 0u) atomicAdd(counters.arrived, arrived);
+  if (oit_tallies() && arrived > stored) atomicAdd(counters.dropped, arrived - stored);
+  out_color = oit_output(acc);
+}

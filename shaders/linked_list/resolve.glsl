@@ -1,0 +1,34 @@
+// Resolve pass: walk the pixel's list, keep its fragments sorted nearest first, composite front
+// to back. Blending (ONE, ONE_MINUS_SRC_ALPHA) lays the result over the opaque color.
+// Multisampled (OIT_MSAA: resolve_sample, resolve_pixel): common/msaa_resolve.glsl, each node's
+// coverage read from the top bits of its `next` (24-bit node indices).
+#ifdef OIT_MSAA
+#include "common/msaa_resolve.glsl"
+#else
+#include "common/oit.glsl"
+#endif
+#include "linked_list/list.glsl"
+
+// Most fragments composited per pixel (the array_size knob); 0: all of them (the reference).
+layout(constant_id = OIT_SPEC_RESOLVE_ARRAY) const uint kArraySize = 64u;
+layout(location = 0) out vec4 out_color;
+
+#ifdef OIT_MSAA
+const uint kEnd = kNodeIndexEnd;
+uint next_of(uint n) { return load_node(n).next & kNodeIndexEnd; }
+uint id_of(uint n) { return key_id(load_node(n).next >> kNodeIndexBits, n); }
+#else
+const uint kEnd = kListEnd;
+uint next_of(uint n) { return load_node(n).next; }
+uint id_of(uint n) { return n; }
+#endif
+
+void main() {
+  const uint head = imageLoad(heads, ivec2(gl_FragCoord.xy)).r & kEnd;
+  OIT_ACC_TYPE acc;
+  uint dropped;
+  OIT_RESOLVE(n, head, n != kEnd, make_key(load_node(n).depth, load_node(n).color, id_of(n)),
+              next_of(n), kArraySize, acc, dropped)
+  if (dropped > 0u && oit_tallies()) atomicAdd(counters.resolve_overflow, dropped);
+  out_color = oit_output(acc);
+}
