@@ -34,14 +34,15 @@ find_package(fmt REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(TinyGLTF REQUIRED)
 
-# Results name the revision they were built from.
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE OITBENCH_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT OITBENCH_GIT_REVISION)
-  set(OITBENCH_GIT_REVISION unknown)
-endif()
+# Results name the revision they were built from, read at every build (bench/revision.hpp).
+add_custom_target(oit_revision_source
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DOUT=${CMAKE_BINARY_DIR}/revision.cpp -P ${CMAKE_SOURCE_DIR}/cmake/Revision.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/revision.cpp
+  COMMENT "Reading the source revision")
+add_library(oit_revision STATIC ${CMAKE_BINARY_DIR}/revision.cpp)
+target_include_directories(oit_revision PUBLIC ${CMAKE_SOURCE_DIR})
+add_dependencies(oit_revision oit_revision_source)
 
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 # Vulkan-Hpp with C++20 designated initializers; every call that returns a VkResult throws on

@@ -5,11 +5,12 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/oitbench/options.hpp"
+#include "bench/revision.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"oitbench: order-independent transparency techniques, benchmarked on Vulkan"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("oitbench ") + OITBENCH_GIT_REVISION);
+  app.set_version_flag("--version", std::string("oitbench ") + oit::git_revision());
   oit::cli::setup_list(app);
   oit::cli::setup_render(app);
   oit::cli::setup_info(app);
