@@ -2,15 +2,23 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <regex>
+#include <set>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
+#include "bench/results_file.hpp"
+#include "bench/revision.hpp"
 #include "harness/image.hpp"
 #include "harness/run.hpp"
 
@@ -62,9 +70,19 @@ std::string file_stem(const std::string& name) {
 // file, then rename) after each, so a run that dies halfway leaves a consistent folder.
 class Artifacts {
  public:
-  explicit Artifacts(std::filesystem::path dir) : dir_(std::move(dir)) {
+  // On resume the manifest of the run being continued is kept, with the entries it names.
+  Artifacts(std::filesystem::path dir, bool resume) : dir_(std::move(dir)) {
     std::filesystem::create_directories(dir_);
     manifest_ = {{"entries", nlohmann::json::object()}, {"scenes", nlohmann::json::object()}};
+    std::ifstream in(dir_ / "manifest.json");
+    if (resume && in) {
+      try {
+        manifest_ = nlohmann::json::parse(in);
+      } catch (const nlohmann::json::exception& e) {
+        throw std::runtime_error(fmt::format("cannot resume the artifacts in {}: {}",
+                                             dir_.string(), e.what()));
+      }
+    }
   }
 
   void add(Runner& runner, const BenchEntry& e, const Result& r) {
@@ -83,13 +101,7 @@ class Artifacts {
     const std::string file = file_stem(e.name()) + ".png";
     write_image(r.image, (dir_ / file).string());
     manifest_["entries"][e.name()] = {{"image", file}, {"scene", scene_key}};
-    const auto path = dir_ / "manifest.json", tmp = dir_ / "manifest.json.tmp";
-    {
-      std::ofstream out(tmp);
-      out << manifest_.dump(1) << "\n";
-      if (!out) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
-    }
-    std::filesystem::rename(tmp, path);
+    write_atomically(dir_ / "manifest.json", manifest_.dump(1) + "\n");
   }
 
  private:
@@ -99,33 +111,132 @@ class Artifacts {
 
 }  // namespace
 
+namespace {
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+// The first SIGINT or SIGTERM asks the run to stop after the entry in flight; the default
+// action is restored, so a second one stops it at once.
+extern "C" void on_stop_signal(int sig) {
+  g_stop_signal = sig;
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  const char msg[] = "\nbench: stopping after the entry in flight (again to stop at once)\n";
+  [[maybe_unused]] ssize_t n = write(STDERR_FILENO, msg, sizeof(msg) - 1);
+}
+
+// Takes --benchmark_out and --benchmark_out_format out of argv: oitbench writes that file itself.
+std::string take_results_flag(std::vector<char*>& args) {
+  std::string out;
+  std::vector<char*> kept;
+  for (char* a : args) {
+    const std::string arg = a;
+    if (arg.rfind("--benchmark_out=", 0) == 0) {
+      out = arg.substr(std::strlen("--benchmark_out="));
+    } else if (arg.rfind("--benchmark_out_format=", 0) == 0) {
+      if (arg != "--benchmark_out_format=json")
+        throw std::invalid_argument(
+            fmt::format("bench: '{}': the results file is written as JSON only", arg));
+    } else {
+      kept.push_back(a);
+    }
+  }
+  args = kept;
+  return out;
+}
+
+}  // namespace
+
 int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
-                   const std::string& artifacts_dir) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+                   const BenchOutput& output) {
+  std::vector<char*> args(argv, argv + argc);
+  const std::string flag_results = take_results_flag(args);
+  const std::string results = output.results.empty() ? flag_results : output.results;
+  if (output.resume && results.empty())
+    throw std::invalid_argument("bench: --resume needs --benchmark_out=FILE (its journal)");
+  int bench_argc = int(args.size());
+  args.push_back(nullptr);
+  benchmark::Initialize(&bench_argc, args.data());
+  if (benchmark::ReportUnrecognizedArguments(bench_argc, args.data())) return 2;
   const DeviceInfo& d = gpu.info();
-  benchmark::AddCustomContext("oitbench_suite", suite.name);
-  benchmark::AddCustomContext("oitbench_device", d.name);
-  benchmark::AddCustomContext("oitbench_device_type", d.type);
-  benchmark::AddCustomContext("oitbench_driver", d.driver);
-  benchmark::AddCustomContext("oitbench_vulkan", d.api_version);
-  benchmark::AddCustomContext("oitbench_build_type", OITBENCH_BUILD_TYPE);
-  benchmark::AddCustomContext("oitbench_revision", OITBENCH_GIT_REVISION);
+  const nlohmann::json ours{{"oitbench_suite", suite.name},
+                            {"oitbench_device", d.name},
+                            {"oitbench_device_type", d.type},
+                            {"oitbench_driver", d.driver},
+                            {"oitbench_vulkan", d.api_version},
+                            {"oitbench_build_type", OITBENCH_BUILD_TYPE},
+                            {"oitbench_revision", git_revision()}};
+  for (const auto& [key, value] : ours.items())
+    benchmark::AddCustomContext(key, value.get<std::string>());
+
+  std::vector<std::string> order;
+  for (const BenchEntry& e : suite.entries) order.push_back(e.name());
+  Journal resumed;
+  if (output.resume) {
+    const auto journal = Journal::path_for(results);
+    if (!std::filesystem::exists(journal))
+      throw std::invalid_argument(fmt::format(
+          "bench: nothing to resume: {} does not exist (run without --resume)", journal.string()));
+    resumed = Journal::read(journal);
+    if (!resumed.context.is_null()) check_resumable(resumed.context, ours, journal);
+    for (const auto& [entry, runs] : resumed.entries)
+      if (std::find(order.begin(), order.end(), entry) == order.end())
+        throw std::invalid_argument(fmt::format(
+            "cannot resume {}: its entry '{}' is not in suite '{}'", journal.string(), entry,
+            suite.name));
+    std::cerr << fmt::format("bench: resuming {}: {} entries already measured{}\n",
+                             journal.string(), resumed.entries.size(),
+                             resumed.torn_lines ? ", a torn last line ignored (rerun)" : "");
+  } else if (!results.empty() && std::filesystem::exists(Journal::path_for(results))) {
+    std::cerr << fmt::format("bench: starting over; the journal {} of an earlier run is "
+                             "replaced (--resume continues it)\n",
+                             Journal::path_for(results).string());
+  }
+  std::set<std::string> skip;
+  for (const auto& [entry, runs] : resumed.entries) skip.insert(entry);
+  const size_t already = skip.size();
+
+  std::unique_ptr<benchmark::BenchmarkReporter> display(benchmark::CreateDefaultDisplayReporter());
+  std::unique_ptr<ResultsReporter> reporter;
+  if (!results.empty())
+    reporter = std::make_unique<ResultsReporter>(display.get(), results, order, std::move(resumed));
 
   Runner runner(gpu);
   std::unique_ptr<Artifacts> artifacts;
-  if (!artifacts_dir.empty()) {
-    artifacts = std::make_unique<Artifacts>(artifacts_dir);
-    benchmark::AddCustomContext("oitbench_artifacts", artifacts_dir);
+  if (!output.artifacts.empty()) {
+    artifacts = std::make_unique<Artifacts>(output.artifacts, output.resume);
+    benchmark::AddCustomContext("oitbench_artifacts", output.artifacts);
   }
   const auto start = std::chrono::steady_clock::now();
-  const size_t total = suite.entries.size();
-  size_t done = 0;
+  // For progress: the entries the filter passes (Google Benchmark matches the name it reports,
+  // with its suffixes; a leading '-' negates).
+  std::string filter = benchmark::GetBenchmarkFilter();
+  const bool negate = !filter.empty() && filter[0] == '-';
+  if (negate) filter.erase(0, 1);
+  const bool all = filter.empty() || filter == "all" || filter == ".";
+  const std::regex filter_re(all ? "." : filter, std::regex::extended);
+  size_t total = 0;
+  for (const BenchEntry& e : suite.entries)
+    if (!skip.count(e.name()) &&
+        (all || std::regex_search(e.name() + fmt::format("/iterations:{}/manual_time", suite.frames),
+                                  filter_re) != negate))
+      ++total;
+  std::set<std::string> called;  // entries Google Benchmark ran (the filter passed them)
+  g_stop_signal = 0;
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
   for (const BenchEntry& e : suite.entries) {
+    if (skip.count(e.name())) continue;
     benchmark::RegisterBenchmark(e.name().c_str(), [&, e](benchmark::State& state) {
+      called.insert(e.name());
+      if (g_stop_signal) {
+        if (reporter) reporter->drop(e.name());
+        state.SkipWithError("stopped before it ran");
+        return;
+      }
       const double elapsed =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      ++done;
+      const size_t done = called.size();
       const double eta = done > 1 ? elapsed / double(done - 1) * double(total - done + 1) : 0.0;
       std::cerr << fmt::format("bench: [{}/{}] {} ({:.0f} s elapsed, about {:.0f} s left)\n",
                                done, total, e.name(), elapsed, eta);
@@ -152,9 +263,23 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
         ->Unit(benchmark::kMillisecond)
         ->Iterations(suite.frames);
   }
-  benchmark::RunSpecifiedBenchmarks();
+  if (reporter)
+    benchmark::RunSpecifiedBenchmarks(reporter.get());
+  else
+    benchmark::RunSpecifiedBenchmarks(display.get());
   benchmark::Shutdown();
-  return 0;
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  if (reporter) {
+    const size_t expected = already + called.size();
+    const auto path = reporter->write(expected);
+    if (reporter->finished() < expected)
+      std::cerr << fmt::format(
+          "bench: stopped: {} of {} entries written to {} (marked incomplete); the journal {} "
+          "keeps them: rerun with --resume to finish\n",
+          reporter->finished(), expected, path.string(), Journal::path_for(results).string());
+  }
+  return g_stop_signal ? 128 + g_stop_signal : 0;
 }
 
 }  // namespace oit

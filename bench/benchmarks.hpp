@@ -7,13 +7,22 @@
 
 namespace oit {
 
+struct BenchOutput {
+  // The results file (--benchmark_out, JSON only): journaled entry by entry, written through a
+  // temporary file (bench/results_file.hpp). Empty: results go to the display only.
+  std::string results;
+  bool resume = false;  // continue from the results' journal, skipping what it holds
+  // With `artifacts` set, also writes each entry's image, and each scene's reference image and
+  // depth complexity (16-bit PNG), to that folder with a manifest.json naming them: what the
+  // report's gallery and layers charts draw from.
+  std::string artifacts;
+};
+
 // Registers every entry of the suite and runs them with Google Benchmark, which takes its own
-// flags from argv (--benchmark_filter, --benchmark_repetitions, --benchmark_out, ...).
-// Returns the process exit code.
-// With `artifacts` set, also writes each entry's image, and each scene's reference image and
-// depth complexity (16-bit PNG), to that folder with a manifest.json naming them: what the
-// report's gallery and layers charts draw from.
+// flags from argv (--benchmark_filter, --benchmark_repetitions, ...). SIGINT and SIGTERM stop
+// the run after the entry in flight (a second one stops it at once); what finished is written,
+// marked incomplete. Returns the process exit code: 0, or 128 + the signal when stopped.
 int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
-                   const std::string& artifacts = "");
+                   const BenchOutput& output);
 
 }  // namespace oit

@@ -11,10 +11,12 @@ scripts/fetch-models.sh
 scripts/build.sh release
 mkdir -p "$out"
 results="$out/$suite.json"
-# Google Benchmark writes the file at the end: an interrupted run leaves the last one intact.
+# bench journals each finished entry and writes the results file whole at the end; an
+# interrupted run keeps the last complete one (OITBENCH_RESUME=1 continues from the journal).
+resume=()
+[ "${OITBENCH_RESUME:-0}" = 1 ] && resume=(--resume)
 build/release/bin/oitbench bench --suite "$suite" --artifacts "$out/$suite.artifacts" \
-  --benchmark_out="$results.tmp" --benchmark_out_format=json
-mv "$results.tmp" "$results"
+  --benchmark_out="$results" --benchmark_out_format=json "${resume[@]}"
 committed=()
 for f in reports/results/*/*.json; do
   [ -f "$f" ] && committed+=("$f")

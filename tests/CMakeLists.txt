@@ -37,6 +37,9 @@ add_test(NAME FetchModels COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch_models_test.
 # oitbench bench and compare, end to end on the smoke suite.
 add_test(NAME BenchAndCompare COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh $<TARGET_FILE:oitbench>)
 set_tests_properties(BenchAndCompare PROPERTIES TIMEOUT 600)
+# A stopped run loses nothing: SIGINT, SIGKILL, --resume.
+add_test(NAME BenchResume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.sh $<TARGET_FILE:oitbench>)
+set_tests_properties(BenchResume PROPERTIES TIMEOUT 600)
 
 # The report: Python unit tests on fixtures, then a real run's report in headless Chromium.
 add_test(NAME Report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_test.sh $<TARGET_FILE:oitbench>

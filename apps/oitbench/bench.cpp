@@ -14,7 +14,7 @@ struct BenchOptions {
   DeviceOptions device;
   std::string suite = "smoke";
   std::string artifacts;
-  bool list = false;
+  bool list = false, resume = false;
 };
 
 struct CompareOptions {
@@ -35,10 +35,16 @@ void setup_bench(CLI::App& app, int& exit_code) {
   cmd->add_option("--artifacts", o->artifacts,
                   "folder for each entry's image, the references and depth complexity (for the "
                   "report's gallery and layers charts)");
+  cmd->add_flag("--resume", o->resume,
+                "continue an interrupted run from the journal beside --benchmark_out "
+                "(RESULTS.partial.jsonl): entries it holds are kept, the rest run");
   add_device_options(*cmd, o->device);
   cmd->allow_extras();  // Google Benchmark's flags
   cmd->footer("Google Benchmark flags: --benchmark_filter=REGEX --benchmark_repetitions=N "
-              "--benchmark_format=json --benchmark_out=FILE --benchmark_out_format=json ...");
+              "--benchmark_format=json --benchmark_out=FILE --benchmark_out_format=json ...\n"
+              "The results file is journaled entry by entry (FILE without .json + "
+              ".partial.jsonl) and written when the run ends; Ctrl-C stops after the entry in "
+              "flight and writes what finished, marked incomplete; --resume continues.");
   cmd->callback([o, cmd, &exit_code] {
     const Suite suite = load_suite(o->suite);
     if (o->list) {
@@ -53,7 +59,8 @@ void setup_bench(CLI::App& app, int& exit_code) {
     for (std::string& a : extras) argv.push_back(a.data());
     argv.push_back(nullptr);
     Gpu gpu(o->device.gpu());
-    exit_code = run_benchmarks(gpu, suite, int(argv.size() - 1), argv.data(), o->artifacts);
+    exit_code = run_benchmarks(gpu, suite, int(argv.size() - 1), argv.data(),
+                               {.resume = o->resume, .artifacts = o->artifacts});
     if (gpu.validation_messages())
       throw std::runtime_error(fmt::format("{} validation messages", gpu.validation_messages()));
   });
