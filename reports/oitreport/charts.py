@@ -1,5 +1,7 @@
-"""The report's charts (matplotlib, Agg), each written as PNG and SVG. Every function returns
-the charts it drew, or none when the results hold nothing for it."""
+"""The report's charts from the measured numbers (matplotlib, Agg), each written as PNG and SVG.
+Every function returns the charts it drew, or none when the results hold nothing for it. An
+entry missing a number is left out of the chart that needs it, never drawn at 0. Each chart is
+made from one results file."""
 import os
 
 import matplotlib
@@ -7,14 +9,14 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.colors import LogNorm  # noqa: E402
-from PIL import Image  # noqa: E402
 
-from .data import TALK_SCENES, base_scene, devices  # noqa: E402
-from .tables import default_row, fails, pareto_front  # noqa: E402
+from .cells import MISSING, OLDER  # noqa: E402
+from .data import TALK_SCENES, base_scene, devices, newest, slug  # noqa: E402
+from .provenance import source  # noqa: E402
+from .tables import FRAME, fails, measured, pareto_front, speed_error  # noqa: E402
 
-plt.rcParams.update({"svg.hashsalt": "oitbench", "svg.fonttype": "none", "figure.dpi": 100, "font.size": 9,
-                     "axes.grid": True, "grid.alpha": 0.3})
+plt.rcParams.update({"svg.hashsalt": "oitbench", "svg.fonttype": "none", "figure.dpi": 100,
+                     "font.size": 9, "axes.grid": True, "grid.alpha": 0.3})
 # Deterministic files: no timestamps in PNG or SVG.
 METADATA = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
 
@@ -35,8 +37,14 @@ def save(fig, out_dir, chart):
     return chart
 
 
-def slug(text):
-    return "".join(c if c.isalnum() else "-" for c in text).strip("-").lower()
+def of_run(run):
+    """A chart title's suffix: the dagger when its file is from an older revision."""
+    return f" {OLDER}" if run.older else ""
+
+
+def from_run(run):
+    """A caption's last sentence: the file the chart was made from."""
+    return f" From {source(run)}."
 
 
 def colors(names):
@@ -50,33 +58,40 @@ def spans_decades(values):
 
 
 def speed_accuracy(runs, out_dir):
-    """Per device and scene: frame time against error, one point per technique and knob value,
-    the Pareto front drawn (fraction of pixels over 2/255, and RMSE)."""
+    """Per results file and scene: frame time against error, one point per technique and knob
+    value, the Pareto front drawn (fraction of pixels over 2/255, and RMSE). An entry without
+    an error measured is left out (never at error 0), and named in the caption."""
     charts = []
+    axes_keys = (("frac_over_2_255", "pixels off by over 2/255 (fraction)"),
+                 ("rmse", "RMSE against the reference (0..1)"))
     for run in runs:
         if run.suite != "knobs":
             continue
         for scene in sorted({r["scene"] for r in run.rows}):
-            rows = [r for r in run.rows if r["scene"] == scene and not r.failed and r.get("gpu_ms")]
+            rows = [r for r in run.rows if r["scene"] == scene and measured(r)]
             if len(rows) < 2:
                 continue
-            chart = Chart(f"pareto-{slug(run.device)}-{slug(scene)}",
-                          f"Speed against accuracy: {scene}, {run.device}",
+            unmeasured = sorted({r.label for r in rows for key, _ in axes_keys
+                                 if r.value(key) is None})
+            chart = Chart(f"pareto-{run.tag}-{slug(scene)}",
+                          f"Speed against accuracy: {scene}, {run.device}{of_run(run)}",
                           "Each point a technique at one knob value; the line joins the Pareto "
-                          "front (nothing else is both faster and more exact).")
+                          "front (nothing else is both faster and more exact)." +
+                          (" Left out, their error not measured: " + ", ".join(unmeasured) + "."
+                           if unmeasured else "") + from_run(run))
             fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))
             col = colors({r["technique"] for r in rows})
-            for ax, key, label in ((axes[0], "frac_over_2_255", "pixels off by over 2/255 (fraction)"),
-                                   (axes[1], "rmse", "RMSE against the reference (0..1)")):
-                pts = [(r["gpu_ms"], r.get(key, 0.0)) for r in rows]
+            for ax, (key, label) in zip(axes, axes_keys):
+                shown = speed_error(rows, key)
                 for tech in sorted(col):
-                    sel = [(p, r) for p, r in zip(pts, rows) if r["technique"] == tech]
+                    sel = [(p, r) for r, p in shown if r["technique"] == tech]
                     ax.scatter([p[0] for p, _ in sel], [p[1] for p, _ in sel], color=col[tech],
                                label=tech, s=22, zorder=3)
                     for p, r in sel:
                         if r["knobs"]:
                             ax.annotate(r.knob_text.split("=")[-1], p, fontsize=6,
                                         xytext=(3, 2), textcoords="offset points")
+                pts = [p for _, p in shown]
                 front = [pts[i] for i in pareto_front(pts)]
                 ax.plot([p[0] for p in front], [p[1] for p in front], color="black", lw=1,
                         ls="--", label="Pareto front", zorder=2)
@@ -91,44 +106,8 @@ def speed_accuracy(runs, out_dir):
     return charts
 
 
-def layers(runs, out_dir):
-    """Per scene: transparent depth complexity per pixel as a heat map and a histogram."""
-    charts, seen = [], set()
-    for run in runs:
-        if not run.artifacts:
-            continue
-        for key, s in sorted(run.artifacts["manifest"]["scenes"].items()):
-            scene = key.rsplit("/", 1)[0]
-            if scene in seen:
-                continue
-            seen.add(scene)
-            counts = np.array(Image.open(os.path.join(run.artifacts["dir"], s["complexity"])),
-                              dtype=np.int64)
-            hist = s.get("histogram") or np.bincount(counts.ravel()).tolist()
-            chart = Chart(f"layers-{slug(scene)}", f"Layers: {scene}",
-                          f"Transparent fragments per pixel at {key.rsplit('/', 1)[1]} "
-                          f"(max {int(counts.max())}).")
-            fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.2),
-                                       gridspec_kw={"width_ratios": [1.3, 1]})
-            vmax = max(int(counts.max()), 1)
-            norm = LogNorm(vmin=1, vmax=vmax) if vmax >= 20 else None
-            shown = np.ma.masked_where(counts == 0, counts)
-            im = a.imshow(shown, cmap="viridis", norm=norm, vmin=None if norm else 0,
-                          vmax=None if norm else vmax, interpolation="nearest")
-            a.set_title("depth complexity (empty pixels white)")
-            a.set_xlabel("x (pixels)")
-            a.set_ylabel("y (pixels)")
-            a.grid(False)
-            fig.colorbar(im, ax=a, label="fragments per pixel" + (" (log)" if norm else ""))
-            depth = np.arange(len(hist))
-            b.bar(depth[1:], hist[1:], width=1.0, color="tab:blue")
-            b.set_yscale("log")
-            b.set_xlabel("fragments per pixel (depth complexity)")
-            b.set_ylabel("pixels (log)")
-            b.set_title(f"histogram ({hist[0] if hist else 0} pixels empty)")
-            fig.suptitle(chart.title)
-            charts.append(save(fig, out_dir, chart))
-    return charts
+def mib(n):
+    return None if n is None else n / 2**20
 
 
 def scaling(runs, out_dir):
@@ -138,26 +117,27 @@ def scaling(runs, out_dir):
     for run in runs:
         if run.suite != "scaling":
             continue
-        ok = [r for r in run.rows if not r.failed and r.get("gpu_ms")]
+        ok = [r for r in run.rows if measured(r)]
         by_res = [r for r in ok if base_scene(r["scene"]) != "layers"]
         by_frag = [r for r in ok if base_scene(r["scene"]) == "layers" and not r["knobs"]]
         if not by_res and not by_frag:
             continue
-        chart = Chart(f"scaling-{slug(run.device)}", f"Scaling: {run.device}",
+        chart = Chart(f"scaling-{run.tag}", f"Scaling: {run.device}{of_run(run)}",
                       "Left: the teapot at four resolutions. Middle: screen-filling layers, 1 "
-                      "to 256 fragments per pixel. Right: each technique's own memory.")
+                      "to 256 fragments per pixel. Right: each technique's own memory. An entry "
+                      "missing a number is left out." + from_run(run))
         fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
         col = colors({r["technique"] for r in ok})
         for ax, rows, x, y, xl, yl in (
-                (axes[0], by_res, lambda r: r.pixels, lambda r: r["gpu_ms"],
+                (axes[0], by_res, lambda r: r.pixels, lambda r: r.value("gpu_ms"),
                  "pixels (log)", "GPU frame time (ms, log)"),
-                (axes[1], by_frag, lambda r: r["fragments"], lambda r: r["gpu_ms"],
+                (axes[1], by_frag, lambda r: r.value("fragments"), lambda r: r.value("gpu_ms"),
                  "transparent fragments in the frame (log)", "GPU frame time (ms, log)"),
-                (axes[2], by_res, lambda r: r.pixels, lambda r: r.get("bytes", 0) / 2**20,
+                (axes[2], by_res, lambda r: r.pixels, lambda r: mib(r.value("bytes")),
                  "pixels (log)", "technique memory (MiB, log)")):
             for tech in sorted({r["technique"] for r in rows}):
-                pts = sorted((x(r), y(r)) for r in rows if r["technique"] == tech)
-                pts = [p for p in pts if p[1] > 0]
+                pts = [(x(r), y(r)) for r in rows if r["technique"] == tech]
+                pts = sorted(p for p in pts if p[0] and p[1] and p[0] > 0 and p[1] > 0)
                 if pts:
                     ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", ms=3,
                             color=col[tech], label=tech)
@@ -174,24 +154,32 @@ def scaling(runs, out_dir):
     return charts
 
 
+def stability_grid(run):
+    """(techniques, scenes, {(technique, scene): entry}, percent of pixels off as a technique x
+    scene array): NaN where not run or not measured, grey in the heat map."""
+    scenes = sorted({r["scene"] for r in run.rows})
+    techs = sorted({r["technique"] for r in run.rows})
+    by = {(r["technique"], r["scene"]): r for r in run.rows if not r["knobs"]}
+    grid = np.full((len(techs), len(scenes)), np.nan)
+    for i, t in enumerate(techs):
+        for j, s in enumerate(scenes):
+            r = by.get((t, s))
+            frac = None if r is None else r.value("frac_over_2_255")
+            if frac is not None:
+                grid[i, j] = 100 * frac
+    return techs, scenes, by, grid
+
+
 def stability(runs, out_dir):
     """Technique x stress scene heat map of pixels off, X where the method fails the scene."""
     charts = []
     for run in runs:
-        if run.suite != "stability":
+        if run.suite != "stability" or not run.rows:
             continue
-        scenes = sorted({r["scene"] for r in run.rows})
-        techs = sorted({r["technique"] for r in run.rows})
-        by = {(r["technique"], r["scene"]): r for r in run.rows if not r["knobs"]}
-        grid = np.full((len(techs), len(scenes)), np.nan)
-        for i, t in enumerate(techs):
-            for j, s in enumerate(scenes):
-                r = by.get((t, s))
-                if r is not None and not r.failed:
-                    grid[i, j] = 100 * r.get("frac_over_2_255", 0)
-        chart = Chart(f"stability-{slug(run.device)}", f"Stability: {run.device}",
+        techs, scenes, by, grid = stability_grid(run)
+        chart = Chart(f"stability-{run.tag}", f"Stability: {run.device}{of_run(run)}",
                       "Percent of pixels off by over 2/255; X: the method fails the scene; grey: "
-                      "not run or could not run.")
+                      f"not run or could not run; {MISSING}: not measured." + from_run(run))
         fig, ax = plt.subplots(figsize=(1.3 * len(scenes) + 3, 0.45 * len(techs) + 2))
         im = ax.imshow(np.ma.masked_invalid(grid), cmap="magma_r", vmin=0, vmax=100, aspect="auto")
         ax.set_facecolor("0.85")
@@ -203,9 +191,10 @@ def stability(runs, out_dir):
                 r = by.get((t, s))
                 if r is not None and fails(r):
                     ax.text(j, i, "X", ha="center", va="center", color="tab:red", fontweight="bold")
-                elif r is not None:
-                    ax.text(j, i, f"{grid[i, j]:.1f}", ha="center", va="center", fontsize=7,
-                            color="white" if grid[i, j] > 50 else "black")
+                elif r is not None and not r.unsupported:
+                    v = grid[i, j]
+                    ax.text(j, i, MISSING if np.isnan(v) else f"{v:.1f}", ha="center",
+                            va="center", fontsize=7, color="white" if v > 50 else "black")
         ax.set_xlabel("stress scene")
         ax.set_ylabel("technique")
         fig.colorbar(im, ax=ax, label="pixels off by over 2/255 (%)")
@@ -215,22 +204,27 @@ def stability(runs, out_dir):
 
 
 def per_pass(runs, out_dir):
-    """Per device and talk scene: stacked bars of GPU ms per pass for each technique."""
+    """Per device and talk scene: stacked bars of GPU ms per pass for each technique, all from
+    one results file: the newest-dated of the device's files with that scene at 1024x768."""
     charts = []
     for device in devices(runs):
         for label, scene in TALK_SCENES:
-            rows = []
+            found = {}
             for run in runs:
                 if run.device == device:
                     techs = sorted({r["technique"] for r in run.rows})
-                    rows = [default_row([run], device, t, scene) for t in techs]
-                    rows = [r for r in rows if r]
+                    rows = [run.find(t, scene, FRAME) for t in techs]
+                    rows = [r for r in rows if measured(r)]
                     if rows:
-                        break
-            if not rows:
+                        found[run] = rows
+            if not found:
                 continue
-            chart = Chart(f"passes-{slug(device)}-{scene}", f"GPU time per pass: {label}, {device}",
-                          "Build or capture, sort and resolve, and peel passes, stacked.")
+            run = newest(list(found))
+            rows = found[run]
+            chart = Chart(f"passes-{slug(device)}-{scene}",
+                          f"GPU time per pass: {label}, {device}{of_run(run)}",
+                          f"Build or capture, sort and resolve, and peel passes, stacked; "
+                          f"{FRAME}." + from_run(run))
             names = []
             for r in rows:
                 names += [n for n in r.passes_ms() if n not in names]
@@ -250,86 +244,4 @@ def per_pass(runs, out_dir):
             ax.set_title(chart.title)
             ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), title="pass")
             charts.append(save(fig, out_dir, chart))
-    return charts
-
-
-def gallery(runs, out_dir):
-    """Per scene of the first run with images: each technique's image and its difference from
-    the reference as a heat map. Returns [(scene, reference, [(entry, image, diff)])]."""
-    for run in runs:
-        if not run.artifacts or not run.artifacts["manifest"]["entries"]:
-            continue
-        m, src = run.artifacts["manifest"], run.artifacts["dir"]
-        os.makedirs(os.path.join(out_dir, "gallery"), exist_ok=True)
-        out = []
-        for scene_key, s in sorted(m["scenes"].items()):
-            ref_file = f"gallery/{os.path.basename(s['reference'])}"
-            ref = np.asarray(Image.open(os.path.join(src, s["reference"])).convert("RGBA"),
-                             dtype=np.float32) / 255
-            Image.open(os.path.join(src, s["reference"])).save(os.path.join(out_dir, ref_file))
-            items = []
-            for name, e in sorted(m["entries"].items()):
-                if e["scene"] != scene_key:
-                    continue
-                img = Image.open(os.path.join(src, e["image"])).convert("RGBA")
-                img_file = f"gallery/{e['image']}"
-                img.save(os.path.join(out_dir, img_file))
-                diff = np.abs(np.asarray(img, dtype=np.float32) / 255 - ref).max(axis=2)
-                diff_file = img_file[:-4] + ".diff.png"
-                # Fixed scale: 0 black, 16/255 or more white-hot; the same in every heat map.
-                plt.imsave(os.path.join(out_dir, diff_file), np.clip(diff * 255 / 16, 0, 1),
-                           cmap="inferno", vmin=0, vmax=1, metadata=METADATA["png"])
-                items.append((name, img_file, diff_file, float(diff.max())))
-            out.append((scene_key, ref_file, items))
-        return run.device, out
-    return None, []
-
-
-def aa_edges(runs, out_dir, samples=4):
-    """Per talk scene: an edge crop of the linked list at one sample, at `samples` resolved per
-    sample and per pixel, and the per-pixel minus per-sample difference (the gallery's AA view)."""
-    charts = []
-    for run in runs:
-        if not run.artifacts:
-            continue
-        for label, scene in TALK_SCENES:
-            names = {"1 sample": f"{scene}/linked-list/1024x768",
-                     f"{samples} samples, per sample": f"{scene}/linked-list/1024x768x{samples}",
-                     f"{samples} samples, per pixel":
-                         f"{scene}/linked-list/per_pixel_resolve:1/1024x768x{samples}"}
-            paths = {k: run.image_for(v) for k, v in names.items()}
-            if not all(paths.values()):
-                continue
-            imgs = {k: np.asarray(Image.open(p).convert("RGB"), dtype=np.float32) / 255
-                    for k, p in paths.items()}
-            one, per_sample, per_pixel = imgs.values()
-            # The crop: around the pixel where anti-aliasing changes the image most.
-            change = np.abs(per_sample - one).max(axis=2)
-            h, w = change.shape
-            y, x = np.unravel_index(np.argmax(change), change.shape)
-            cw, ch = 48, 36
-            x0, y0 = int(np.clip(x - cw // 2, 0, w - cw)), int(np.clip(y - ch // 2, 0, h - ch))
-            crop = lambda a: a[y0:y0 + ch, x0:x0 + cw]  # noqa: E731
-            chart = Chart(f"aa-edges-{slug(run.device)}-{scene}",
-                          f"Anti-aliasing, edge crop: {label}, {run.device}",
-                          f"Linked list, {cw}x{ch} pixels at ({x0}, {y0}) of 1024x768, where "
-                          f"{samples} samples change the image most; right: per pixel minus per "
-                          f"sample, 16/255 or more at full scale.")
-            fig, axes = plt.subplots(1, 4, figsize=(14, 3.2))
-            for ax, (name, img) in zip(axes, imgs.items()):
-                ax.imshow(crop(img), interpolation="nearest")
-                ax.set_title(name)
-            diff = np.abs(per_pixel - per_sample).max(axis=2)
-            im = axes[3].imshow(crop(diff) * 255 / 16, cmap="inferno", vmin=0, vmax=1,
-                                interpolation="nearest")
-            axes[3].set_title(f"per pixel - per sample\n(max {255 * diff.max():.0f}/255)")
-            for ax in axes:
-                ax.set_xlabel("x (pixels)")
-                ax.set_ylabel("y (pixels)")
-                ax.grid(False)
-            fig.colorbar(im, ax=axes[3], label="difference (x16/255)")
-            fig.suptitle(chart.title)
-            charts.append(save(fig, out_dir, chart))
-        if charts:
-            break
     return charts

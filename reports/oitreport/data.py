@@ -1,5 +1,7 @@
 """Loading results: one Run per results file, its rows one per benchmark entry."""
+import datetime
 import json
+import math
 import os
 import re
 
@@ -41,7 +43,17 @@ def base_scene(scene):
 
 
 class Row(dict):
-    """One benchmark entry: Google Benchmark's fields and counters, plus the parsed name."""
+    """One benchmark entry: Google Benchmark's fields and counters, plus the parsed name.
+    `run` is the Run (results file) it came from."""
+    run = None
+
+    def value(self, key):
+        """A measured number, or None where it is missing: the entry failed, or has no such
+        counter, or it is not a number. Never a default: missing is not zero."""
+        v = None if self.failed else self.get(key)
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or math.isnan(v):
+            return None
+        return float(v)
 
     @property
     def failed(self):
@@ -50,7 +62,7 @@ class Row(dict):
     @property
     def unsupported(self):
         """The technique said it cannot run at this sample count: data, not a failure."""
-        return self.failed and self.get("error_message", "").startswith("not supported")
+        return self.failed and str(self.get("error_message") or "").startswith("not supported")
 
     @property
     def samples(self):
@@ -84,10 +96,58 @@ class Row(dict):
         return dict(sorted(out.items(), key=lambda kv: (rank.get(kv[0], len(rank)), kv[0])))
 
 
+def parse_date(text):
+    """Google Benchmark's context `date` ("2026-12-14T20:26:42+00:00") as an aware datetime
+    (naive ones read as UTC), or None when absent or unreadable."""
+    if not isinstance(text, str):
+        return None
+    try:
+        when = datetime.datetime.fromisoformat(text.strip())
+    except ValueError:
+        return None
+    return when if when.tzinfo else when.replace(tzinfo=datetime.timezone.utc)
+
+
+def context_text(context, key):
+    v = context.get(key)
+    return None if v is None or v == "" else str(v)
+
+
 class Run:
-    def __init__(self, path, device, suite, rows, artifacts):
+    """One results file: its rows, and where it came from (its context's oitbench_ keys)."""
+
+    def __init__(self, path, device, suite, rows, artifacts, context=None):
         self.path, self.device, self.suite, self.rows, self.artifacts = (
             path, device, suite, rows, artifacts)
+        context = context or {}
+        self.context = context
+        self.full_device = context_text(context, "oitbench_device")
+        self.driver = context_text(context, "oitbench_driver")
+        self.revision = context_text(context, "oitbench_revision")
+        self.date = context_text(context, "date")
+        self.when = parse_date(self.date)
+        self.note = context_text(context, "oitbench_note")
+        # Files without the key (older ones) are complete.
+        self.complete = str(context.get("oitbench_complete", "true")).lower() not in (
+            "false", "0", "no")
+        self.entries_text = context_text(context, "oitbench_entries")
+        self.name = os.path.basename(path)  # provenance.label_runs makes names unique
+        self.tag = slug(device)  # for chart file names; unique per device and suite there
+        self.older = False  # from a revision other than the newest-dated file's (provenance)
+        for r in rows:
+            r.run = self
+
+    @property
+    def dirty(self):
+        return bool(self.revision) and self.revision.endswith("-dirty")
+
+    def find(self, technique, scene, extent, knobs=None):
+        """This file's entry of a technique on a scene at an extent with these knobs."""
+        for r in self.rows:
+            if (r["technique"], r["scene"], r["extent"], r["knobs"]) == (
+                    technique, scene, extent, knobs or {}):
+                return r
+        return None
 
     def image_for(self, entry_name):
         """Path of an entry's image from the artifacts manifest, or None."""
@@ -107,6 +167,24 @@ def parse_name(name):
         k, _, v = p.partition(":")
         knobs[k] = int(v) if v.lstrip("-").isdigit() else v
     return name, parts[0], parts[1], knobs, parts[-1]
+
+
+def slug(text):
+    return "".join(c if c.isalnum() else "-" for c in text).strip("-").lower()
+
+
+def later(a, b):
+    """Whether date a is later than date b; a missing date is the oldest."""
+    return a is not None and (b is None or a > b)
+
+
+def newest(runs):
+    """The run with the newest context date; the first given on a tie or without dates."""
+    best = None
+    for run in runs:
+        if best is None or later(run.when, best.when):
+            best = run
+    return best
 
 
 def find_artifacts(path, context):
@@ -131,22 +209,22 @@ def load(path):
         raise ResultsError(f"cannot read {path}: {e}") from e
     if not isinstance(j, dict) or not isinstance(j.get("benchmarks"), list):
         raise ResultsError(f"{path} is not Google Benchmark JSON (no 'benchmarks' list)")
-    context = j.get("context", {})
+    context = j.get("context") if isinstance(j.get("context"), dict) else {}
     device = short_device(context.get("oitbench_device", os.path.basename(path)))
     suite = context.get("oitbench_suite", os.path.splitext(os.path.basename(path))[0])
     grouped = {}
     for b in j["benchmarks"]:
-        if b.get("run_type", "iteration") != "iteration":
+        if not isinstance(b, dict) or b.get("run_type", "iteration") != "iteration":
             continue
         name, scene, technique, knobs, extent = parse_name(b.get("run_name", b.get("name", "")))
         grouped.setdefault(name, []).append(Row(b, name=name, scene=scene, technique=technique,
                                                 knobs=knobs, extent=extent, device=device,
                                                 suite=suite))
     rows = []
-    for runs in grouped.values():  # repetitions: keep the median GPU time
-        runs.sort(key=lambda r: r.get("real_time", 0))
+    for runs in grouped.values():  # repetitions: keep the median GPU time (failed ones last)
+        runs.sort(key=lambda r: (r.value("real_time") is None, r.value("real_time") or 0.0))
         rows.append(runs[len(runs) // 2])
-    return Run(path, device, suite, rows, find_artifacts(path, context))
+    return Run(path, device, suite, rows, find_artifacts(path, context), context)
 
 
 def devices(runs):

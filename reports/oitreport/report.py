@@ -1,46 +1,55 @@
 """Builds the report: tables and charts from the runs, then report.md and report.html."""
-import html
 import os
+import re
 
 import jinja2
+import markupsafe
 
-from . import charts, tables
+from . import charts, images, provenance, tables
+from .cells import OLDER
 from .data import devices
 
 TALK_NOTE = ("fps from GPU timestamps (our frame: the opaque pass plus the technique's passes, "
              "1024x768), the talk's fps (Radeon HD 5870 era), and in parentheses each one's ratio "
-             "to Linked List on the same device. `---`: not measured (the talk's table has no "
-             "teapot entry for bucket and dual depth peeling).")
+             "to Linked List on the same device, from the same results file. `---`: not measured "
+             "(the talk's table has no teapot entry for bucket and dual depth peeling). "
+             f"{OLDER}: from an older revision (see Provenance).")
 
 
 def build(runs, out_dir):
-    gallery_device, gallery = charts.gallery(runs, out_dir)
+    provenance.label_runs(runs)
+    gallery_run, gallery = images.gallery(runs, out_dir)
     sections = {
+        "provenance": provenance.provenance_table(runs),
+        "provenance_notes": provenance.notes(runs),
         "talk": tables.talk_table(runs),
         "extra": tables.talk_table(runs, extra=True),
         "memory": tables.memory_table(runs),
         "aa": tables.aa_table(runs),
-        "aa_charts": charts.aa_edges(runs, out_dir),
+        "aa_charts": images.aa_edges(runs, out_dir),
         "pareto": charts.speed_accuracy(runs, out_dir),
-        "layers": charts.layers(runs, out_dir),
+        "layers": images.layers(runs, out_dir),
         "scaling": charts.scaling(runs, out_dir),
-        "stability": [(r.device, tables.stability_table(r)) for r in runs if r.suite == "stability"],
+        "stability": [(f"{r.device}, {provenance.source(r)}", tables.stability_table(r))
+                      for r in runs if r.suite == "stability"],
         "stability_charts": charts.stability(runs, out_dir),
         "passes": charts.per_pass(runs, out_dir),
         "gallery": gallery,
-        "gallery_device": gallery_device,
-        "entries": [(f"{r.device}, {r.suite} suite", tables.entries_table(r)) for r in runs],
-        "inputs": [(os.path.basename(r.path), r.device, r.suite, len(r.rows)) for r in runs],
+        "gallery_source": (f"{gallery_run.device}, {provenance.source(gallery_run)}"
+                           if gallery_run else None),
+        "entries": [(f"{r.device}, {r.suite} suite, {provenance.source(r)}",
+                     tables.entries_table(r)) for r in runs],
         "devices": devices(runs),
     }
     return sections
 
 
 def markdown(s):
-    out = ["# oitbench report\n",
-           "Results: " + "; ".join(f"`{f}` ({d}, {suite} suite, {n} entries)"
-                                   for f, d, suite, n in s["inputs"]) + "\n",
-           "## The talk's table\n", TALK_NOTE + "\n", s["talk"].markdown(),
+    out = ["# oitbench report\n", "## Provenance\n",
+           "The results files this report is made from, one row each.\n",
+           s["provenance"].markdown()]
+    out += [n + "\n" for n in s["provenance_notes"]]
+    out += ["## The talk's table\n", TALK_NOTE + "\n", s["talk"].markdown(),
            "## Our extra rows\n", "Techniques the talk's table does not have, same frame.\n",
            s["extra"].markdown(),
            "## Memory per technique\n", "The technique's own buffers and images (not the scene "
@@ -65,18 +74,18 @@ def markdown(s):
     for device, t in s["stability"]:
         out += [f"### {device}\n", t.note + "\n", t.markdown()]
     for c in s["stability_charts"]:
-        out.append(f"![{c.title}]({c.png})\n")
+        out.append(f"![{c.title}]({c.png})\n\n{c.caption} ([SVG]({c.svg}))\n")
     chart_section("GPU time per pass", s["passes"], "No talk scenes in the results.")
     out.append("## Gallery\n")
     if not s["gallery"]:
         out.append("No results with `--artifacts` images given.\n")
     else:
-        out.append(f"Images from {s['gallery_device']}; beside each, its difference from the "
+        out.append(f"Images from {s['gallery_source']}; beside each, its difference from the "
                    "reference (heat map, 16/255 or more at full scale).\n")
     for scene, ref, items in s["gallery"]:
         out += [f"### {scene}\n", f"reference (linked list, exact): ![reference]({ref})\n"]
-        out += [f"- `{name}` (max difference {255 * mx:.0f}/255): ![{name}]({img}) ![difference]({diff})"
-                for name, img, diff, mx in items]
+        out += [f"- `{name}` (max difference {255 * mx:.0f}/255): ![{name}]({img}) "
+                f"![difference]({diff})" for name, img, diff, mx in items]
         out.append("")
     out.append("## Every entry\n")
     for title, t in s["entries"]:
@@ -84,10 +93,19 @@ def markdown(s):
     return "\n".join(out)
 
 
+def code(text):
+    """Text for HTML with its `backticked` spans as <code>."""
+    parts = re.split(r"`([^`]*)`", str(text))
+    return markupsafe.Markup("".join(
+        str(markupsafe.escape(p)) if i % 2 == 0 else f"<code>{markupsafe.escape(p)}</code>"
+        for i, p in enumerate(parts)))
+
+
 def render_html(s):
     env = jinja2.Environment(
         loader=jinja2.FileSystemLoader(os.path.join(os.path.dirname(__file__), "templates")),
         autoescape=jinja2.select_autoescape(["html", "j2"]), undefined=jinja2.StrictUndefined)
+    env.filters["code"] = code
     return env.get_template("report.html.j2").render(s=s, talk_note=TALK_NOTE)
 
 

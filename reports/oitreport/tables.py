@@ -1,61 +1,58 @@
-"""The report's tables as data (a header and rows of cell strings), rendered to Markdown here
-and to HTML by the template; and the Pareto front."""
-from .data import (EXTRA_ROWS, FAIL_FRACTION, TALK_FPS, TALK_ROWS, TALK_SCENES, base_scene,
-                   devices)
+"""The report's tables as data (cells.Table), and the Pareto front. A cell's numbers come from
+one results file (pick); a number not measured is `---`, never 0; a cell from a file of an
+older revision carries the dagger (provenance.label_runs marks the files)."""
+from .cells import MISSING, Table, mark, num
+from .data import EXTRA_ROWS, FAIL_FRACTION, TALK_FPS, TALK_ROWS, TALK_SCENES, devices, newest
 
-MISSING = "---"
-
-
-class Table:
-    def __init__(self, header, rows, align=None, note=""):
-        self.header, self.rows, self.note = header, rows, note
-        self.align = align or ["left"] + ["right"] * (len(header) - 1)
-
-    def markdown(self):
-        rule = ["---:" if a == "right" else "---" for a in self.align]
-        lines = ["| " + " | ".join(self.header) + " |", "| " + " | ".join(rule) + " |"]
-        lines += ["| " + " | ".join(str(c) for c in r) + " |" for r in self.rows]
-        return "\n".join(lines) + "\n"
+FRAME = "1024x768"
 
 
-def default_row(runs, device, technique, scene, prefer_extent="1024x768", knobs=None,
-                samples=1, failed=False):
-    """The entry of a technique on a scene with default knobs (or these), one sample per pixel
-    (or these), the preferred extent first; with `failed`, failed entries too."""
-    picks = [r for run in runs if run.device == device for r in run.rows
-             if r["technique"] == technique and r["scene"] == scene
-             and r["knobs"] == (knobs or {}) and r.samples == samples
-             and (failed or (not r.failed and r.get("gpu_ms")))]
-    picks.sort(key=lambda r: (r["extent"] != prefer_extent, r["suite"] != "talk"))
-    return picks[0] if picks else None
+def pick(runs, device, technique, scene, extent=FRAME, knobs=None, suite="talk"):
+    """The entry of a technique on a scene at this extent with these knobs (default none), from
+    one results file: of the device's files that hold it, those of `suite` first (the talk's
+    tables come from the talk suite), then the newest-dated (the first given on a tie). Failed
+    entries too: the chosen file's word stands. None where no file has it."""
+    found = [(run, run.find(technique, scene, extent, knobs)) for run in runs
+             if run.device == device]
+    found = {run: r for run, r in found if r is not None}
+    preferred = [run for run in found if run.suite == suite]
+    best = newest(preferred or list(found))
+    return found[best] if best is not None else None
+
+
+def measured(row):
+    """Whether an entry has a GPU frame time: not missing, not failed."""
+    return row is not None and (row.value("gpu_ms") or 0) > 0
 
 
 def fps(row):
-    return 1000.0 / row["gpu_ms"] if row and row.get("gpu_ms") else None
+    return 1000.0 / row.value("gpu_ms") if measured(row) else None
 
 
 def talk_cells(runs):
-    """{(technique, scene, source): (fps, ratio to linked list)}; source is 'talk' or a device."""
+    """{(technique, scene, source): (fps, ratio to linked list or None, entry or None)}; source
+    is 'talk' or a device. The ratio's linked list comes from the entry's own file."""
     cells = {}
     for _, tech in TALK_ROWS + [(t, t) for t in EXTRA_ROWS]:
         for _, scene in TALK_SCENES:
             talk, talk_ll = TALK_FPS.get(tech, {}).get(scene), TALK_FPS["linked-list"][scene]
             if talk:
-                cells[(tech, scene, "talk")] = (talk, talk / talk_ll)
+                cells[(tech, scene, "talk")] = (talk, talk / talk_ll, None)
             for d in devices(runs):
-                ours, ll = fps(default_row(runs, d, tech, scene)), fps(default_row(runs, d, "linked-list", scene))
-                if ours:
-                    cells[(tech, scene, d)] = (ours, ours / ll if ll else None)
+                row = pick(runs, d, tech, scene)
+                if measured(row):
+                    ll = fps(row.run.find("linked-list", scene, FRAME))
+                    cells[(tech, scene, d)] = (fps(row), fps(row) / ll if ll else None, row)
     return cells
 
 
 def format_cell(cell):
     if not cell:
         return MISSING
-    value, ratio = cell
+    value, ratio, row = cell
     digits = 0 if value >= 100 else 1 if value >= 10 else 2  # three significant figures or more
-    text = f"{value:.{digits}f} fps"
-    return f"{text} (x{ratio:.2f})" if ratio else text
+    ratio = MISSING if ratio is None else f"x{ratio:.2f}"
+    return mark(f"{value:.{digits}f} fps ({ratio})", row)
 
 
 def talk_table(runs, extra=False):
@@ -69,22 +66,45 @@ def talk_table(runs, extra=False):
     return Table(header, rows)
 
 
+def memory_cell(r):
+    if r is None or r.value("bytes") is None:
+        return MISSING
+    return mark(f"{num(r.value('bytes'), '.1f', 2**-20)} MiB "
+                f"({num(r.value('bytes_per_fragment'), '.0f')} B/fragment)", r)
+
+
 def memory_table(runs):
     header = ["technique"] + [f"{label}: {d}" for label, _ in TALK_SCENES for d in devices(runs)]
     rows = []
     for _, tech in TALK_ROWS + [(t, t) for t in EXTRA_ROWS]:
-        line = [tech]
-        for _, scene in TALK_SCENES:
-            for d in devices(runs):
-                r = default_row(runs, d, tech, scene)
-                line.append(f"{r['bytes'] / 2**20:.1f} MiB ({r['bytes_per_fragment']:.0f} B/fragment)"
-                            if r and "bytes" in r else MISSING)
-        rows.append(line)
+        rows.append([tech] + [memory_cell(pick(runs, d, tech, scene))
+                              for _, scene in TALK_SCENES for d in devices(runs)])
     return Table(header, rows)
 
 
 AA_ROWS = [(t, {}) for _, t in TALK_ROWS] + [(t, {}) for t in EXTRA_ROWS] + [
     ("linked-list", {"per_pixel_resolve": 1})]
+
+
+def memory_with_targets(r):
+    """The technique's own memory plus the frame targets', or None if either is missing."""
+    own, shared = r.value("bytes"), r.value("bytes_shared")
+    return None if own is None or shared is None else own + shared
+
+
+def aa_cell(runs, device, tech, scene, knobs, samples):
+    """At `samples` over one sample, both entries from the file that gives the first."""
+    many = pick(runs, device, tech, scene, extent=f"{FRAME}x{samples}", knobs=knobs)
+    if many is None:
+        return MISSING
+    if many.unsupported:
+        return mark("unsupported", many)
+    one = many.run.find(tech, scene, FRAME)
+    if not measured(many) or not measured(one):
+        return MISSING
+    m1, m2 = memory_with_targets(one), memory_with_targets(many)
+    memory = f"x{m2 / m1:.2f}" if m1 and m2 is not None else MISSING
+    return mark(f"x{many.value('gpu_ms') / one.value('gpu_ms'):.2f} time, {memory} memory", many)
 
 
 def aa_table(runs, samples=4):
@@ -93,41 +113,61 @@ def aa_table(runs, samples=4):
     header = ["technique"] + [f"{label}: {d}" for label, _ in TALK_SCENES for d in devices(runs)]
     rows = []
     for tech, knobs in AA_ROWS:
-        line = [tech + "".join(f" {k}={v}" for k, v in knobs.items())]
-        for _, scene in TALK_SCENES:
-            for d in devices(runs):
-                one = default_row(runs, d, tech, scene)
-                many = default_row(runs, d, tech, scene, prefer_extent=f"1024x768x{samples}",
-                                   knobs=knobs, samples=samples, failed=True)
-                if many is not None and many.unsupported:
-                    line.append("unsupported")
-                elif one is None or many is None or many.failed:
-                    line.append(MISSING)
-                else:
-                    mem = lambda r: r.get("bytes", 0) + r.get("bytes_shared", 0)  # noqa: E731
-                    line.append(f"x{many['gpu_ms'] / one['gpu_ms']:.2f} time, "
-                                f"x{mem(many) / max(mem(one), 1):.2f} memory")
-        rows.append(line)
+        rows.append([tech + "".join(f" {k}={v}" for k, v in knobs.items())] +
+                    [aa_cell(runs, d, tech, scene, knobs, samples)
+                     for _, scene in TALK_SCENES for d in devices(runs)])
     note = (f"GPU frame time and memory (the technique's own plus the frame targets) at "
-            f"{samples} samples per pixel over the same at one sample, 1024x768. unsupported: the "
-            f"technique says it cannot run multisampled; `---`: not measured.")
+            f"{samples} samples per pixel over the same at one sample, {FRAME}, both from one "
+            f"results file. unsupported: the technique says it cannot run multisampled; `---`: "
+            f"not measured.")
     return Table(header, rows, note=note)
 
 
 def pareto_front(points):
     """Indices of the points no other point beats on both (time, error), sorted by time.
-    A point is dominated when another is no slower and no less exact, and better in one."""
+    A point is dominated when another is no slower and no less exact, and better in one.
+    A point missing either number (None) is not measured: never on the front, and it
+    dominates nothing."""
+    known = [i for i, (t, e) in enumerate(points) if t is not None and e is not None]
     front = []
-    for i, (t, e) in enumerate(points):
+    for i in known:
+        t, e = points[i]
         dominated = any((t2 <= t and e2 <= e) and (t2 < t or e2 < e)
-                        for j, (t2, e2) in enumerate(points) if j != i)
+                        for t2, e2 in (points[j] for j in known if j != i))
         if not dominated:
             front.append(i)
     return sorted(front, key=lambda i: (points[i][0], points[i][1]))
 
 
+def speed_error(rows, key):
+    """[(entry, (GPU ms, error))] of the entries with both numbers measured: an entry without
+    the error counter (or the time) is left out, never placed at error 0."""
+    pairs = [(r, (r.value("gpu_ms"), r.value(key))) for r in rows if measured(r)]
+    return [(r, p) for r, p in pairs if p[1] is not None]
+
+
+def pareto_rows(rows, key):
+    """The entries on the Pareto front of GPU time against the error `key`, fastest first;
+    only entries with both measured take part."""
+    pairs = speed_error(rows, key)
+    return [pairs[i][0] for i in pareto_front([p for _, p in pairs])]
+
+
 def fails(row):
-    return (row.failed and not row.unsupported) or row.get("frac_over_2_255", 0) > FAIL_FRACTION
+    frac = row.value("frac_over_2_255")
+    return (row.failed and not row.unsupported) or (frac is not None and frac > FAIL_FRACTION)
+
+
+def stability_cell(r):
+    if r is None:
+        return MISSING
+    if r.unsupported:
+        return mark("unsupported", r)
+    if r.failed:
+        return mark("FAILS: " + str(r.get("error_message") or "error")[:60], r)
+    return mark(("FAILS " if fails(r) else "") +
+                f"{num(r.value('frac_over_2_255'), '.2f', 100, '%')} px, "
+                f"{num(r.value('dropped'), '.0f')} lost, {num(r.value('passes'), '.0f')} pass", r)
 
 
 def stability_table(run):
@@ -135,25 +175,10 @@ def stability_table(run):
     scenes = sorted({r["scene"] for r in run.rows})
     techniques = sorted({r["technique"] for r in run.rows})
     by = {(r["technique"], r["scene"]): r for r in run.rows if not r["knobs"]}
-    rows = []
-    for t in techniques:
-        line = [t]
-        for s in scenes:
-            r = by.get((t, s))
-            if r is None:
-                line.append(MISSING)
-            elif r.unsupported:
-                line.append("unsupported")
-            elif r.failed:
-                line.append("FAILS: " + (r.get("error_message", "") or "error")[:60])
-            else:
-                mark = "FAILS " if fails(r) else ""
-                line.append(f"{mark}{100 * r.get('frac_over_2_255', 0):.2f}% px, "
-                            f"{r.get('dropped', 0):.0f} lost, {r.get('passes', 0):.0f} pass")
-        rows.append(line)
+    rows = [[t] + [stability_cell(by.get((t, s))) for s in scenes] for t in techniques]
     note = (f"Each cell: pixels off by over 2/255, fragments lost (dropped, unpeeled, collided), "
             f"geometry passes. FAILS: over {100 * FAIL_FRACTION:.0f}% of pixels off, or the "
-            f"technique could not run.")
+            f"technique could not run. `---`: not run, or not measured.")
     return Table(["technique"] + scenes, rows, note=note)
 
 
@@ -163,12 +188,14 @@ def entries_table(run):
     rows = []
     for r in sorted(run.rows, key=lambda r: r["name"]):
         if r.failed:
-            rows.append([r["name"], "failed: " + r.get("error_message", "")] + [""] * 8)
+            rows.append([mark(r["name"], r), "failed: " + str(r.get("error_message") or "")] +
+                        [MISSING] * 8)
             continue
-        passes = ", ".join(f"{k} {v:.2f}" for k, v in r.passes_ms().items())
-        rows.append([r["name"], passes, f"{r['gpu_ms']:.3f}", f"{1000 / r['gpu_ms']:.1f}",
-                     f"{r.get('bytes', 0) / 2**20:.2f}", f"{r.get('bytes_per_fragment', 0):.1f}",
-                     f"{r.get('dropped', 0):.0f}", f"{r.get('rmse', 0):.5f}",
-                     f"{r.get('max_error', 0) * 255:.0f}/255",
-                     f"{100 * r.get('frac_over_2_255', 0):.3f}%"])
+        passes = ", ".join(f"{k} {v:.2f}" for k, v in r.passes_ms().items()) or MISSING
+        v = r.value
+        rows.append([mark(r["name"], r), passes, num(v("gpu_ms"), ".3f"),
+                     num(fps(r), ".1f"), num(v("bytes"), ".2f", 2**-20),
+                     num(v("bytes_per_fragment"), ".1f"), num(v("dropped"), ".0f"),
+                     num(v("rmse"), ".5f"), num(v("max_error"), ".0f", 255, "/255"),
+                     num(v("frac_over_2_255"), ".3f", 100, "%")])
     return Table(header, rows, align=["left", "left"] + ["right"] * 8)

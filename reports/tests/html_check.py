@@ -2,7 +2,6 @@
 """Opens a report.html in headless Chromium and fails on any console message or any request that
 leaves the machine (the report must be self-contained). Writes a screenshot of the page.
 Usage: html_check.py REPORT.html SCREENSHOT.png"""
-import json
 import os
 import re
 import shutil
@@ -21,7 +20,8 @@ QUIET = ["--disable-background-networking", "--disable-component-update", "--dis
 def main(page, screenshot):
     browser = shutil.which("chromium") or shutil.which("chromium-browser")
     if not browser:
-        print("html_check: chromium is not installed (scripts/setup.sh installs it)", file=sys.stderr)
+        print("html_check: chromium is not installed (scripts/setup.sh installs it)",
+              file=sys.stderr)
         return 1
     with tempfile.TemporaryDirectory() as profile:
         netlog = os.path.join(profile, "netlog.json")
@@ -31,18 +31,19 @@ def main(page, screenshot):
                "--window-size=1400,2400", f"--screenshot={os.path.abspath(screenshot)}",
                *QUIET, "file://" + os.path.abspath(page)]
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
-        console = [l for l in p.stderr.splitlines() if ":CONSOLE" in l]
+        console = [line for line in p.stderr.splitlines() if ":CONSOLE" in line]
         with open(netlog) as f:
             text = f.read()
         # Request starts, read as text (the log may end unclosed when the browser exits). The
         # browser's own background fetches (time, updates, accounts) go at IDLE priority even
         # with the flags above; the page's loads never do.
-        starts = re.findall(r'\{"priority":"(\w+)","traffic_annotation":\d+,"url":"([^"]+)"\}', text)
+        starts = re.findall(
+            r'\{"priority":"(\w+)","traffic_annotation":\d+,"url":"([^"]+)"\}', text)
     urls = sorted({u for prio, u in starts if prio != "IDLE"})
     remote = [u for u in urls if not u.startswith(("file:", "data:", "chrome:", "about:"))]
     ok = p.returncode == 0 and os.path.isfile(screenshot) and not console and not remote
-    for l in console:
-        print(f"html_check: console: {l}", file=sys.stderr)
+    for line in console:
+        print(f"html_check: console: {line}", file=sys.stderr)
     for u in remote:
         print(f"html_check: network request: {u}", file=sys.stderr)
     if p.returncode != 0:

@@ -101,7 +101,8 @@ class ParetoTest(unittest.TestCase):
 class StabilityTest(unittest.TestCase):
     def test_fails_and_missing_cells(self):
         c = cells_of(tables.stability_table(data.load(fixture("stability_a.json"))))
-        self.assertTrue(c[("depth-peeling", "coplanar")].startswith("FAILS 40.00% px, 500 lost, 3 pass"))
+        self.assertTrue(c[("depth-peeling", "coplanar")].startswith(
+            "FAILS 40.00% px, 500 lost, 3 pass"))
         self.assertEqual(c[("linked-list", "coplanar")], "0.00% px, 0 lost, 1 pass")
         self.assertEqual(c[("linked-list", "layers:n=64")], "---")
         self.assertEqual(c[("freepipe", "coplanar")], "unsupported")  # not a failure
@@ -140,7 +141,8 @@ def write_artifacts(results_path):
                                                 "complexity": "teapot-1024x768.complexity.png",
                                                 "max_depth_complexity": 3,
                                                 "histogram": [160, 0, 0, 32]}},
-                "entries": {"teapot/linked-list/1024x768": {"image": "teapot-linked_list-1024x768.png",
+                "entries": {"teapot/linked-list/1024x768": {"image":
+                                                             "teapot-linked_list-1024x768.png",
                                                              "scene": "teapot/1024x768"},
                             "teapot/precalc/1024x768": {"image": "teapot-precalc-1024x768.png",
                                                          "scene": "teapot/1024x768"}}}
@@ -161,7 +163,8 @@ class WholeReportTest(unittest.TestCase):
             s = write_report(runs, out)
             md = read(os.path.join(out, "report.md"))
             page = read(os.path.join(out, "report.html"))
-            self.assertIn("| Linked List | 743 fps (x1.00) | 500 fps (x1.00) | 1000 fps (x1.00) |", md)
+            self.assertIn("| Linked List | 743 fps (x1.00) | 500 fps (x1.00) | 1000 fps (x1.00) |",
+                          md)
             charts = s["pareto"] + s["layers"] + s["scaling"] + s["stability_charts"] + s["passes"]
             self.assertEqual(len(s["pareto"]), 1)
             self.assertEqual(len(s["layers"]), 1)
