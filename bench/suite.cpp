@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -85,7 +86,20 @@ Suite load_suite(const std::string& spec) {
       std::vector<Knobs> knob_sets{Knobs{}};
       if (g.contains("knobs")) {
         knob_sets.clear();
-        for (const auto& k : g["knobs"]) knob_sets.push_back(k.get<Knobs>());
+        for (const auto& k : g["knobs"]) {
+          if (!k.is_object())
+            throw std::invalid_argument(fmt::format("{}: a knob set is not an object", where));
+          Knobs set;
+          // JSON numbers convert by truncation: 2.5 or 1e12 must not become 2 or garbage.
+          for (const auto& [name, v] : k.items()) {
+            if (!v.is_number_integer() || v.get<int64_t>() < std::numeric_limits<int>::min() ||
+                v.get<int64_t>() > std::numeric_limits<int>::max())
+              throw std::invalid_argument(fmt::format("{}: knob {}={} is not an integer", where,
+                                                      name, v.dump()));
+            set[name] = v.get<int>();
+          }
+          knob_sets.push_back(set);
+        }
       }
       for (const auto& t : techniques) {
         const TechniqueInfo& info = find_technique(t);

@@ -15,6 +15,9 @@ namespace oit {
 namespace {
 
 constexpr uint64_t kMaxElements = uint64_t(1) << 28;  // 268M vertices or indices: absurd past this
+// Triangles a file may make in all, its node instancing included: 64M, over 70 dragons. A small
+// file whose nodes instance a mesh billions of times is refused before it is built.
+constexpr uint64_t kTriangleBudget = uint64_t(1) << 26;
 
 struct Context {
   std::string file;
@@ -84,6 +87,40 @@ struct Loader {
   bool have_camera = false;
   int depth = 0;
   int default_material = -1;
+  std::vector<uint64_t> claimed;  // per node: triangles it and its subtree make, once known
+
+  // The triangles a node makes with every instance below it, from the accessors' counts alone
+  // (nothing read or allocated), saturating past kTriangleBudget. A node reached by several
+  // paths is counted once per path, as it is built.
+  uint64_t claimed_triangles(int index, int level) {
+    if (index < 0 || size_t(index) >= c.model.nodes.size() || level > 64) return 0;  // node() says
+    if (claimed.empty()) claimed.assign(c.model.nodes.size(), ~uint64_t(0));
+    if (claimed[index] != ~uint64_t(0)) return claimed[index];
+    const tinygltf::Node& n = c.model.nodes[index];
+    uint64_t sum = 0;
+    if (n.mesh >= 0 && size_t(n.mesh) < c.model.meshes.size())
+      for (const tinygltf::Primitive& p : c.model.meshes[n.mesh].primitives) {
+        const auto pos = p.attributes.find("POSITION");
+        const int a = p.indices >= 0 ? p.indices : pos != p.attributes.end() ? pos->second : -1;
+        if (a >= 0 && size_t(a) < c.model.accessors.size())
+          sum += uint64_t(c.model.accessors[a].count) / 3;
+      }
+    for (int child : n.children)
+      sum = std::min(sum + claimed_triangles(child, level + 1), kTriangleBudget + 1);
+    return claimed[index] = std::min(sum, kTriangleBudget + 1);
+  }
+
+  // Refuses a scene whose roots claim more than kTriangleBudget triangles, naming the root.
+  void check_budget(const std::vector<int>& roots) {
+    uint64_t total = 0;
+    for (int r : roots) {
+      total = std::min(total + claimed_triangles(r, 0), kTriangleBudget + 1);
+      if (total > kTriangleBudget)
+        c.fail(fmt::format("node {} takes the scene past its budget of {} triangles (node "
+                           "instancing?)",
+                           r, kTriangleBudget));
+    }
+  }
 
   uint32_t material(int index) {
     if (index < 0) {  // glTF's default material: opaque white
@@ -195,12 +232,15 @@ Scene load_gltf(const std::filesystem::path& path) {
   Loader l{{file, model}, {}, std::vector<int>(model.materials.size(), -1)};
   l.scene.background = {0.15f, 0.17f, 0.20f, 1.0f};
   const int scene_index = model.defaultScene >= 0 ? model.defaultScene : 0;
+  std::vector<int> roots;
   if (model.scenes.empty()) {
-    for (size_t i = 0; i < model.nodes.size(); ++i) l.node(int(i), Mat4::identity());
+    for (size_t i = 0; i < model.nodes.size(); ++i) roots.push_back(int(i));
   } else {
     if (size_t(scene_index) >= model.scenes.size()) l.c.fail("default scene does not exist");
-    for (int n : model.scenes[scene_index].nodes) l.node(n, Mat4::identity());
+    roots = model.scenes[scene_index].nodes;
   }
+  l.check_budget(roots);
+  for (int n : roots) l.node(n, Mat4::identity());
   if (l.scene.meshes.empty()) l.c.fail("no triangle meshes");
   if (!l.have_camera) frame_camera(l.scene, l.scene.bounds());
   return std::move(l.scene);

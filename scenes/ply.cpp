@@ -50,6 +50,16 @@ class Reader {
     throw std::runtime_error(fmt::format("{}: {}", file_, what));
   }
 
+  // A list's length, checked before it sizes a loop: a whole number of at most kMaxList items
+  // (a cast of 1e30 or -1 to int is undefined, and a huge count would spin on a tiny file).
+  int list_count(double n, const std::string& element, uint64_t k, const std::string& property) {
+    constexpr double kMaxList = 1 << 16;
+    if (!(n >= 0 && n <= kMaxList) || n != std::floor(n))
+      fail(fmt::format("{} {} has a list '{}' of {} items (at most {})", element, k, property, n,
+                       kMaxList));
+    return int(n);
+  }
+
   double scalar(const std::string& type) {
     if (format_ == Format::kAscii) return ascii_number();
     const int size = type_size(type);
@@ -183,8 +193,8 @@ Mesh read_ply_mesh(const std::filesystem::path& path) {
         for (int i = 0; i < int(e.properties.size()); ++i) {
           const Property& p = e.properties[i];
           if (!p.count_type.empty()) {
-            const double n = r.scalar(p.count_type);
-            for (int j = 0; j < int(n); ++j) r.scalar(p.type);
+            const int n = r.list_count(r.scalar(p.count_type), e.name, k, p.name);
+            for (int j = 0; j < n; ++j) r.scalar(p.type);
             continue;
           }
           const double x = r.scalar(p.type);
@@ -207,7 +217,8 @@ Mesh read_ply_mesh(const std::filesystem::path& path) {
             continue;
           }
           const double n = r.scalar(p.count_type);
-          if (!(n >= 0 && n <= 1024)) fail(fmt::format("face {} has {} vertices", k, n));
+          if (!(n >= 0 && n <= 1024) || n != std::floor(n))
+            fail(fmt::format("face {} has {} vertices", k, n));
           const bool indices = p.name == "vertex_indices" || p.name == "vertex_index";
           std::vector<uint32_t> poly;
           for (int j = 0; j < int(n); ++j) {
@@ -226,7 +237,8 @@ Mesh read_ply_mesh(const std::filesystem::path& path) {
     } else {
       for (uint64_t k = 0; k < e.count; ++k)
         for (const Property& p : e.properties) {
-          const int n = p.count_type.empty() ? 1 : int(r.scalar(p.count_type));
+          const int n =
+              p.count_type.empty() ? 1 : r.list_count(r.scalar(p.count_type), e.name, k, p.name);
           for (int j = 0; j < n; ++j) r.scalar(p.type);
         }
     }

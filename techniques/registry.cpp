@@ -15,8 +15,13 @@ Knobs parse_knobs(const std::vector<std::string>& pairs) {
     int value = 0;
     const char* begin = eq == std::string::npos ? nullptr : p.data() + eq + 1;
     const char* end = p.data() + p.size();
-    if (eq == std::string::npos || eq == 0 ||
-        std::from_chars(begin, end, value).ptr != end || begin == end)
+    if (eq == std::string::npos || eq == 0 || begin == end)
+      throw std::invalid_argument(fmt::format("--knob '{}' is not name=integer", p));
+    // from_chars leaves `value` at 0 when the number is past int's range: check its error.
+    const auto [ptr, ec] = std::from_chars(begin, end, value);
+    if (ec == std::errc::result_out_of_range)
+      throw std::invalid_argument(fmt::format("--knob '{}': the value is out of range", p));
+    if (ec != std::errc() || ptr != end)
       throw std::invalid_argument(fmt::format("--knob '{}' is not name=integer", p));
     knobs[p.substr(0, eq)] = value;
   }

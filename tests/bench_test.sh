@@ -45,4 +45,7 @@ grep -q "unknown suite 'no-such-suite'" "$work/err" || { cat "$work/err"; exit 1
 echo '{"groups": [{"scenes": ["quads"], "techniques": ["magic"], "extents": ["64x64"]}]}' >"$work/bad.json"
 if "$exe" bench --suite "$work/bad.json" >/dev/null 2>"$work/err"; then echo "FAIL: bad suite ran"; exit 1; fi
 grep -q "unknown technique 'magic'" "$work/err" || { cat "$work/err"; exit 1; }
+echo '{"groups": [{"scenes": ["quads"], "techniques": ["freepipe"], "extents": ["64x64"], "knobs": [{"k": 2.5}]}]}' >"$work/frac.json"
+if "$exe" bench --suite "$work/frac.json" >/dev/null 2>"$work/err"; then echo "FAIL: a fractional knob ran"; exit 1; fi
+grep -q "knob k=2.5 is not an integer" "$work/err" || { cat "$work/err"; exit 1; }
 echo "bench: JSON, compare.py, honest, doctored and bad-suite cases behave"
