@@ -38,6 +38,7 @@ void set_counters(benchmark::State& state, const Result& r) {
   c["cpu_ms"] = r.cpu_ms;
   c["fps"] = r.gpu_ms > 0 ? 1000.0 / r.gpu_ms : 0.0;
   for (const PassTime& p : r.passes) c["pass_" + counter_name(p.name) + "_ms"] = p.ms;
+  c["pass_untimed_ms"] = r.untimed_ms;  // the frame clock less every named pass
   c["bytes"] = double(r.memory.total());
   for (const auto& [purpose, bytes] : r.memory.items) c["bytes_" + counter_name(purpose)] += double(bytes);
   c["bytes_shared"] = double(r.shared_memory.total());  // scene and frame targets (MSAA ones too)
@@ -50,6 +51,12 @@ void set_counters(benchmark::State& state, const Result& r) {
   c["triangles_transparent"] = double(r.scene_stats.triangles_transparent);
   c["max_depth_complexity"] = double(r.scene_stats.max_depth_complexity);
   c["mean_depth_complexity"] = r.scene_stats.mean_depth_complexity;
+  c["covered_pixels"] = double(r.scene_stats.covered_pixels);
+  if (const auto& o = r.scene_stats.order_sensitivity) {
+    // The scene's, not the technique's: how far unsorted blending is from the reference.
+    c["order_sensitivity_rmse"] = o->rms;
+    c["order_sensitivity_frac_over"] = o->fraction_over;
+  }
   if (r.error) {
     c["rmse"] = r.error->rms;
     c["psnr"] = r.error->psnr;

@@ -55,7 +55,10 @@ SceneGpu::SceneGpu(const Gpu& gpu, const Scene& scene, Extent extent)
                         .index_count = uint32_t(m.indices.size()),
                         .vertex_offset = int32_t(vertices.size()),
                         .push = {.color = {mat.color.x, mat.color.y, mat.color.z,
-                                           transparent ? mat.alpha : 1.0f}},
+                                           transparent ? mat.alpha : 1.0f},
+                                 .space = {mat.center.x, mat.center.y, mat.center.z,
+                                           transparent ? mat.inv_half_size : 0.0f},
+                                 .variation = {mat.hue, mat.hue_turns, mat.alpha_swing, 0.0f}},
                         .transparent = transparent});
       vertices.insert(vertices.end(), m.vertices.begin(), m.vertices.end());
       indices.insert(indices.end(), m.indices.begin(), m.indices.end());

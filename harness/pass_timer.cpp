@@ -8,16 +8,31 @@ namespace oit {
 
 PassTimer::PassTimer(const Gpu& gpu, uint32_t max_scopes)
     : gpu_(gpu), capacity_(max_scopes) {
+  // Two stamps per scope, then the frame clock's two.
   pool_ = vk::raii::QueryPool(gpu.device(), {.queryType = vk::QueryType::eTimestamp,
-                                             .queryCount = 2 * max_scopes});
+                                             .queryCount = 2 * max_scopes + 2});
   const uint32_t bits = gpu.timestamp_valid_bits();
   mask_ = bits >= 64 ? ~0ull : (1ull << bits) - 1;
   ns_per_tick_ = gpu.limits().timestampPeriod;
 }
 
 void PassTimer::reset(vk::CommandBuffer cmd) {
-  cmd.resetQueryPool(*pool_, 0, 2 * capacity_);
+  cmd.resetQueryPool(*pool_, 0, 2 * capacity_ + 2);
   names_.clear();
+  cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *pool_, 2 * capacity_);
+}
+
+void PassTimer::end_frame(vk::CommandBuffer cmd) {
+  cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *pool_, 2 * capacity_ + 1);
+}
+
+double PassTimer::frame_ms() const {
+  const auto [r, ticks] = pool_.getResults<uint64_t>(
+      2 * capacity_, 2, 2 * sizeof(uint64_t), sizeof(uint64_t),
+      vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
+  if (r != vk::Result::eSuccess)
+    throw DeviceError(fmt::format("reading the frame clock failed: {}", vk::to_string(r)));
+  return double((ticks[1] - ticks[0]) & mask_) * ns_per_tick_ * 1e-6;
 }
 
 PassTimer::Scope::Scope(PassTimer& timer, vk::CommandBuffer cmd, std::string name)

@@ -1,5 +1,7 @@
 // GPU time per named pass from timestamp queries: each pass is recorded inside a scope, e.g.
 //   { auto s = timer.scope(cmd, "build"); ...draws... }
+// and the frame clock around all of it: a timestamp before the frame's first command (reset)
+// and one after its last (end_frame). What no scope covers is the frame's untimed part.
 // Ticks are masked by the queue's timestampValidBits and scaled by timestampPeriod.
 #pragma once
 
@@ -34,13 +36,17 @@ class PassTimer {
     uint32_t index_;
   };
 
-  // Records the reset of the query pool; call at the start of each frame's command buffer.
+  // Records the reset of the query pool and the frame clock's start; call first in each frame's
+  // command buffer, and end_frame() after its last command that belongs to the frame.
   void reset(vk::CommandBuffer cmd);
+  void end_frame(vk::CommandBuffer cmd);
   [[nodiscard]] Scope scope(vk::CommandBuffer cmd, std::string name) {
     return Scope(*this, cmd, std::move(name));
   }
   // The scopes of the last submitted frame, in recording order. Call after it completed.
   std::vector<PassTime> read() const;
+  // The last submitted frame's clock, from reset() to end_frame(), in ms.
+  double frame_ms() const;
 
  private:
   const Gpu& gpu_;

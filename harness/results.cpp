@@ -25,6 +25,14 @@ nlohmann::json to_json(const MemoryReport& m) {
 
 }  // namespace
 
+nlohmann::json to_json(const ImageError& e) {
+  return {{"reference", kReferenceTechnique}, {"rmse", e.rms},
+          {"psnr", e.psnr}, {"max", e.max}, {"mean", e.mean},
+          {"pixels_over", e.pixels_over},
+          {"fraction_over", e.fraction_over},
+          {"threshold", e.threshold}};
+}
+
 nlohmann::json to_json(const Result& r) {
   nlohmann::json passes = nlohmann::json::array();
   for (const PassTime& p : r.passes) passes.push_back({{"name", p.name}, {"ms", p.ms}});
@@ -39,6 +47,7 @@ nlohmann::json to_json(const Result& r) {
       {"device", to_json(r.device)},
       {"frames", r.frames},
       {"gpu_ms", r.gpu_ms},
+      {"untimed_ms", r.untimed_ms},
       {"technique_ms", r.technique_ms},
       {"cpu_ms", r.cpu_ms},
       {"passes", passes},
@@ -59,14 +68,13 @@ nlohmann::json to_json(const Result& r) {
         {"max_depth_complexity", r.scene_stats.max_depth_complexity},
         {"mean_depth_complexity", r.scene_stats.mean_depth_complexity},
         {"covered_pixels", r.scene_stats.covered_pixels},
-        {"depth_histogram", r.scene_stats.depth_histogram}}},
+        {"depth_histogram", r.scene_stats.depth_histogram},
+        {"order_sensitivity", r.scene_stats.order_sensitivity
+                                  ? to_json(*r.scene_stats.order_sensitivity)
+                                  : nlohmann::json()}}},  // kOrderBaseline's error
   };
   if (r.error)
-    j["error"] = {{"reference", kReferenceTechnique}, {"rmse", r.error->rms},
-                  {"psnr", r.error->psnr}, {"max", r.error->max}, {"mean", r.error->mean},
-                  {"pixels_over", r.error->pixels_over},
-                  {"fraction_over", r.error->fraction_over},
-                  {"threshold", r.error->threshold}};
+    j["error"] = to_json(*r.error);
   else
     j["error"] = nullptr;
   return j;

@@ -11,5 +11,6 @@ namespace oit {
 nlohmann::json to_json(const Result& result);
 nlohmann::json to_json(const DeviceInfo& device);
 nlohmann::json to_json(const DepthComplexity& complexity);
+nlohmann::json to_json(const ImageError& error);  // against the reference
 
 }  // namespace oit

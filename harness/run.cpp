@@ -95,6 +95,24 @@ const ImageRGBA8& Runner::reference(const std::string& spec, Extent extent,
   return references_.back().second;
 }
 
+ImageError Runner::order_sensitivity(const std::string& spec, Extent extent,
+                                     const std::optional<Camera>& camera) {
+  const ReferenceKey key{spec, extent, camera};
+  for (const auto& [k, error] : sensitivities_)
+    if (k == key) return error;
+  Result res = run({.scene = spec,
+                    .technique = kOrderBaseline,
+                    .extent = extent,
+                    .warmup = 0,
+                    .frames = 1,
+                    .order_sensitivity = false,
+                    .camera = camera});
+  constexpr size_t kKept = 32;
+  if (sensitivities_.size() >= kKept) sensitivities_.erase(sensitivities_.begin());
+  sensitivities_.emplace_back(key, *res.error);
+  return *res.error;
+}
+
 Runner::Session::Session(const Gpu& gpu, Prepared& p, const RunRequest& req,
                          const ImageRGBA8* reference)
     : gpu_(gpu), prepared_(p), reference_(reference), timer_(gpu),
@@ -157,6 +175,7 @@ Runner::Frame Runner::Session::render(bool read_back) {
                   vk::ImageLayout::eColorAttachmentOptimal, Stage::eResolve, {},
                   Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite);
   }
+  timer_.end_frame(cmd);  // the readback below is the harness's, not the frame's
   if (read_back) {
     const bool resolved = targets.samples > 1;
     image_barrier(cmd, targets.final_color(),
@@ -178,6 +197,7 @@ Runner::Frame Runner::Session::render(bool read_back) {
   gpu_.submit_and_wait(cmd);
   const auto t1 = std::chrono::steady_clock::now();
   Frame f{.passes = timer_.read(),
+          .frame_ms = timer_.frame_ms(),
           .cpu_ms = std::chrono::duration<double, std::milli>(t1 - t0).count()};
   if (read_back) {
     result_.image = {extent.width, extent.height, std::vector<uint8_t>(extent.pixels() * 4)};
@@ -203,18 +223,23 @@ Result Runner::Session::finish(const std::vector<Frame>& frames) {
     r.passes.push_back({frames[0].passes[p].name, median(ms)});
   }
   r.cpu_ms = median(cpu);
-  for (const PassTime& t : r.passes) {
-    r.gpu_ms += t.ms;
-    if (t.name != "opaque") r.technique_ms += t.ms;
+  std::vector<double> frame_ms, untimed;
+  for (const Frame& f : frames) {
+    frame_ms.push_back(f.frame_ms);
+    untimed.push_back(f.untimed_ms());
   }
+  r.gpu_ms = median(frame_ms);
+  r.untimed_ms = median(untimed);
+  for (const PassTime& t : r.passes)
+    if (t.name != "opaque") r.technique_ms += t.ms;
   if (reference_ && !r.image.pixels.empty()) r.error = compare_images(r.image, *reference_);
   return r;
 }
 
-double Runner::Frame::gpu_ms() const {
+double Runner::Frame::untimed_ms() const {
   double sum = 0;
   for (const PassTime& p : passes) sum += p.ms;
-  return sum;
+  return frame_ms - sum;
 }
 
 std::unique_ptr<Runner::Session> Runner::open(const RunRequest& req) {
@@ -223,8 +248,13 @@ std::unique_ptr<Runner::Session> Runner::open(const RunRequest& req) {
   // request's upload stays current afterwards.
   const ImageRGBA8* reference =
       req.compare ? &this->reference(req.scene, req.extent, req.camera) : nullptr;
+  std::optional<ImageError> sensitivity;
+  if (req.compare && req.order_sensitivity)
+    sensitivity = order_sensitivity(req.scene, req.extent, req.camera);
   Prepared& p = prepare(req.scene, req.extent, req.reverse_order, req.camera);
-  return std::unique_ptr<Session>(new Session(gpu_, p, req, reference));
+  auto session = std::unique_ptr<Session>(new Session(gpu_, p, req, reference));
+  session->result_.scene_stats.order_sensitivity = sensitivity;
+  return session;
 }
 
 Result Runner::run(const RunRequest& req) {

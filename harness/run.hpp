@@ -19,6 +19,9 @@ namespace oit {
 // The reference: linked-list sized from the exact fragment count, full sort.
 inline constexpr const char* kReferenceTechnique = "linked-list";
 Knobs reference_knobs();
+// A scene's order sensitivity is this baseline's error against the reference: blending in draw
+// order without sorting, how far the wrong order takes the image.
+inline constexpr const char* kOrderBaseline = "unsorted-blend";
 
 struct RunRequest {
   std::string scene;      // catalog spec, e.g. "layers:n=64"
@@ -29,6 +32,7 @@ struct RunRequest {
   int frames = 3;         // timed frames; timings are their medians
   bool reverse_order = false;
   bool compare = true;    // measure image error against the reference
+  bool order_sensitivity = true;  // with compare: also the scene's (kOrderBaseline's error)
   std::optional<Camera> camera;  // replaces the scene's own (the viewer's orbit)
 };
 
@@ -39,6 +43,7 @@ struct SceneStats {
   double mean_depth_complexity = 0;  // over covered pixels
   uint64_t covered_pixels = 0;
   std::vector<uint64_t> depth_histogram;  // [i] = pixels with exactly i fragments
+  std::optional<ImageError> order_sensitivity;  // kOrderBaseline against the reference
 };
 
 struct Result {
@@ -47,7 +52,8 @@ struct Result {
   Extent extent;
   DeviceInfo device;
   std::vector<PassTime> passes;  // median GPU ms per pass, recording order ("opaque" first)
-  double gpu_ms = 0;             // the frame: sum of all passes
+  double gpu_ms = 0;             // the frame clock: first command to last, median
+  double untimed_ms = 0;         // the part of the frame no pass covers (median frame's)
   double technique_ms = 0;       // the technique's passes alone
   double cpu_ms = 0;             // median CPU time from submit to fence
   int frames = 0;
@@ -68,8 +74,10 @@ class Runner {
 
   struct Frame {
     std::vector<PassTime> passes;  // GPU ms per pass, recording order
+    double frame_ms = 0;           // the frame clock: before its first command, after its last
     double cpu_ms = 0;             // submit to fence
-    double gpu_ms() const;
+    double gpu_ms() const { return frame_ms; }
+    double untimed_ms() const;     // frame_ms less every pass
   };
 
   // One technique allocated on one prepared scene, rendering frame by frame (the benchmark
@@ -108,6 +116,9 @@ class Runner {
                              const std::optional<Camera>& camera = {});
   const ImageRGBA8& reference(const std::string& scene, Extent extent,
                               const std::optional<Camera>& camera = {});
+  // kOrderBaseline's error against the reference on this scene (cached like the reference).
+  ImageError order_sensitivity(const std::string& scene, Extent extent,
+                               const std::optional<Camera>& camera = {});
   // The scene as built from its spec (kept: the viewer asks for its camera and bounds).
   const Scene& scene(const std::string& spec);
 
@@ -125,6 +136,7 @@ class Runner {
     bool operator==(const ReferenceKey&) const = default;
   };
   std::vector<std::pair<ReferenceKey, ImageRGBA8>> references_;  // newest last, bounded
+  std::vector<std::pair<ReferenceKey, ImageError>> sensitivities_;  // likewise
 };
 
 }  // namespace oit

@@ -12,6 +12,7 @@ namespace {
 struct ClipVertex {
   Vec4 clip;
   Vec3 normal;
+  Vec3 world;
 };
 
 struct Fragment {
@@ -31,14 +32,29 @@ uint32_t pack_unorm4x8(const float c[4]) {
          uint32_t(unorm8(c[3])) << 24;
 }
 
-// shaders/common/shading.glsl, in C++: two-sided Lambert plus ambient, premultiplied.
-void shade(const Scene& scene, const Material& m, Vec3 normal, float alpha, float out[4]) {
+float fract(float v) { return v - std::floor(v); }
+
+// shaders/common/shading.glsl, in C++: the material's color at a world position (palette=varied
+// turns the hue and swings the alpha over the object's space), two-sided Lambert plus ambient,
+// premultiplied. Opaque surfaces take alpha 1 and no variation, as the harness pushes them.
+void shade(const Scene& scene, const Material& m, Vec3 normal, Vec3 world, float out[4]) {
+  Vec3 color = m.color;
+  float alpha = m.transparent ? m.alpha : 1.0f;
+  if (m.transparent && m.inv_half_size != 0) {
+    const Vec3 t = (world - m.center) * m.inv_half_size;
+    const float h = fract(m.hue + m.hue_turns * (0.8f * t.x + 0.3f * t.y + 1.1f * t.z));
+    auto wheel = [](float v) { return 0.15f + 0.8f * std::clamp(v, 0.0f, 1.0f); };
+    color = {wheel(std::fabs(h * 6 - 3) - 1), wheel(2 - std::fabs(h * 6 - 2)),
+             wheel(2 - std::fabs(h * 6 - 4))};
+    alpha = std::clamp(alpha + m.alpha_swing * std::sin(2.5f * t.x + 1.5f * t.y - 2.0f * t.z),
+                       0.05f, 1.0f);
+  }
   const float ndl = std::fabs(dot(normalize(normal), scene.light.direction));
   const float a = scene.light.ambient;
   const float k = a + (1.0f - a) * ndl;
-  out[0] = m.color.x * k * alpha;
-  out[1] = m.color.y * k * alpha;
-  out[2] = m.color.z * k * alpha;
+  out[0] = color.x * k * alpha;
+  out[1] = color.y * k * alpha;
+  out[2] = color.z * k * alpha;
   out[3] = alpha;
 }
 
@@ -53,7 +69,8 @@ std::vector<ClipVertex> clip_polygon(std::vector<ClipVertex> poly) {
       if (da >= 0) out.push_back(a);
       if ((da >= 0) != (db >= 0)) {
         const float t = da / (da - db);
-        out.push_back({a.clip + (b.clip - a.clip) * t, a.normal + (b.normal - a.normal) * t});
+        out.push_back({a.clip + (b.clip - a.clip) * t, a.normal + (b.normal - a.normal) * t,
+                       a.world + (b.world - a.world) * t});
       }
     }
     return out;
@@ -86,7 +103,7 @@ std::vector<std::array<float, 2>> sample_positions(uint32_t samples) {
 struct Coverage {
   uint32_t mask = 0;
   float z = 0;
-  Vec3 normal;
+  Vec3 normal, world;
   std::array<float, kMaxSamples> sample_z{};
 };
 
@@ -161,6 +178,9 @@ void rasterize(const ClipVertex v[3], uint32_t width, uint32_t height,
       c.normal = (v[0].normal * (b[0] * inv_w[0]) + v[1].normal * (b[1] * inv_w[1]) +
                   v[2].normal * (b[2] * inv_w[2])) *
                  (1.0f / pw);
+      c.world = (v[0].world * (b[0] * inv_w[0]) + v[1].world * (b[1] * inv_w[1]) +
+                 v[2].world * (b[2] * inv_w[2])) *
+                (1.0f / pw);
       emit(uint32_t(px), uint32_t(py), c);
     }
 }
@@ -173,7 +193,7 @@ void for_each_fragment(const Mesh& mesh, const Mat4& vp, uint32_t width, uint32_
     for (int i = 0; i < 3; ++i) {
       const Vertex& vx = mesh.vertices[mesh.indices[t + i]];
       const Vec3 p = vx.position;
-      poly.push_back({vp * Vec4{p.x, p.y, p.z, 1}, vx.normal});
+      poly.push_back({vp * Vec4{p.x, p.y, p.z, 1}, vx.normal, p});
     }
     poly = clip_polygon(std::move(poly));
     for (size_t i = 1; i + 1 < poly.size(); ++i) {
@@ -203,7 +223,7 @@ CpuFrame render_cpu_reference(const Scene& scene, uint32_t width, uint32_t heigh
     for_each_fragment(mesh, vp, width, height, positions, [&](uint32_t x, uint32_t y, const Coverage& c) {
       const size_t p = size_t(y) * width + x;
       float color[4];
-      shade(scene, m, c.normal, 1.0f, color);  // shaded once per pixel, at its center
+      shade(scene, m, c.normal, c.world, color);  // shaded once per pixel, at its center
       for (uint32_t s = 0; s < samples; ++s) {
         if (!(c.mask & (1u << s)) || !(c.sample_z[s] < depth[p * samples + s])) continue;
         depth[p * samples + s] = c.sample_z[s];  // LESS, depth writes on
@@ -221,7 +241,7 @@ CpuFrame render_cpu_reference(const Scene& scene, uint32_t width, uint32_t heigh
         if ((c.mask & (1u << s)) && c.sample_z[s] < depth[p * samples + s]) mask |= 1u << s;
       if (!mask) return;
       float color[4];
-      shade(scene, m, c.normal, m.alpha, color);
+      shade(scene, m, c.normal, c.world, color);
       uint32_t bits;
       std::memcpy(&bits, &c.z, sizeof(bits));
       lists[p].push_back({bits, pack_unorm4x8(color), mask});

@@ -5,8 +5,9 @@ configure_file(teapot_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/teapot_data.cpp @O
 
 # Object library: scene builders register themselves at static initialization, so every object
 # must be linked (a static archive would drop them).
-add_library(oit_scenes OBJECT math.cpp scene.cpp catalog.cpp geometry.cpp cache.cpp files.cpp
+add_library(oit_scenes OBJECT math.cpp scene.cpp catalog.cpp palette.cpp geometry.cpp cache.cpp
+            files.cpp
             ply.cpp gltf.cpp quads.cpp teapot.cpp ${CMAKE_CURRENT_BINARY_DIR}/teapot_data.cpp
-            dragon.cpp mecha.cpp stress.cpp)
+            dragon.cpp mecha.cpp stress.cpp engine.cpp)
 target_include_directories(oit_scenes PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(oit_scenes PUBLIC fmt::fmt PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

@@ -1,12 +1,15 @@
 #include "scenes/catalog.hpp"
 
 #include "scenes/loaders.hpp"
+#include "scenes/palette.hpp"
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace oit {
 namespace {
@@ -18,12 +21,51 @@ std::vector<SceneInfo>& catalog() {
 
 std::string format_value(double v) { return fmt::format("{:g}", v); }
 
+// The parameters every built-in scene takes, applied to the built scene by make_scene.
+const SceneParam kPalette{"palette", double(Palette::kVaried), 0, 1,
+                          "colors of the transparent surfaces: uniform (one, as in the talk) or "
+                          "varied (changing through depth, so order shows)",
+                          false, {"uniform", "varied"}};
+const SceneParam kOrder{"order", double(Order::kShuffled), 0, 3,
+                        "submission order of transparent draws and their triangles: shuffled "
+                        "(seeded), near-to-far, far-to-near, or built (as the builder made them)",
+                        false, {"shuffled", "near-to-far", "far-to-near", "built"}};
+
+double parse_value(const std::string& scene, const SceneParam& p, std::string_view text) {
+  if (!p.names.empty()) {
+    for (size_t i = 0; i < p.names.size(); ++i)
+      if (p.names[i] == text) return double(i);
+    throw std::invalid_argument(fmt::format("scene '{}': {}={} is not one of {}", scene, p.name,
+                                            text, fmt::join(p.names, ", ")));
+  }
+  double value = 0;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || !(value >= p.min) ||
+      !(value <= p.max))
+    throw std::invalid_argument(fmt::format("scene parameter {}={} is not a number in [{}, {}]",
+                                            p.name, text, format_value(p.min),
+                                            format_value(p.max)));
+  if (p.integer && value != std::floor(value))
+    throw std::invalid_argument(fmt::format("scene parameter {}={} is not a whole number in "
+                                            "[{}, {}]",
+                                            p.name, text, format_value(p.min), format_value(p.max)));
+  return value;
+}
+
 }  // namespace
+
+std::string SceneParam::text(double v) const {
+  return names.empty() ? format_value(v) : names.at(size_t(v));
+}
 
 const std::vector<SceneInfo>& scene_catalog() { return catalog(); }
 
 bool register_scene(SceneInfo info) {
   auto& scenes = catalog();
+  info.params.push_back(kPalette);
+  info.params.push_back(kOrder);
+  std::sort(info.params.begin(), info.params.end(),
+            [](const SceneParam& a, const SceneParam& b) { return a.name < b.name; });
   auto at = std::lower_bound(scenes.begin(), scenes.end(), info.name,
                              [](const SceneInfo& s, const std::string& n) { return s.name < n; });
   scenes.insert(at, std::move(info));
@@ -57,20 +99,20 @@ Scene make_scene(std::string_view spec) {
       throw std::invalid_argument(fmt::format("scene '{}' has no parameter '{}'", name, key));
     if (eq == std::string_view::npos)
       throw std::invalid_argument(fmt::format("scene parameter '{}' needs a value: {}=N", key, key));
-    std::string_view text = item.substr(eq + 1);
-    double value = 0;
-    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || end != text.data() + text.size() || !(value >= p->min) ||
-        !(value <= p->max))
-      throw std::invalid_argument(fmt::format("scene parameter {}={} is not a number in [{}, {}]",
-                                              key, text, format_value(p->min),
-                                              format_value(p->max)));
-    params[key] = value;
+    params[key] = parse_value(name, *p, item.substr(eq + 1));
   }
   Scene scene = it->build(params);
+  apply_palette(scene, Palette(int(params.at(kPalette.name))));
+  apply_order(scene, Order(int(params.at(kOrder.name))));
   scene.name = name;
-  for (size_t i = 0; const auto& [k, v] : params)
-    scene.name += fmt::format("{}{}={}", i++ == 0 ? ":" : ",", k, format_value(v));
+  size_t i = 0;
+  for (const SceneParam& p : it->params) {
+    const double v = params.at(p.name);
+    if ((p.name == kPalette.name || p.name == kOrder.name) &&
+        v == p.value)
+      continue;  // the scene-wide defaults stay out of names
+    scene.name += fmt::format("{}{}={}", i++ == 0 ? ":" : ",", p.name, p.text(v));
+  }
   scene.validate();
   return scene;
 }

@@ -12,10 +12,16 @@
 
 namespace oit {
 
+inline constexpr bool kInteger = true;
+
 struct SceneParam {
   std::string name;
   double value, min, max;  // default and inclusive range
   std::string help;
+  bool integer = false;            // only whole numbers (kInteger)
+  std::vector<std::string> names;  // named values: the value is the index of its name
+  // The value's text as specs carry it: its name, or the number.
+  std::string text(double v) const;
 };
 using SceneParams = std::map<std::string, double>;
 
@@ -30,8 +36,10 @@ const std::vector<SceneInfo>& scene_catalog();  // sorted by name
 bool register_scene(SceneInfo info);
 
 // Builds the scene a spec names; throws std::invalid_argument with a clear message for an
-// unknown name, an unknown parameter or a value out of range. The returned scene's name is the
-// canonical spec (parameters in name order, defaults included).
+// unknown name, an unknown parameter, a value out of range, a fraction where a whole number is
+// meant or an unknown named value. The returned scene's name is the canonical spec (parameters
+// in name order, defaults included, but for `palette` and `order` at their defaults). Every
+// built-in scene takes `palette` and `order` (scenes/palette.hpp), applied after it is built.
 Scene make_scene(std::string_view spec);
 
 }  // namespace oit

@@ -8,6 +8,7 @@
 #include "scenes/cache.hpp"
 #include "scenes/catalog.hpp"
 #include "scenes/geometry.hpp"
+#include "scenes/palette.hpp"
 #include "scenes/loaders.hpp"
 
 namespace oit {
@@ -30,7 +31,9 @@ Scene build_dragon(const SceneParams& params) {
   mesh.material = add_material(s, {.name = "dragon", .color = {0.30f, 0.85f, 0.45f}, .alpha = 0.5f,
                                    .transparent = true});
   mesh.name = "dragon";
+  const uint32_t material = mesh.material;
   s.meshes.push_back(std::move(mesh));
+  vary_material(s, material, 0.38f, 0.45f, 0.25f);  // from its green; palette=uniform undoes it
   const Bounds sb = s.bounds();
   add_floor(s, sb);
   frame_camera(s, sb, {0.15f, 0.3f, 1.0f});
@@ -42,7 +45,7 @@ Scene build_dragon(const SceneParams& params) {
 OIT_REGISTER_SCENE({.name = "dragon",
                     .summary = "the Stanford dragon (needs scripts/fetch-models.sh), transparent",
                     .params = {{"res", 1, 1, 4,
-                                "1: full 871K triangles; 2, 3, 4: 203K, 48K, 11K triangles"}},
+                                "1: full 871K triangles; 2, 3, 4: 203K, 48K, 11K triangles", kInteger}},
                     .build = build_dragon});
 
 }  // namespace oit

@@ -7,6 +7,12 @@
 
 namespace oit {
 
+// A saturated color around the hue circle, h in [0, 1) (the wheel of palette=varied too).
+Vec3 hue(float h);
+
+// Appends the quad c +- u +- v (two triangles) to a mesh: for scenes of many quads in one draw.
+void append_quad(Mesh& mesh, Vec3 c, Vec3 u, Vec3 v);
+
 // Area-weighted vertex normals from the triangles; degenerate vertices get +y.
 void compute_smooth_normals(Mesh& mesh);
 void transform_mesh(Mesh& mesh, const Mat4& m);

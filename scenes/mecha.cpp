@@ -2,6 +2,8 @@
 // about 254K of them transparent, over hundreds of meshes and draw calls. Each of 32 robots is
 // built from simple solids and teapots; canopies, shields and tanks interpenetrate the opaque
 // hulls. Deterministic.
+#include <algorithm>
+
 #include "scenes/catalog.hpp"
 #include "scenes/geometry.hpp"
 
@@ -23,7 +25,9 @@ Scene build_mecha(const SceneParams& params) {
   const uint32_t tank = add_material(
       s, {.name = "tank", .color = {0.50f, 0.95f, 0.40f}, .alpha = 0.55f, .transparent = true});
   auto add_teapot = [&](const Scene& src, uint32_t material, const Mat4& m, std::string name) {
-    Mesh mesh = src.meshes[0];  // the teapot; the floor is not taken
+    auto teapot = std::find_if(src.meshes.begin(), src.meshes.end(),
+                               [&](const Mesh& m) { return src.is_transparent(m); });
+    Mesh mesh = *teapot;  // the floor is not taken
     transform_mesh(mesh, m);
     mesh.material = material;
     mesh.name = std::move(name);
@@ -64,7 +68,8 @@ Scene build_mecha(const SceneParams& params) {
 
 OIT_REGISTER_SCENE({.name = "mecha",
                     .summary = "procedural robots at the talk's Mecha scale (602K tris, 254K transparent)",
-                    .params = {{"units", 32, 1, 256, "robots; 32 gives the talk's triangle counts"}},
+                    .params = {{"units", 32, 1, 256, "robots; 32 gives the talk's triangle counts",
+                                kInteger}},
                     .build = build_mecha});
 
 }  // namespace oit

@@ -15,6 +15,10 @@ struct Material {
   Vec3 color{0.8f, 0.8f, 0.8f};
   float alpha = 1.0f;        // straight coverage alpha
   bool transparent = false;  // opaque materials write depth in the opaque pass
+  // palette=varied (scenes/palette.hpp): hue and alpha change through the object's space, as
+  // shaders/common/shading.glsl's material_color() computes; inv_half_size = 0 is `color`.
+  Vec3 center{};
+  float inv_half_size = 0, hue = 0, hue_turns = 0, alpha_swing = 0;
 };
 
 struct Vertex {

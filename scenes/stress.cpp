@@ -9,12 +9,6 @@
 namespace oit {
 namespace {
 
-Vec3 hue(float h) {  // a saturated color around the hue circle, h in [0, 1)
-  const float r = std::fabs(h * 6 - 3) - 1, g = 2 - std::fabs(h * 6 - 2), b = 2 - std::fabs(h * 6 - 4);
-  auto c = [](float v) { return 0.15f + 0.8f * std::fmin(std::fmax(v, 0.0f), 1.0f); };
-  return {c(r), c(g), c(b)};
-}
-
 // n screen-filling planes facing the camera: exactly n fragments at every pixel. `spacing`
 // scales the gaps between all but the farthest plane (clustered: packed in front of it).
 Scene build_planes(int n, float alpha, float spacing) {
@@ -128,27 +122,27 @@ Scene scatter(float alpha, uint64_t seed) {
 
 OIT_REGISTER_SCENE({.name = "layers",
                     .summary = "n screen-filling transparent planes: depth complexity exactly n",
-                    .params = {{"n", 16, 1, 256, "planes, and fragments per pixel"},
+                    .params = {{"n", 16, 1, 256, "planes, and fragments per pixel", kInteger},
                                {"alpha", 0.2, 0, 1, "alpha of every plane"}},
                     .build = build_layers});
 OIT_REGISTER_SCENE({.name = "clustered",
                     .summary = "layers with the nearer planes packed in front of a far one",
-                    .params = {{"n", 8, 2, 256, "planes, and fragments per pixel"},
+                    .params = {{"n", 8, 2, 256, "planes, and fragments per pixel", kInteger},
                                {"alpha", 0.2, 0, 1, "alpha of every plane"},
                                {"spacing", 0.05, 0.01, 1, "gap between the nearer planes, "
                                                           "relative to layers' (1: no cluster)"}},
                     .build = build_clustered});
 OIT_REGISTER_SCENE({.name = "intersecting",
                     .summary = "interpenetrating triangles: impossible to sort by primitive",
-                    .params = {{"count", 96, 8, 100000, "triangles"}},
+                    .params = {{"count", 96, 8, 100000, "triangles", kInteger}},
                     .build = build_intersecting});
 OIT_REGISTER_SCENE({.name = "many-draws",
                     .summary = "thousands of small transparent boxes, one draw call each",
-                    .params = {{"count", 4000, 1, 100000, "boxes (draw calls)"}},
+                    .params = {{"count", 4000, 1, 100000, "boxes (draw calls)", kInteger}},
                     .build = build_many_draws});
 OIT_REGISTER_SCENE({.name = "coplanar",
                     .summary = "overlapping transparent quads in one plane: equal depths",
-                    .params = {{"count", 8, 2, 1000, "quads"}},
+                    .params = {{"count", 8, 2, 1000, "quads", kInteger}},
                     .build = build_coplanar});
 OIT_REGISTER_SCENE({.name = "faint",
                     .summary = "overlapping spheres and quads with alpha near 0",

@@ -6,6 +6,7 @@
 
 #include "scenes/catalog.hpp"
 #include "scenes/geometry.hpp"
+#include "scenes/palette.hpp"
 
 namespace oit {
 
@@ -79,6 +80,7 @@ Scene build_teapot(const SceneParams& params) {
   }
   compute_smooth_normals(mesh);
   s.meshes.push_back(std::move(mesh));
+  vary_material(s, glass, 0.08f, 0.45f, 0.25f);  // from its orange; palette=uniform undoes it
   const Bounds b = s.bounds();
   add_floor(s, b);
   frame_camera(s, b, {0.3f, 0.45f, 1.0f});
@@ -89,7 +91,7 @@ Scene build_teapot(const SceneParams& params) {
 
 OIT_REGISTER_SCENE({.name = "teapot",
                     .summary = "the Utah teapot from Newell's Bezier patches, transparent",
-                    .params = {{"tess", 10, 1, 64, "grid per patch: 64 x tess^2 triangles"}},
+                    .params = {{"tess", 10, 1, 64, "grid per patch: 64 x tess^2 triangles", kInteger}},
                     .build = build_teapot});
 
 }  // namespace oit

@@ -16,7 +16,9 @@ class ReferenceTest : public GpuTest, public ::testing::WithParamInterface<const
 // the same fragments, so they agree with each other there).
 INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceTest,
                          ::testing::Values("quads", "teapot:tess=4", "intersecting", "layers:n=24",
-                                           "dense", "many-draws:count=300"),
+                                           "dense", "many-draws:count=300", "particles:count=300",
+                                           "foliage:count=60", "glass",
+                                           "teapot:tess=4,palette=uniform"),
                          [](const auto& info) {
                            std::string n = info.param;
                            for (char& c : n) c = std::isalnum(c) ? c : '_';
@@ -53,6 +55,31 @@ TEST_P(ReferenceTest, DepthComplexityMatchesCpuCount) {
             << differing << "\n";
   EXPECT_LE(double(differing), 0.001 * double(extent.pixels()));
   EXPECT_NEAR(double(dc.total), double(cpu_total), 0.001 * double(cpu_total));
+}
+
+// palette=varied (the default) makes the order of layers visible: unsorted blending is off by
+// more than 2/255 on at least a fifth of the covered pixels of the talk's scenes. The CPU
+// rasterizer's image stands in for the reference, so the claim does not rest on the GPU's.
+class OrderSensitivityTest : public GpuTest, public ::testing::WithParamInterface<const char*> {};
+INSTANTIATE_TEST_SUITE_P(TalkScenes, OrderSensitivityTest, ::testing::Values("teapot", "dragon"));
+
+TEST_P(OrderSensitivityTest, UnsortedBlendingIsVisiblyWrongOnAFifthOfCoveredPixels) {
+  const Extent extent{256, 192};
+  const CpuFrame cpu = render_cpu_reference(make_scene(GetParam()), extent.width, extent.height);
+  const Result r = runner().run({.scene = GetParam(), .technique = "unsorted-blend",
+                                 .extent = extent, .warmup = 0, .frames = 1});
+  const ImageError e = compare_images(r.image, cpu.image);
+  const double covered = double(r.scene_stats.covered_pixels);
+  std::cout << GetParam() << ": unsorted blending off on " << e.pixels_over << " of " << covered
+            << " covered pixels\n";
+  EXPECT_GE(double(e.pixels_over), 0.2 * covered);
+  ASSERT_TRUE(r.scene_stats.order_sensitivity.has_value());
+  EXPECT_EQ(r.scene_stats.order_sensitivity->pixels_over, r.error->pixels_over)
+      << "the scene's order sensitivity is unsorted blending's error";
+  // palette=uniform, the talk's look, hides most of it.
+  const std::string uniform = std::string(GetParam()) + ":palette=uniform";
+  const ImageError u = runner().order_sensitivity(uniform, extent);
+  EXPECT_LT(u.rms, e.rms);
 }
 
 class DepthComplexityTest : public GpuTest {};

@@ -27,6 +27,41 @@ TEST(SceneCatalogTest, ReverseDrawOrderKeepsGeometry) {
   for (size_t i = 0; i < a.meshes.size(); ++i) EXPECT_EQ(a.meshes[i].indices, b.meshes[i].indices);
 }
 
+// Every built-in scene takes palette and order; the default order is a seeded shuffle of the
+// transparent draws and of the triangles inside each, keeping the geometry.
+TEST(SceneCatalogTest, OrdersKeepTheGeometryAndSortByDistance) {
+  const Scene built = make_scene("intersecting:order=built");
+  const Scene shuffled = make_scene("intersecting");
+  const Scene near = make_scene("intersecting:order=near-to-far");
+  EXPECT_EQ(built.triangles(true), shuffled.triangles(true));
+  EXPECT_EQ(shuffled.name, make_scene("intersecting").name);
+  bool moved = false;
+  for (size_t i = 0; i < built.meshes.size(); ++i)
+    moved |= built.meshes[i].indices != shuffled.meshes[i].indices;
+  EXPECT_TRUE(moved);
+  auto first_depth = [](const Scene& s, const Mesh& m) {
+    Vec3 c{};
+    for (int k = 0; k < 3; ++k) c = c + m.vertices[m.indices[k]].position;
+    return length(c * (1.0f / 3.0f) - s.camera.eye);
+  };
+  for (const Mesh& m : near.meshes) {
+    Vec3 c{};
+    const size_t last = m.indices.size() - 3;
+    for (int k = 0; k < 3; ++k) c = c + m.vertices[m.indices[last + k]].position;
+    EXPECT_LE(first_depth(near, m), length(c * (1.0f / 3.0f) - near.camera.eye)) << m.name;
+  }
+}
+
+TEST(SceneCatalogTest, UniformPaletteIsOneColor) {
+  const Scene s = make_scene("many-draws:count=20,palette=uniform");
+  for (const Material& m : s.materials)
+    if (m.transparent) {
+      EXPECT_EQ(m.color, s.materials[s.meshes.back().material].color);
+      EXPECT_EQ(m.inv_half_size, 0.0f);
+    }
+  EXPECT_GT(make_scene("teapot:tess=2").materials[0].inv_half_size, 0.0f);  // varied
+}
+
 TEST(SceneCatalogTest, ValidateRejectsBadIndices) {
   Scene s = make_scene("quads");
   s.meshes[0].indices[0] = 99999;

@@ -54,7 +54,7 @@ TEST(SceneCatalogTest, ListsTheTalksScenesAndTheStressScenes) {
   std::vector<std::string> names;
   for (const SceneInfo& s : scene_catalog()) names.push_back(s.name);
   for (const char* n : {"teapot", "dragon", "mecha", "layers", "intersecting", "many-draws",
-                        "coplanar", "faint", "dense", "quads"})
+                        "coplanar", "faint", "dense", "quads", "particles", "foliage", "glass"})
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
 }
 
@@ -78,6 +78,12 @@ TEST(SceneCatalogTest, ParametersAreCheckedAndCanonical) {
   EXPECT_THROW(make_scene("layers:n=999"), std::invalid_argument);
   EXPECT_THROW(make_scene("layers:n=abc"), std::invalid_argument);
   EXPECT_THROW(make_scene("layers:n"), std::invalid_argument);
+  EXPECT_THROW(make_scene("layers:n=2.5"), std::invalid_argument);  // a whole number
+  EXPECT_THROW(make_scene("teapot:palette=plaid"), std::invalid_argument);
+  EXPECT_THROW(make_scene("teapot:order=2"), std::invalid_argument);  // by name only
+  EXPECT_EQ(make_scene("teapot:tess=4,palette=uniform,order=built").name,
+            "teapot:order=built,palette=uniform,tess=4");
+  EXPECT_EQ(make_scene("teapot:tess=4,palette=varied,order=shuffled").name, "teapot:tess=4");
 }
 
 TEST(SceneCatalogTest, DragonLoadsFromTheCache) {

@@ -24,6 +24,10 @@ void info(const InfoOptions& o) {
   Gpu gpu(o.device.gpu());
   Runner runner(gpu);
   const DepthComplexity c = runner.complexity(o.scene, o.extent.extent());
+  const ImageError order = runner.order_sensitivity(o.scene, o.extent.extent());
+  // Over the covered pixels, where the order can matter at all.
+  const double order_covered =
+      c.covered ? double(order.pixels_over) / double(c.covered) : 0.0;
   if (!o.out.empty()) write_counts(c.counts, c.extent.width, c.extent.height, o.out);
   const Bounds b = scene.bounds();
   if (o.json) {
@@ -35,7 +39,10 @@ void info(const InfoOptions& o) {
                         {"draws", {{"opaque", scene.draws(false)},
                                    {"transparent", scene.draws(true)}}},
                         {"bounds", {{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}}},
-                        {"depth_complexity", to_json(c)}};
+                        {"depth_complexity", to_json(c)},
+                        {"order_sensitivity", to_json(order)}};
+    j["order_sensitivity"]["technique"] = kOrderBaseline;
+    j["order_sensitivity"]["fraction_over_covered"] = order_covered;
     std::cout << j.dump() << "\n";
     return;
   }
@@ -52,6 +59,9 @@ void info(const InfoOptions& o) {
   const auto h = c.histogram();
   for (size_t i = 0; i < h.size(); ++i)
     if (h[i]) fmt::print("    {:>4}: {}\n", i, h[i]);
+  fmt::print("order sensitivity ({} against the reference)\n", kOrderBaseline);
+  fmt::print("  over 2/255  {:.2f}% of covered pixels ({} pixels), max {:.3f}, RMSE {:.4f}\n",
+             100.0 * order_covered, order.pixels_over, order.max, order.rms);
 }
 
 }  // namespace

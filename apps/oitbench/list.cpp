@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "apps/oitbench/options.hpp"
@@ -19,9 +20,16 @@ void print_json() {
   }
   for (const SceneInfo& s : scene_catalog()) {
     nlohmann::json params = nlohmann::json::array();
-    for (const SceneParam& p : s.params)
-      params.push_back({{"name", p.name}, {"default", p.value}, {"min", p.min}, {"max", p.max},
-                        {"help", p.help}});
+    for (const SceneParam& p : s.params) {
+      nlohmann::json param{{"name", p.name}, {"help", p.help}};
+      if (p.names.empty()) {
+        param.update({{"default", p.value}, {"min", p.min}, {"max", p.max},
+                      {"type", p.integer ? "integer" : "number"}});
+      } else {
+        param.update({{"default", p.text(p.value)}, {"values", p.names}, {"type", "name"}});
+      }
+      params.push_back(param);
+    }
     j["scenes"].push_back({{"name", s.name}, {"summary", s.summary}, {"params", params}});
   }
   std::cout << j.dump(2) << "\n";
@@ -42,8 +50,14 @@ void setup_list(CLI::App& app) {
     fmt::print("\nScenes:\n");
     for (const SceneInfo& s : scene_catalog()) {
       fmt::print("  {:<30} {}\n", s.name, s.summary);
-      for (const SceneParam& p : s.params)
-        fmt::print("      {}={:g} [{:g}..{:g}]  {}\n", p.name, p.value, p.min, p.max, p.help);
+      for (const SceneParam& p : s.params) {
+        if (p.names.empty())
+          fmt::print("      {}={:g} [{:g}..{:g}{}]  {}\n", p.name, p.value, p.min, p.max,
+                     p.integer ? ", integer" : "", p.help);
+        else
+          fmt::print("      {}={} [{}]  {}\n", p.name, p.text(p.value), fmt::join(p.names, "|"),
+                     p.help);
+      }
     }
   });
 }

@@ -37,6 +37,7 @@ void render(const RenderOptions& o) {
   } else {
     fmt::print("{} / {} / {} on {}\n", r.scene, r.technique, r.extent.str(), r.device.name);
     for (const PassTime& p : r.passes) fmt::print("  {:<12} {:9.3f} ms\n", p.name, p.ms);
+    fmt::print("  {:<12} {:9.3f} ms (no pass covers it)\n", "untimed", r.untimed_ms);
     fmt::print("  {:<12} {:9.3f} ms (GPU frame), {:.3f} ms CPU\n", "total", r.gpu_ms, r.cpu_ms);
     fmt::print("  memory {} ; fragments {} stored, {} dropped\n", format_bytes(r.memory.total()),
                r.stats.stored, r.stats.dropped);

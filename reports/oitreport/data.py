@@ -23,10 +23,11 @@ EXTRA_ROWS = ["unsorted-blend", "linked-list-aggregated", "freepipe",
 FAIL_FRACTION = 0.01
 
 
-# The passes techniques record, in the order a frame runs them.
+# The passes techniques record, in the order a frame runs them; "untimed" is what the frame
+# clock saw that no pass covered.
 PASS_ORDER = ["opaque", "clear", "count", "scan", "bounds", "histogram", "init", "build",
               "buckets", "fill", "blend", "colors", "peel passes", "composite", "resolve",
-              "sample resolve"]
+              "sample resolve", "untimed"]
 
 
 class ResultsError(Exception):

@@ -22,6 +22,7 @@ def build(runs, out_dir):
     sections = {
         "provenance": provenance.provenance_table(runs),
         "provenance_notes": provenance.notes(runs),
+        "scenes": tables.scenes_table(runs),
         "talk": tables.talk_table(runs),
         "extra": tables.talk_table(runs, extra=True),
         "memory": tables.memory_table(runs),
@@ -49,6 +50,8 @@ def markdown(s):
            "The results files this report is made from, one row each.\n",
            s["provenance"].markdown()]
     out += [n + "\n" for n in s["provenance_notes"]]
+    out += ["## Scenes\n", tables.SCENES_INTRO + "\n", s["scenes"].markdown(),
+            s["scenes"].note + "\n"]
     out += ["## The talk's table\n", TALK_NOTE + "\n", s["talk"].markdown(),
            "## Our extra rows\n", "Techniques the talk's table does not have, same frame.\n",
            s["extra"].markdown(),
@@ -106,7 +109,8 @@ def render_html(s):
         loader=jinja2.FileSystemLoader(os.path.join(os.path.dirname(__file__), "templates")),
         autoescape=jinja2.select_autoescape(["html", "j2"]), undefined=jinja2.StrictUndefined)
     env.filters["code"] = code
-    return env.get_template("report.html.j2").render(s=s, talk_note=TALK_NOTE)
+    return env.get_template("report.html.j2").render(s=s, talk_note=TALK_NOTE,
+                                                      scenes_intro=tables.SCENES_INTRO)
 
 
 def write(path, text):

@@ -1,10 +1,19 @@
 """The report's tables as data (cells.Table), and the Pareto front. A cell's numbers come from
 one results file (pick); a number not measured is `---`, never 0; a cell from a file of an
 older revision carries the dagger (provenance.label_runs marks the files)."""
+import re
+
 from .cells import MISSING, Table, mark, num
 from .data import EXTRA_ROWS, FAIL_FRACTION, TALK_FPS, TALK_ROWS, TALK_SCENES, devices, newest
 
 FRAME = "1024x768"
+
+
+def choose(runs, suite=None):
+    """The one results file a cell comes from, of the files that hold its entry: those of
+    `suite` first (none: no preference), then the newest-dated (the first given on a tie)."""
+    preferred = [run for run in runs if run.suite == suite]
+    return newest(preferred or list(runs))
 
 
 def pick(runs, device, technique, scene, extent=FRAME, knobs=None, suite="talk"):
@@ -15,8 +24,7 @@ def pick(runs, device, technique, scene, extent=FRAME, knobs=None, suite="talk")
     found = [(run, run.find(technique, scene, extent, knobs)) for run in runs
              if run.device == device]
     found = {run: r for run, r in found if r is not None}
-    preferred = [run for run in found if run.suite == suite]
-    best = newest(preferred or list(found))
+    best = choose(found, suite)
     return found[best] if best is not None else None
 
 
@@ -64,6 +72,72 @@ def talk_table(runs, extra=False):
         rows.append([label] + [format_cell(cells.get((tech, scene, s)))
                                for _, scene in TALK_SCENES for s in sources])
     return Table(header, rows)
+
+
+# The scene's counters: the same in every technique's entry on a scene at an extent.
+SCENE_COUNTERS = ("fragments", "covered_pixels", "max_depth_complexity", "mean_depth_complexity",
+                  "order_sensitivity_frac_over", "order_sensitivity_rmse")
+SCENES_INTRO = ("What each scene asks at each extent, per device: transparent fragments (those "
+                "passing the opaque depth test), the pixels they cover, depth complexity "
+                "(fragments on one pixel: the most, and the mean over covered pixels), and how "
+                "much its order matters: the share of covered pixels where unsorted blending is "
+                "off by over 2/255 against the reference, and its RMSE. Each row comes from one "
+                "results file, the device's newest-dated one that holds the scene at that "
+                "extent. `---`: not measured (older results files have no covered pixels or "
+                "order sensitivity).")
+SCENES_NOTE = ("Order sensitivity: how far unsorted blending (draw order, no sort) is from the "
+               "reference on this scene; a scene where it is near zero cannot tell a right order "
+               "from a wrong one, so accuracy comparisons there mean little.")
+
+
+def natural(text):
+    """A sort key that orders the numbers in a text by value: layers:n=8 before layers:n=64."""
+    return [int(p) if i % 2 else p for i, p in enumerate(re.split(r"(\d+)", text))]
+
+
+def scene_counters(rows):
+    """{counter: value} of a scene at an extent from one file's entries: each counter from the
+    first entry that is not failed and has it (the first where entries disagree). A counter no
+    entry has is left out: missing, never 0."""
+    out = {}
+    for r in rows:
+        for key in SCENE_COUNTERS:
+            if key not in out and r.value(key) is not None:
+                out[key] = r.value(key)
+    return out
+
+
+def covered_share(frac_over, pixels, covered):
+    """A fraction of all `pixels` as a fraction of the `covered` ones; None where either number
+    is missing or nothing is covered."""
+    if frac_over is None or not covered:
+        return None
+    return frac_over * pixels / covered
+
+
+def scenes_table(runs):
+    """One row per device, scene and extent in the results, sorted by scene then extent: what
+    the scene demands and how much its order matters, all from one results file (choose)."""
+    order = {d: i for i, d in enumerate(devices(runs))}
+    keys = sorted({(run.device, r["scene"], r["extent"]) for run in runs for r in run.rows},
+                  key=lambda k: (natural(k[1]), k[1], natural(k[2]), k[2], order[k[0]]))
+    rows = []
+    for device, scene, extent in keys:
+        held = {run: [r for r in run.rows if (r["scene"], r["extent"]) == (scene, extent)]
+                for run in runs if run.device == device}
+        entries = held[choose([run for run, rs in held.items() if rs])]
+        v = scene_counters(entries)
+        share = covered_share(v.get("order_sensitivity_frac_over"), entries[0].pixels,
+                              v.get("covered_pixels"))
+        cells = [num(v.get("fragments"), ".0f"), num(v.get("covered_pixels"), ".0f"),
+                 num(v.get("max_depth_complexity"), ".0f"),
+                 num(v.get("mean_depth_complexity"), ".2f"), num(share, ".2f", 100, "%"),
+                 num(v.get("order_sensitivity_rmse"), ".5f")]
+        rows.append([scene, extent, device] + [mark(c, entries[0]) for c in cells])
+    header = ["scene", "extent", "device", "fragments", "covered pixels",
+              "max depth complexity", "mean depth complexity",
+              "order sensitivity: covered px > 2/255", "order sensitivity: RMSE"]
+    return Table(header, rows, align=["left"] * 3 + ["right"] * 6, note=SCENES_NOTE)
 
 
 def memory_cell(r):

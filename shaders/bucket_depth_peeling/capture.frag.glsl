@@ -6,6 +6,7 @@
 #include "bucket_depth_peeling/bucket.glsl"
 
 layout(location = 0) in vec3 in_normal;  // unused; matches the scene vertex shader
+layout(location = 1) in vec3 in_world;  // unused; matches the scene vertex shader
 layout(location = 0) out vec4 out_depths0;
 layout(location = 1) out vec4 out_depths1;
 layout(location = 2) out vec4 out_depths2;

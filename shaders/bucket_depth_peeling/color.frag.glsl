@@ -7,6 +7,7 @@
 #include "bucket_depth_peeling/bucket.glsl"
 
 layout(location = 0) in vec3 in_normal;
+layout(location = 1) in vec3 in_world;
 
 void main() {
   const ivec2 p = ivec2(gl_FragCoord.xy);
@@ -21,5 +22,5 @@ void main() {
   [[unroll]] for (uint t = 0u; t < kMaxBucketTargets; ++t)
     if (t == bucket / 4u) kept = texelFetch(bucket_depths[t], p, 0)[bucket % 4u];
   if (kept != z) return;
-  imageAtomicMax(bucket_colors, ivec3(p, bucket), packUnorm4x8(shade(in_normal)));
+  imageAtomicMax(bucket_colors, ivec3(p, bucket), packUnorm4x8(shade(in_normal, in_world)));
 }

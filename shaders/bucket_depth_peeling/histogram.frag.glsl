@@ -5,6 +5,7 @@
 #include "bucket_depth_peeling/bucket.glsl"
 
 layout(location = 0) in vec3 in_normal;  // unused; matches the scene vertex shader
+layout(location = 1) in vec3 in_world;  // unused; matches the scene vertex shader
 layout(location = 0) out uvec4 out_bins0;
 layout(location = 1) out uvec4 out_bins1;
 layout(location = 2) out uvec4 out_bins2;

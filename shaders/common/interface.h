@@ -33,7 +33,9 @@ struct FrameData {
 
 // Per-draw push constant: the material. Fragment stage only.
 struct DrawPush {
-  vec4 color;  // rgb: base color, a: coverage alpha (straight)
+  vec4 color;      // rgb: base color, a: coverage alpha (straight)
+  vec4 space;      // palette=varied: xyz the object's center, w 1 / its half-size; w = 0: uniform
+  vec4 variation;  // x: hue at the center, y: hue turns per half-size, z: alpha swing
 };
 
 // ---- Per-pixel fragment lists (linked-list family) -------------------------------------------
@@ -184,7 +186,7 @@ struct BucketCounters {
 
 #ifdef __cplusplus
 static_assert(sizeof(FrameData) == 112);
-static_assert(sizeof(DrawPush) == 16);
+static_assert(sizeof(DrawPush) == 48);
 static_assert(sizeof(ListNode) == 12, "the talk's node is 12 bytes");
 static_assert(sizeof(ListCounters) == 16);
 static_assert(sizeof(ListParams) == 16);

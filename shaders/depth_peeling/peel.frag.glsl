@@ -6,6 +6,7 @@
 #include "depth_peeling/peeling.glsl"
 
 layout(location = 0) in vec3 in_normal;
+layout(location = 1) in vec3 in_world;
 layout(location = 0) out vec4 out_color;
 
 void main() {
@@ -16,5 +17,5 @@ void main() {
   if (z >= texelFetch(opaque_depth, p, 0).r || z <= texelFetch(previous_depth, p, 0).r) discard;
   // Quantized to 8 bits here, as every technique's fragment color is: the layer target's own
   // float-to-UNORM conversion may round differently (2/255 off on NVIDIA after a few layers).
-  out_color = unpackUnorm4x8(packUnorm4x8(shade(in_normal)));
+  out_color = unpackUnorm4x8(packUnorm4x8(shade(in_normal, in_world)));
 }

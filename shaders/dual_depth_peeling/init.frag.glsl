@@ -6,6 +6,7 @@
 #include "dual_depth_peeling/dual.glsl"
 
 layout(location = 0) in vec3 in_normal;
+layout(location = 1) in vec3 in_world;
 layout(location = 0) out vec2 out_minmax;
 
 void main() {

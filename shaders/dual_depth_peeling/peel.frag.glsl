@@ -8,6 +8,7 @@
 #include "dual_depth_peeling/dual.glsl"
 
 layout(location = 0) in vec3 in_normal;
+layout(location = 1) in vec3 in_world;
 layout(location = 0) out vec2 out_minmax;  // MAX
 layout(location = 1) out vec4 out_front;   // ONE_MINUS_DST_ALPHA, ONE: under
 layout(location = 2) out vec4 out_back;    // ONE, ONE_MINUS_SRC_ALPHA: over
@@ -27,7 +28,7 @@ void main() {
     return;
   }
   // Quantized to 8 bits like every technique's fragment color, so all composite the same values.
-  const vec4 color = unpackUnorm4x8(packUnorm4x8(shade(in_normal)));
+  const vec4 color = unpackUnorm4x8(packUnorm4x8(shade(in_normal, in_world)));
   if (z == near) out_front = color;  // near == far (the last layer) goes to the front
   else out_back = color;
   atomicAdd(counters.peeled[params.pass], 1u);

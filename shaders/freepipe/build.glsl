@@ -10,6 +10,7 @@
 
 layout(early_fragment_tests) in;
 layout(location = 0) in vec3 in_normal;
+layout(location = 1) in vec3 in_world;
 
 void main() {
   const ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -20,7 +21,7 @@ void main() {
   const uint slot = imageAtomicAdd(counts, pixel, 1u);
   if (slot >= kSlots) return;
   slots[first_slot(pixel) + slot] =
-      FragmentSlot(packUnorm4x8(shade(in_normal)), floatBitsToUint(gl_FragCoord.z));
+      FragmentSlot(packUnorm4x8(shade(in_normal, in_world)), floatBitsToUint(gl_FragCoord.z));
 #ifdef OIT_MSAA
   coverage[first_slot(pixel) + slot] = mask;
 #endif

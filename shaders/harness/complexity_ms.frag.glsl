@@ -7,6 +7,7 @@
 #include "common/msaa.glsl"
 
 layout(location = 0) in vec3 in_normal;  // unused; declared to match the scene vertex shader
+layout(location = 1) in vec3 in_world;  // unused; declared to match the scene vertex shader
 layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_COMPLEXITY_COUNTS, r32ui) uniform uimage2D counts;
 layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_COMPLEXITY_DEPTH) uniform sampler2DMS opaque_depth;
 

@@ -10,6 +10,7 @@
 // and stores the coverage mask of those in front in the top bits of the node's `next`.
 layout(early_fragment_tests) in;
 layout(location = 0) in vec3 in_normal;
+layout(location = 1) in vec3 in_world;
 #ifdef OIT_MSAA
 #include "common/msaa.glsl"
 layout(constant_id = OIT_SPEC_SAMPLES) const uint kSamples = 4u;
@@ -51,7 +52,7 @@ void main() {
   if (node >= list.capacity) {
     return;
   }
-  const uint color = packUnorm4x8(shade(in_normal));
+  const uint color = packUnorm4x8(shade(in_normal, in_world));
   // Note that this is thread-safe: the order in which invocations reach this exchange decides
   // the order of the list; the resolve sorts, so the image does not depend on it.
   const uint next = imageAtomicExchange(heads, ivec2(gl_FragCoord.xy), node);

@@ -9,6 +9,7 @@
 
 layout(early_fragment_tests) in;
 layout(location = 0) in vec3 in_normal;
+layout(location = 1) in vec3 in_world;
 
 void main() {
   const ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -22,7 +23,7 @@ void main() {
     atomicAdd(counters.dropped, 1u);
     return;
   }
-  fragments[index] = FragmentSlot(packUnorm4x8(shade(in_normal)), floatBitsToUint(gl_FragCoord.z));
+  fragments[index] = FragmentSlot(packUnorm4x8(shade(in_normal, in_world)), floatBitsToUint(gl_FragCoord.z));
 #ifdef OIT_MSAA
   coverage[index] = mask;
 #endif
