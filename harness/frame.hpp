@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,10 @@ struct FrameContext {
   const SceneGpu& scene;
   const FrameTargets& targets;
   Extent extent;
+  // Submits what the frame recorded so far, waits for it, and goes on recording into the same
+  // `cmd`: for frames whose CPU decides midway (depth peeling: another pass?). The harness times
+  // the round trip as the frame's "readback wait" part. Empty where a frame cannot wait.
+  std::function<void()> wait_for_gpu = {};
 };
 
 // The two pass shapes most techniques record (inside their own timer scopes):

@@ -35,19 +35,25 @@ double PassTimer::frame_ms() const {
   return double((ticks[1] - ticks[0]) & mask_) * ns_per_tick_ * 1e-6;
 }
 
-PassTimer::Scope::Scope(PassTimer& timer, vk::CommandBuffer cmd, std::string name)
-    : timer_(timer), cmd_(cmd), index_(uint32_t(timer.names_.size())) {
-  if (index_ >= timer.capacity_)
-    throw std::length_error(fmt::format("more than {} timed passes in one frame", timer.capacity_));
-  timer.names_.push_back(std::move(name));
+uint32_t PassTimer::open(vk::CommandBuffer cmd, std::string name) {
+  const uint32_t index = uint32_t(names_.size());
+  if (index >= capacity_)
+    throw std::length_error(fmt::format("more than {} timed passes in one frame", capacity_));
+  names_.push_back(std::move(name));
   // ALL_COMMANDS: the stamp is written once every earlier command has finished, so a scope
   // measures its own work and not the tail of the previous pass.
-  cmd_.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *timer.pool_, 2 * index_);
+  cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *pool_, 2 * index);
+  return index;
 }
 
-PassTimer::Scope::~Scope() {
-  cmd_.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *timer_.pool_, 2 * index_ + 1);
+void PassTimer::close(vk::CommandBuffer cmd, uint32_t index) {
+  cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *pool_, 2 * index + 1);
 }
+
+PassTimer::Scope::Scope(PassTimer& timer, vk::CommandBuffer cmd, std::string name)
+    : timer_(timer), cmd_(cmd), index_(timer.open(cmd, std::move(name))) {}
+
+PassTimer::Scope::~Scope() { timer_.close(cmd_, index_); }
 
 std::vector<PassTime> PassTimer::read() const {
   std::vector<PassTime> out;

@@ -43,6 +43,10 @@ class PassTimer {
   [[nodiscard]] Scope scope(vk::CommandBuffer cmd, std::string name) {
     return Scope(*this, cmd, std::move(name));
   }
+  // A part of the frame that starts in one command buffer and ends in another (the wait of a
+  // frame that submits midway): open() returns the index that close() takes.
+  uint32_t open(vk::CommandBuffer cmd, std::string name);
+  void close(vk::CommandBuffer cmd, uint32_t index);
   // The scopes of the last submitted frame, in recording order. Call after it completed.
   std::vector<PassTime> read() const;
   // The last submitted frame's clock, from reset() to end_frame(), in ms.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <map>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -151,7 +152,18 @@ Runner::Frame Runner::Session::render(bool read_back) {
   cmd_.reset();
   cmd.begin({.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
   timer_.reset(cmd);
-  const FrameContext ctx{cmd, gpu_, prepared_.gpu, targets, extent};
+  using Clock = std::chrono::steady_clock;
+  std::optional<Clock::time_point> first_submit;  // the CPU frame starts at the first submit
+  const auto wait_for_gpu = [&] {
+    const uint32_t wait = timer_.open(cmd, "readback wait");
+    cmd.end();
+    if (!first_submit) first_submit = Clock::now();
+    gpu_.submit_and_wait(cmd);
+    cmd_.reset();
+    cmd.begin({.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
+    timer_.close(cmd, wait);
+  };
+  const FrameContext ctx{cmd, gpu_, prepared_.gpu, targets, extent, wait_for_gpu};
   prepared_.opaque.record(ctx, timer_);
   technique_->record(ctx, timer_);
   using Stage = vk::PipelineStageFlagBits2;
@@ -193,9 +205,9 @@ Runner::Frame Runner::Session::render(bool read_back) {
                    vk::PipelineStageFlagBits2::eHost, vk::AccessFlagBits2::eHostRead);
   }
   cmd.end();
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = first_submit.value_or(Clock::now());
   gpu_.submit_and_wait(cmd);
-  const auto t1 = std::chrono::steady_clock::now();
+  const auto t1 = Clock::now();
   Frame f{.passes = timer_.read(),
           .frame_ms = timer_.frame_ms(),
           .cpu_ms = std::chrono::duration<double, std::milli>(t1 - t0).count()};
@@ -211,16 +223,23 @@ Result Runner::Session::finish(const std::vector<Frame>& frames) {
   if (frames.empty()) throw std::logic_error("no frames to summarize");
   Result r = result_;
   r.frames = int(frames.size());
+  // Passes by name, in the order first seen: a frame may record more or fewer than another
+  // (depth peeling decides per frame), and a name may recur in a frame (each wait), summed.
+  std::vector<std::string> names;
+  std::vector<std::map<std::string, double>> per_frame;
   std::vector<double> cpu;
   for (const Frame& f : frames) {
-    if (f.passes.size() != frames[0].passes.size())
-      throw std::logic_error("a technique recorded a different number of passes across frames");
+    std::map<std::string, double>& sum = per_frame.emplace_back();
+    for (const PassTime& p : f.passes) {
+      if (std::find(names.begin(), names.end(), p.name) == names.end()) names.push_back(p.name);
+      sum[p.name] += p.ms;
+    }
     cpu.push_back(f.cpu_ms);
   }
-  for (size_t p = 0; p < frames[0].passes.size(); ++p) {
+  for (const std::string& name : names) {
     std::vector<double> ms;
-    for (const Frame& f : frames) ms.push_back(f.passes[p].ms);
-    r.passes.push_back({frames[0].passes[p].name, median(ms)});
+    for (const auto& sum : per_frame) ms.push_back(sum.count(name) ? sum.at(name) : 0.0);
+    r.passes.push_back({name, median(ms)});
   }
   r.cpu_ms = median(cpu);
   std::vector<double> frame_ms, untimed;

@@ -87,6 +87,31 @@ TEST_P(PeelingTest, DualDepthPeelingUnderACapCountsExactlyTheUnpeeled) {
   }
 }
 
+// A frame of peeling decides after every pass, inside the measured frame: a "readback wait"
+// part per pass and the CPU frame time covering every submission. reuse_passes=1 records the
+// count of the frame before without waiting, and draws the same image.
+TEST_P(PeelingTest, EveryFrameDecidesAfterEachPassUnlessToldToReuse) {
+  for (const char* t : {"depth-peeling", "dual-depth-peeling"}) {
+    const Result decide = runner().run({.scene = GetParam(), .technique = t, .extent = kExtent,
+                                        .warmup = 1, .frames = 2});
+    const Result reuse = runner().run({.scene = GetParam(), .technique = t,
+                                       .knobs = {{"reuse_passes", 1}}, .extent = kExtent,
+                                       .warmup = 1, .frames = 2});
+    auto wait_ms = [](const Result& r) {
+      for (const PassTime& p : r.passes)
+        if (p.name == "readback wait") return p.ms;
+      return -1.0;
+    };
+    EXPECT_GT(wait_ms(decide), 0.0) << t;
+    EXPECT_EQ(wait_ms(reuse), -1.0) << t << ": a reused count needs no readback";
+    EXPECT_EQ(decide.stats.passes, reuse.stats.passes) << t;
+    EXPECT_TRUE(decide.image == reuse.image) << t;
+    double parts = decide.untimed_ms;
+    for (const PassTime& p : decide.passes) parts += p.ms;
+    EXPECT_NEAR(parts, decide.gpu_ms, 0.05 * decide.gpu_ms) << t << ": the parts make the frame";
+  }
+}
+
 class PeelingLimitTest : public PeelingTest {};
 
 // Coplanar quads by design, and the decimated dragon's coincident triangles.

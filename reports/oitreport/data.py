@@ -26,8 +26,8 @@ FAIL_FRACTION = 0.01
 # The passes techniques record, in the order a frame runs them; "untimed" is what the frame
 # clock saw that no pass covered.
 PASS_ORDER = ["opaque", "clear", "count", "scan", "bounds", "histogram", "init", "build",
-              "buckets", "fill", "blend", "colors", "peel passes", "composite", "resolve",
-              "sample resolve", "untimed"]
+              "buckets", "fill", "blend", "colors", "peel passes", "readback wait", "composite",
+              "resolve", "sample resolve", "untimed"]
 
 
 class ResultsError(Exception):

@@ -3,13 +3,14 @@
 // before, and blends that layer under the accumulation. The passes stop when an occlusion query
 // sees nothing peeled, or at max_passes; fragments never peeled are counted.
 //
-// Where this differs from the paper: the pass count is found once, when the technique is
-// allocated (peeling pass by pass and reading each pass's count, as the paper's loop reads its
-// occlusion query), and every timed frame then records that many passes, so frames are not
-// stalled by a readback per pass. Peeled pixels are counted by an atomic in the blend pass: an
-// occlusion query there (no depth attachment) counts discarded samples too on NVIDIA. The
-// frame's fragments are counted by an occlusion query over a depth-tested pass, as in the paper.
-// The layers are blended under a 32-bit float accumulation (the paper used the framebuffer).
+// Each frame decides as the paper's loop does: after every pass the CPU reads what it peeled
+// and stops at zero, a round trip inside the measured frame (its "readback wait" part);
+// reuse_passes=1 takes the previous frame's count instead, the common shortcut. Where this
+// differs from the paper: peeled pixels are counted by an atomic in the blend pass (an
+// occlusion query there, with no depth attachment, counts discarded samples too on NVIDIA).
+// The scene's fragments are counted once, at allocation, by an occlusion query over a
+// depth-tested pass, as in the paper. The layers are blended under a 32-bit float accumulation
+// (the paper used the framebuffer).
 #include <cstring>
 
 #include <fmt/format.h>
@@ -30,6 +31,7 @@ class DepthPeeling : public Technique {
   MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& s) override {
     require_single_sample(s, "its peel depths and layer colors are single-sampled");
     max_passes_ = uint32_t(s.knobs.at("max_passes"));
+    reuse_ = s.knobs.at("reuse_passes") != 0;
     const auto depth_usage = vk::ImageUsageFlagBits::eDepthStencilAttachment |
                              vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst;
     for (int i = 0; i < 2; ++i)
@@ -97,7 +99,7 @@ class DepthPeeling : public Technique {
                                           .set_layouts = layouts,
                                           .depth_format = kDepthFormat,
                                           .depth_test = true});
-    discover_passes(gpu, s);
+    count_fragments(gpu, s);
     MemoryReport m;
     for (const Image* i : {&depth_[0], &depth_[1], &layer_, &accumulation_}) m.add(*i);
     m.add(params_);
@@ -107,10 +109,16 @@ class DepthPeeling : public Technique {
 
   void record(const FrameContext& ctx, PassTimer& timer) override {
     begin_frame(ctx);
-    for (uint32_t i = 0; i < passes_; ++i) {
-      auto scope = timer.scope(ctx.cmd, fmt::format("peel {}", i));
-      record_peel(ctx, i);
-    }
+    const uint32_t fixed = reuse_ ? passes_ : 0;
+    passes_ = record_peel_loop(
+        ctx, timer, max_passes_, fixed,
+        [&](uint32_t i) {
+          record_peel(ctx, i);
+          if (!fixed)
+            copy_to_host(ctx.cmd, counters_, readback_, Stage::eFragmentShader,
+                         Access::eShaderStorageWrite);
+        },
+        [&](uint32_t i) { return read_counters().peeled[i]; });
     auto scope = timer.scope(ctx.cmd, "composite");
     end_frame(ctx);
   }
@@ -196,27 +204,22 @@ class DepthPeeling : public Technique {
     copy_to_host(cmd, counters_, readback_, Stage::eFragmentShader, Access::eShaderStorageWrite);
   }
 
-  // The pass count, once; the first submission also counts the fragments in front of the
-  // opaque depth with the occlusion query.
-  void discover_passes(const Gpu& gpu, const TechniqueSetup& s) {
-    passes_ = discover_peel_passes(
-        gpu, s, max_passes_,
-        [&](const FrameContext& ctx) {
-          ctx.cmd.resetQueryPool(*queries_, 0, 1);
-          begin_rendering(ctx.cmd, s.extent.size(), {}, DepthTarget{.image = &s.targets.depth});
-          ctx.cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *count_);
-          ctx.cmd.beginQuery(*queries_, 0, vk::QueryControlFlagBits::ePrecise);
-          s.scene.draw(ctx.cmd, *count_.layout, true);
-          ctx.cmd.endQuery(*queries_, 0);
-          ctx.cmd.endRendering();
-          begin_frame(ctx);
-        },
-        [&](const FrameContext& ctx, uint32_t i) {
-          record_peel(ctx, i);
-          copy_to_host(ctx.cmd, counters_, readback_, Stage::eFragmentShader,
-                       Access::eShaderStorageWrite);
-        },
-        [&](uint32_t i) { return read_counters().peeled[i]; });
+  // The fragments in front of the opaque depth, once, by the occlusion query (after an opaque
+  // pass of its own).
+  void count_fragments(const Gpu& gpu, const TechniqueSetup& s) {
+    PassTimer unused(gpu, 4);  // outlives the submission that writes it
+    gpu.submit_and_wait([&](vk::CommandBuffer cmd) {
+      const FrameContext ctx{cmd, gpu, s.scene, s.targets, s.extent};
+      unused.reset(cmd);
+      s.opaque.record(ctx, unused);
+      cmd.resetQueryPool(*queries_, 0, 1);
+      begin_rendering(cmd, s.extent.size(), {}, DepthTarget{.image = &s.targets.depth});
+      cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *count_);
+      cmd.beginQuery(*queries_, 0, vk::QueryControlFlagBits::ePrecise);
+      s.scene.draw(cmd, *count_.layout, true);
+      cmd.endQuery(*queries_, 0);
+      cmd.endRendering();
+    });
     total_ = query(0);
   }
 
@@ -228,7 +231,8 @@ class DepthPeeling : public Technique {
     return v;
   }
 
-  uint32_t max_passes_ = 64, passes_ = 0;
+  uint32_t max_passes_ = 64, passes_ = 0;  // passes_: the last frame's
+  bool reuse_ = false;
   uint64_t total_ = 0;
   vk::Format accumulation_format_ = vk::Format::eUndefined;
   Image depth_[2], layer_, accumulation_;
@@ -244,6 +248,7 @@ class DepthPeeling : public Technique {
 OIT_REGISTER_TECHNIQUE("depth-peeling", DepthPeeling,
                        "front-to-back depth peeling, one geometry pass per layer (Everitt 2001)",
                        {{"max_passes", 64, 1, int(shaderio::kMaxPeelPasses),
-                         "cap on peel passes; fragments of deeper layers stay unpeeled"}});
+                         "cap on peel passes; fragments of deeper layers stay unpeeled"},
+                        reuse_passes_knob()});
 
 }  // namespace oit

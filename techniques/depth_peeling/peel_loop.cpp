@@ -2,31 +2,33 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 namespace oit {
 
-uint32_t discover_peel_passes(const Gpu& gpu, const TechniqueSetup& s, uint32_t max_passes,
-                              const std::function<void(const FrameContext&)>& begin,
-                              const std::function<void(const FrameContext&, uint32_t)>& peel,
-                              const std::function<uint32_t(uint32_t)>& peeled) {
-  PassTimer unused(gpu, 4);  // outlives the submission that writes it
-  vk::raii::CommandBuffer cmd = gpu.allocate_command_buffer();
+Knob reuse_passes_knob() {
+  return {"reuse_passes", 0, 0, 1,
+          "0: decide after every pass (a readback per pass, in the frame); 1: reuse the previous "
+          "frame's pass count (no readback; a frame late when the scene changes)"};
+}
+
+uint32_t record_peel_loop(const FrameContext& ctx, PassTimer& timer, uint32_t max_passes,
+                          uint32_t fixed, const std::function<void(uint32_t)>& peel,
+                          const std::function<uint32_t(uint32_t)>& peeled) {
+  const uint32_t cap = std::min(max_passes, shaderio::kMaxPeelPasses);
+  if (fixed == 0 && !ctx.wait_for_gpu)
+    throw std::logic_error("a peel loop that decides per pass needs a frame that can wait");
   uint32_t passes = 0;
-  for (uint32_t i = 0; i < std::min(max_passes, shaderio::kMaxPeelPasses); ++i) {
-    cmd.reset();
-    cmd.begin({.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
-    const FrameContext ctx{*cmd, gpu, s.scene, s.targets, s.extent};
-    if (i == 0) {
-      unused.reset(*cmd);
-      s.opaque.record(ctx, unused);
-      begin(ctx);
+  for (uint32_t i = 0; i < (fixed ? std::min(fixed, cap) : cap); ++i) {
+    {
+      auto scope = timer.scope(ctx.cmd, fmt::format("peel {}", i));
+      peel(i);
     }
-    peel(ctx, i);
-    cmd.end();
-    gpu.submit_and_wait(*cmd);
     ++passes;
+    if (fixed) continue;
+    ctx.wait_for_gpu();
     if (peeled(i) == 0) break;  // nothing peeled: done
   }
-  gpu.submit_and_wait([&](vk::CommandBuffer c) { opaque_depth_to_attachment(c, s.targets); });
   return passes;
 }
 

@@ -1,6 +1,6 @@
-// What depth-peeling and dual-depth-peeling share: the loop that finds how many passes a scene
-// needs (the paper's occlusion-query loop, run once at allocation so that timed frames never
-// stall on a readback per pass), and their stats from the per-pass peeled counts.
+// What depth-peeling and dual-depth-peeling share: the frame's peel loop, which decides after
+// every pass whether to go on (the paper's occlusion-query loop: the CPU reads what the pass
+// peeled, inside the measured frame), and their stats from the per-pass peeled counts.
 #pragma once
 
 #include <functional>
@@ -10,14 +10,18 @@
 
 namespace oit {
 
-// Peels pass by pass, one submission each; the first also records the opaque pass and `begin`.
-// `peel(ctx, i)` records pass i with the copy of its counters to the host, `peeled(i)` reads
-// its count after the submission. Stops after the first pass that peels nothing, or at
-// `max_passes`. Returns the passes recorded; leaves the opaque depth as record() expects it.
-uint32_t discover_peel_passes(const Gpu& gpu, const TechniqueSetup& s, uint32_t max_passes,
-                              const std::function<void(const FrameContext&)>& begin,
-                              const std::function<void(const FrameContext&, uint32_t)>& peel,
-                              const std::function<uint32_t(uint32_t)>& peeled);
+// The knob that picks how a frame knows its pass count: 0 (default) asks after every pass,
+// 1 reuses the previous frame's count (the common shortcut: no round trip, one frame late).
+Knob reuse_passes_knob();
+
+// Records peel passes "peel 0", "peel 1", ... each in its own scope: `peel(i)` records pass i,
+// including the copy of its counters to the host. With `fixed` > 0 it records that many and
+// never waits; otherwise, after each pass, the frame waits for the GPU (ctx.wait_for_gpu, timed
+// as "readback wait") and `peeled(i)` reads its count: the loop stops after the first pass that
+// peels nothing, or at `max_passes`. Returns the passes recorded.
+uint32_t record_peel_loop(const FrameContext& ctx, PassTimer& timer, uint32_t max_passes,
+                          uint32_t fixed, const std::function<void(uint32_t)>& peel,
+                          const std::function<uint32_t(uint32_t)>& peeled);
 
 // Stats of `peels` peel passes over `total` fragments: stored = peeled, dropped = never peeled.
 // `passes` counts every geometry pass (dual adds its min-max pass).

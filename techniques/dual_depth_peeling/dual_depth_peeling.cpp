@@ -1,8 +1,9 @@
 // dual-depth-peeling: dual depth peeling (Bavoil and Myers 2008). MAX blending of (-z, z) keeps
 // each pixel's nearest and farthest unpeeled depth, so every pass peels two layers, one from
 // each end: about N/2 + 1 passes for N layers. Same stop rule, cap and counting as
-// depth-peeling: the pass count is found once (peel, read the counters, stop at zero or at
-// max_passes), and fragments never peeled are counted.
+// depth-peeling: each frame reads what a pass peeled before deciding on the next (a round trip
+// in the frame; reuse_passes=1 takes the previous frame's count), and fragments never peeled
+// are counted.
 //
 // Where this differs from the paper: the front and back layers are blended straight into
 // persistent float accumulations (under and over blending, with independent blend states)
@@ -31,6 +32,7 @@ class DualDepthPeeling : public Technique {
   MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& s) override {
     require_single_sample(s, "its min-max depths and accumulations are single-sampled");
     max_passes_ = uint32_t(s.knobs.at("max_passes"));
+    reuse_ = s.knobs.at("reuse_passes") != 0;
     if (!gpu.physical().getFeatures().independentBlend)
       throw DeviceError(fmt::format("dual-depth-peeling needs independentBlend, which {} lacks",
                                     gpu.info().name));
@@ -88,7 +90,6 @@ class DualDepthPeeling : public Technique {
                                           .set_layouts = layouts,
                                           .color_formats = {kColorFormat},
                                           .blends = {blend_over()}});
-    discover_passes(gpu, s);
     MemoryReport m;
     for (const Image* i : {&minmax_[0], &minmax_[1], &front_, &back_}) m.add(*i);
     m.add(counters_);
@@ -101,10 +102,16 @@ class DualDepthPeeling : public Technique {
       auto scope = timer.scope(ctx.cmd, "init");
       record_init(ctx);
     }
-    for (uint32_t i = 0; i < passes_; ++i) {
-      auto scope = timer.scope(ctx.cmd, fmt::format("peel {}", i));
-      record_peel(ctx, i);
-    }
+    const uint32_t fixed = reuse_ ? passes_ : 0;
+    passes_ = record_peel_loop(
+        ctx, timer, max_passes_, fixed,
+        [&](uint32_t i) {
+          record_peel(ctx, i);
+          if (!fixed)
+            copy_to_host(ctx.cmd, counters_, readback_, Stage::eFragmentShader,
+                         Access::eShaderStorageWrite);
+        },
+        [&](uint32_t i) { return read_counters().peeled[i]; });
     auto scope = timer.scope(ctx.cmd, "composite");
     record_final(ctx);
   }
@@ -178,20 +185,10 @@ class DualDepthPeeling : public Technique {
     copy_to_host(cmd, counters_, readback_, Stage::eFragmentShader, Access::eShaderStorageWrite);
   }
 
-  void discover_passes(const Gpu& gpu, const TechniqueSetup& s) {
-    passes_ = discover_peel_passes(
-        gpu, s, max_passes_, [&](const FrameContext& ctx) { record_init(ctx); },
-        [&](const FrameContext& ctx, uint32_t i) {
-          record_peel(ctx, i);
-          copy_to_host(ctx.cmd, counters_, readback_, Stage::eFragmentShader,
-                       Access::eShaderStorageWrite);
-        },
-        [&](uint32_t i) { return read_counters().peeled[i]; });
-  }
-
   shaderio::PeelCounters read_counters() const { return read_mapped<shaderio::PeelCounters>(readback_); }
 
-  uint32_t max_passes_ = 64, passes_ = 0;
+  uint32_t max_passes_ = 64, passes_ = 0;  // passes_: the last frame's
+  bool reuse_ = false;
   Image minmax_[2], front_, back_;
   Buffer params_, counters_, readback_;
   vk::raii::Sampler sampler_{nullptr};
@@ -204,6 +201,7 @@ class DualDepthPeeling : public Technique {
 OIT_REGISTER_TECHNIQUE("dual-depth-peeling", DualDepthPeeling,
                        "peels the nearest and farthest layer per pass (Bavoil and Myers 2008)",
                        {{"max_passes", 64, 1, int(shaderio::kMaxPeelPasses),
-                         "cap on peel passes (two layers each); deeper layers stay unpeeled"}});
+                         "cap on peel passes (two layers each); deeper layers stay unpeeled"},
+                        reuse_passes_knob()});
 
 }  // namespace oit
