@@ -122,7 +122,7 @@ Scene scatter(float alpha, uint64_t seed) {
 
 OIT_REGISTER_SCENE({.name = "layers",
                     .summary = "n screen-filling transparent planes: depth complexity exactly n",
-                    .params = {{"n", 16, 1, 256, "planes, and fragments per pixel", kInteger},
+                    .params = {{"n", 16, 1, 8192, "planes, and fragments per pixel", kInteger},
                                {"alpha", 0.2, 0, 1, "alpha of every plane"}},
                     .build = build_layers});
 OIT_REGISTER_SCENE({.name = "clustered",

@@ -75,7 +75,7 @@ TEST(SceneCatalogTest, TeapotTessellationSetsTheTriangleCount) {
 TEST(SceneCatalogTest, ParametersAreCheckedAndCanonical) {
   EXPECT_EQ(make_scene("layers:n=3").name, "layers:alpha=0.2,n=3");
   EXPECT_THROW(make_scene("layers:n=0"), std::invalid_argument);
-  EXPECT_THROW(make_scene("layers:n=999"), std::invalid_argument);
+  EXPECT_THROW(make_scene("layers:n=9999"), std::invalid_argument);
   EXPECT_THROW(make_scene("layers:n=abc"), std::invalid_argument);
   EXPECT_THROW(make_scene("layers:n"), std::invalid_argument);
   EXPECT_THROW(make_scene("layers:n=2.5"), std::invalid_argument);  // a whole number

@@ -3,6 +3,9 @@
 
 #include <cctype>
 
+#include "reference/cpu_rasterizer.hpp"
+#include "scenes/catalog.hpp"
+
 namespace oit::test {
 namespace {
 
@@ -99,6 +102,61 @@ TEST_P(ArrayTechniqueTest, PreCalcIsExactAndOrderIndependent) {
     if (purpose == "fragment array") {
       EXPECT_GE(bytes, r.scene_stats.fragments * 8);
     }
+}
+
+// Past a resolve's caps nothing is lost silently: a pixel composites at most kMaxResolveArray
+// fragments, and a list walk ends after kMaxResolveWalk nodes (its tail never seen). What each
+// technique reports as stored is what its resolve composited; the expected loss comes from the
+// CPU rasterizer's depth counts (the sum over pixels of what exceeds the cap).
+class ResolveCapTest : public GpuTest {
+ protected:
+  static uint64_t cpu_excess(const std::string& scene, Extent e, uint32_t cap) {
+    const CpuFrame cpu = render_cpu_reference(make_scene(scene), e.width, e.height);
+    uint64_t excess = 0;
+    for (uint32_t n : cpu.depth_complexity) excess += n > cap ? n - cap : 0;
+    return excess;
+  }
+  Result run(const std::string& scene, const std::string& technique, Knobs knobs, Extent e) {
+    return runner().run({.scene = scene, .technique = technique, .knobs = std::move(knobs),
+                         .extent = e, .warmup = 0, .frames = 1, .compare = false});
+  }
+  // llvmpipe (Mesa 22.3) composites fewer fragments than it should in pixels a few hundred
+  // deep (the chunked walk; README, notes on lavapipe). Its counters now show that loss, so
+  // there the counts are held to: at least the CPU's excess lost, every fragment either stored
+  // or lost. Elsewhere they are exact.
+  void expect_counts(const Result& r, uint64_t fragments, uint64_t lost, const char* t) {
+    EXPECT_EQ(r.stats.fragments, fragments) << t;
+    EXPECT_EQ(r.stats.stored + r.stats.dropped, fragments) << t;
+    if (gpu().info().name.find("llvmpipe") != std::string::npos) {
+      EXPECT_GE(r.stats.dropped, lost) << t;
+    } else {
+      EXPECT_EQ(r.stats.dropped, lost) << t;
+    }
+  }
+};
+
+TEST_F(ResolveCapTest, DeeperThanTheResolveArrayIsCountedAsLost) {
+  const Extent e{32, 24};
+  const std::string scene = "layers:n=300";
+  const uint64_t lost = cpu_excess(scene, e, shaderio::kMaxResolveArray);
+  ASSERT_EQ(lost, uint64_t(300 - 256) * e.pixels());
+  for (const char* t : {"precalc", "linked-list", "linked-list-aggregated"}) {
+    const Result r = run(scene, t, t == std::string("precalc") ? Knobs{} : reference_knobs(), e);
+    expect_counts(r, 300u * e.pixels(), lost, t);
+  }
+}
+
+TEST_F(ResolveCapTest, AListLongerThanTheWalkBoundCountsItsUnseenTailAsLost) {
+  const Extent e{8, 8};
+  const std::string scene = "layers:n=5000";
+  const uint64_t lost = cpu_excess(scene, e, shaderio::kMaxResolveArray);
+  const Result r = run(scene, "linked-list", reference_knobs(), e);
+  expect_counts(r, 5000u * e.pixels(), lost, "linked-list");
+  // The walk sees kMaxResolveWalk nodes of each list; the rest were never offered.
+  uint64_t array = 0;
+  for (const auto& [name, value] : r.stats.counters)
+    if (name == "dropped_resolve_array") array = value;
+  EXPECT_LT(array, r.stats.dropped) << "the unseen tail is lost too, not only what the walk saw";
 }
 
 class PreCalcScanTest : public GpuTest {};

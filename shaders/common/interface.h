@@ -50,8 +50,9 @@ OIT_CONST kListEnd = 0xFFFFFFFFu;  // head-image clear value and the last node's
 // Counters written on the GPU and read back after the frame.
 struct ListCounters {
   uint allocated;         // fragments that asked for a node (may exceed capacity)
-  uint resolve_overflow;  // fragments the resolve could not fit in its local array
-  uint pad0, pad1;
+  uint resolve_overflow;  // fragments the resolve walked past and left out (array_size)
+  uint composited;        // fragments the resolve composited: the stored count
+  uint pad0;
 };
 
 // The node buffer is reached through its device address (ListParams), not a descriptor: a
@@ -93,9 +94,10 @@ struct FragmentSlot {
   uint depth;
 };
 struct ArrayCounters {
-  uint dropped;  // fragments past a pixel's k slots
-  uint arrived;  // fragments that asked for a slot
-  uint pad0, pad1;
+  uint dropped;     // fragments past a pixel's k slots
+  uint arrived;     // fragments that asked for a slot
+  uint composited;  // fragments the resolve composited: the stored count
+  uint pad0;
 };
 #define OIT_BINDING_ARRAY_COUNTS 0    // r32ui: fragments that arrived at each pixel
 #define OIT_BINDING_ARRAY_SLOTS 1     // FragmentSlot[pixels * k], pixel-major
@@ -118,9 +120,10 @@ struct ArrayCounters {
 #define OIT_BINDING_PRECALC_COVERAGE 6   // samples > 1: uint[total], each fragment's coverage
 #define OIT_BINDING_PRECALC_OPAQUE_DEPTH 7  // samples > 1: sampler2DMS
 struct PrecalcCounters {
-  uint total;    // fragments counted in the frame (the scan's total)
-  uint dropped;  // fragments that found the array too small (before it grew)
-  uint pad0, pad1;
+  uint total;       // fragments counted in the frame (the scan's total)
+  uint dropped;     // fragments that found the array too small (before it grew)
+  uint composited;  // fragments the resolve composited (past kMaxResolveArray: lost)
+  uint pad0;
 };
 OIT_CONST kScanBlock = 256u;  // elements per workgroup of the scan
 struct ScanPush {

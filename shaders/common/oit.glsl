@@ -3,7 +3,23 @@
 #ifndef OIT_OIT_GLSL
 #define OIT_OIT_GLSL
 #extension GL_EXT_control_flow_attributes : require
+#extension GL_KHR_shader_subgroup_ballot : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
 #include "common/interface.h"
+
+// Adds N (one value per invocation) to the uint COUNTER with one atomic add per subgroup: what
+// a resolve observed, tallied without an atomic per pixel. Helper invocations add nothing and
+// are never the lane that adds (on NVIDIA they take part in subgroup operations, and their
+// atomics have no effect). A shader using it asks for SPIR-V 1.5 ("// oit-spirv: 1.5"):
+// llvmpipe (Mesa 22.3) cannot compile 1.6's volatile gl_HelperInvocation.
+#define OIT_TALLY(COUNTER, N)                                                             \
+  {                                                                                       \
+    const bool real_ = !gl_HelperInvocation;                                              \
+    const uint sum_ = subgroupAdd(real_ ? (N) : 0u);                                      \
+    const uvec4 voters_ = subgroupBallot(real_);                                          \
+    if (real_ && gl_SubgroupInvocationID == subgroupBallotFindLSB(voters_) && sum_ > 0u)  \
+      atomicAdd(COUNTER, sum_);                                                           \
+  }
 
 // A fragment as resolves order it: x = depth bits, y = packed premultiplied RGBA8, z = a unique
 // id (node or slot index). Depths are in [0, 1], so their float bits order as unsigned integers
@@ -23,11 +39,12 @@ vec4 composite_front_to_back(vec4 acc, vec4 premultiplied) {
 // ---- Chunked resolve ------------------------------------------------------------------------
 // OIT_RESOLVE walks a pixel's fragments through a cursor and composites them nearest first:
 //   OIT_RESOLVE(n, head, n != kListEnd, make_key(nodes[n].depth, nodes[n].color, n),
-//               nodes[n].next, limit, acc, dropped)
+//               nodes[n].next, limit, acc, dropped, composited)
 // declares cursor n = FIRST, offers KEY while VALID holds, advancing with n = NEXT. A chunk keeps
 // the kResolveChunk nearest fragments behind everything composited so far; when the walk ends,
 // the chunk is composited, and if fragments were left behind the walk restarts for the next
-// chunk. LIMIT caps the fragments composited (0: all); DROPPED gets those left out.
+// chunk. LIMIT caps the fragments composited (0: all); DROPPED gets those the walk saw and left
+// out, COMPOSITED those composited: what the technique reports as stored (OIT_TALLY).
 //
 // The shape is chosen for llvmpipe, which miscompiled every other form tried: insertion is a
 // branch-free compare-and-select network, unrolled so the chunk lives in registers (data-
@@ -50,7 +67,7 @@ vec4 oit_output(vec4 acc) { return acc; }
 bool oit_tallies() { return true; }
 #endif
 
-#define OIT_RESOLVE(CURSOR, FIRST, VALID, KEY, NEXT, LIMIT, ACC, DROPPED)              \
+#define OIT_RESOLVE(CURSOR, FIRST, VALID, KEY, NEXT, LIMIT, ACC, DROPPED, COMPOSITED)  \
   {                                                                                    \
     const uint limit_ = (LIMIT) == 0u ? kMaxResolveArray : min(LIMIT, kMaxResolveArray); \
     uvec3 chunk_[kResolveChunk];                                                       \
@@ -94,5 +111,6 @@ bool oit_tallies() { return true; }
     }                                                                                  \
     ACC = acc_;                                                                        \
     DROPPED = seen_ - done_;                                                           \
+    COMPOSITED = done_;                                                                \
   }
 #endif

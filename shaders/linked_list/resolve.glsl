@@ -26,9 +26,12 @@ uint id_of(uint n) { return n; }
 void main() {
   const uint head = imageLoad(heads, ivec2(gl_FragCoord.xy)).r & kEnd;
   OIT_ACC_TYPE acc;
-  uint dropped;
+  uint dropped, composited;
   OIT_RESOLVE(n, head, n != kEnd, make_key(load_node(n).depth, load_node(n).color, id_of(n)),
-              next_of(n), kArraySize, acc, dropped)
+              next_of(n), kArraySize, acc, dropped, composited)
   if (dropped > 0u && oit_tallies()) atomicAdd(counters.resolve_overflow, dropped);
+  // What reached the image: stored. Past the walk's bound a list's tail is never seen, so only
+  // this count, not nodes minus overflow, says what was kept.
+  OIT_TALLY(counters.composited, oit_tallies() ? composited : 0u)
   out_color = oit_output(acc);
 }

@@ -15,7 +15,7 @@ void main() {
   const uint first = offsets[pixel_index(pixel)];
   const uint last = min(first + imageLoad(counts, pixel).r, uint(fragments.length()));
   OIT_ACC_TYPE acc;
-  uint left_out;  // none: the array holds every counted fragment
+  uint left_out, composited;  // past kMaxResolveArray or the walk's bound: lost, and counted
 #ifdef OIT_MSAA
 #define OIT_FRAGMENT_ID(i) key_id(coverage[i], (i) - first)
 #else
@@ -23,6 +23,7 @@ void main() {
 #endif
   OIT_RESOLVE(i, first, i < last,
               make_key(fragments[i].depth, fragments[i].color, OIT_FRAGMENT_ID(i)), i + 1u, 0u,
-              acc, left_out)
+              acc, left_out, composited)
+  OIT_TALLY(counters.composited, oit_tallies() ? composited : 0u)
   out_color = oit_output(acc);
 }

@@ -3,6 +3,7 @@
 // k x 8 bytes x pixels whatever the scene. The paper keeps fragments in arrival order and sorts
 // at the end, as here; it stores (color, depth) per slot, as here, with no next pointer.
 // Multisampled, each slot's coverage goes in a parallel array (+4 bytes per slot).
+#include <algorithm>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -104,10 +105,10 @@ class FreePipe : public Technique {
     // The resolve reads every pixel's counter, so it tallies arrivals and drops.
     TechniqueStats s;
     s.fragments = c.arrived;
-    s.stored = c.arrived - c.dropped;
-    s.dropped = c.dropped;
+    s.stored = c.composited;  // what the resolve composited, observed
+    s.dropped = c.arrived - std::min(c.arrived, c.composited);
     s.passes = 1;
-    s.counters = {{"slots_per_pixel", k_}};
+    s.counters = {{"slots_per_pixel", k_}, {"dropped_past_k", c.dropped}};
     return s;
   }
 

@@ -116,12 +116,15 @@ TechniqueStats LinkedList::collect(const Gpu&) {
   const uint64_t in_nodes = std::min<uint64_t>(c.allocated, capacity_);
   TechniqueStats s;
   s.fragments = c.allocated;
-  s.stored = in_nodes - c.resolve_overflow;
-  s.dropped = (c.allocated - in_nodes) + c.resolve_overflow;
+  s.stored = c.composited;  // what the resolve composited, observed
+  s.dropped = c.allocated - std::min<uint64_t>(c.allocated, c.composited);
   s.passes = 1;
+  // Lost in the resolve: past array_size (counted as the walk left them) or past the walk's
+  // bound of kMaxResolveWalk nodes (never seen: the rest of in_nodes - composited).
   s.counters = {{"node_capacity", capacity_},
                 {"dropped_node_capacity", c.allocated - in_nodes},
-                {"dropped_resolve_array", c.resolve_overflow}};
+                {"dropped_resolve_array", c.resolve_overflow},
+                {"dropped_resolve", in_nodes - std::min<uint64_t>(in_nodes, c.composited)}};
   return s;
 }
 

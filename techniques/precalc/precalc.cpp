@@ -4,6 +4,7 @@
 // at its pixel's offset plus a per-pixel atomic slot; the resolve sorts and composites like
 // linked-list. The fragment array is sized exactly from a count made when the technique is
 // allocated, and grown after any frame that needs more (its drops are counted, the growth too).
+#include <algorithm>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -126,14 +127,17 @@ class PreCalc : public Technique {
     const shaderio::PrecalcCounters c = read_counters();
     TechniqueStats s;
     s.fragments = c.total;
-    s.stored = c.total - c.dropped;
-    s.dropped = c.dropped;
+    s.stored = c.composited;  // what the resolve composited, observed
+    s.dropped = c.total - std::min(c.total, c.composited);
     s.passes = 2;
     if (c.total > capacity_) {  // the scene grew: the next frame gets an exact array
       resize_fragments(gpu, c.total);
       ++growths_;
     }
-    s.counters = {{"array_capacity", capacity_}, {"array_growths", growths_}};
+    // Lost before the array grew, or in the resolve past kMaxResolveArray per pixel.
+    s.counters = {{"array_capacity", capacity_}, {"array_growths", growths_},
+                  {"dropped_array_full", c.dropped},
+                  {"dropped_resolve", c.total - std::min(c.total, c.composited + c.dropped)}};
     return s;
   }
 
