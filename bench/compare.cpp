@@ -89,7 +89,9 @@ int compare_results(const std::string& base_path, const std::string& new_path,
     if (!n.error.empty() && b.error.empty()) why.push_back("failed: " + n.error);
     const double ratio = b.time > 0 ? n.time / b.time : 1.0;
     if (n.error.empty() && b.error.empty()) {
-      if (ratio > tol.time_ratio) why.push_back(fmt::format("time x{:.2f}", ratio));
+      // A tiny frame's jitter is not a regression: past the ratio and past the floor both.
+      if (ratio > tol.time_ratio && n.time - b.time > tol.time_floor_ms)
+        why.push_back(fmt::format("time x{:.2f}", ratio));
       for (const char* k : {"rmse", "max_error", "frac_over_2_255"})
         if (counter(n, k) > counter(b, k) + tol.error)
           why.push_back(fmt::format("{} {:.6g} -> {:.6g}", k, counter(b, k), counter(n, k)));

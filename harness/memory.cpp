@@ -6,17 +6,22 @@
 namespace oit {
 namespace {
 
-vk::raii::DeviceMemory allocate(const Gpu& gpu, const vk::MemoryRequirements& req,
-                                vk::MemoryPropertyFlags props, const std::string& purpose,
-                                bool device_address = false) {
+// Refuses, naming the limit, an allocation larger than the device can make in one piece.
+void check_allocation_size(const Gpu& gpu, vk::DeviceSize size, const std::string& purpose) {
   vk::PhysicalDeviceMaintenance3Properties m3 =
       gpu.physical()
           .getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceMaintenance3Properties>()
           .get<vk::PhysicalDeviceMaintenance3Properties>();
-  if (req.size > m3.maxMemoryAllocationSize)
+  if (size > m3.maxMemoryAllocationSize)
     throw DeviceError(fmt::format("{} needs {}, past the device's maxMemoryAllocationSize of {}",
-                                  purpose, format_bytes(req.size),
+                                  purpose, format_bytes(size),
                                   format_bytes(m3.maxMemoryAllocationSize)));
+}
+
+vk::raii::DeviceMemory allocate(const Gpu& gpu, const vk::MemoryRequirements& req,
+                                vk::MemoryPropertyFlags props, const std::string& purpose,
+                                bool device_address = false) {
+  check_allocation_size(gpu, req.size, purpose);
   try {
     const vk::MemoryAllocateFlagsInfo flags{.flags = vk::MemoryAllocateFlagBits::eDeviceAddress};
     return vk::raii::DeviceMemory(
@@ -55,7 +60,14 @@ Buffer make_buffer(const Gpu& gpu, vk::DeviceSize size, vk::BufferUsageFlags usa
   Buffer b;
   b.size = size;
   b.purpose = std::move(purpose);
-  b.buffer = vk::raii::Buffer(gpu.device(), {.size = size, .usage = usage});
+  // Before the buffer is made: some drivers fail vkCreateBuffer itself on a size past the limit.
+  check_allocation_size(gpu, size, b.purpose);
+  try {
+    b.buffer = vk::raii::Buffer(gpu.device(), {.size = size, .usage = usage});
+  } catch (const vk::OutOfDeviceMemoryError&) {
+    throw DeviceError(fmt::format("out of device memory creating a buffer of {} for {}",
+                                  format_bytes(size), b.purpose));
+  }
   const auto req = b.buffer.getMemoryRequirements();
   b.bytes = req.size;
   const vk::MemoryPropertyFlags props =

@@ -14,7 +14,7 @@ mkdir -p build
 build/"$preset"/bin/oitbench bench --suite smoke --benchmark_out=build/smoke.json \
   --benchmark_out_format=json >/dev/null
 build/"$preset"/bin/oitbench compare reports/baselines/lavapipe-smoke.json build/smoke.json \
-  --time-ratio 4
+  --time-ratio 4 --time-floor-ms 5
 cmake --preset asan >/dev/null
 cmake --build --preset asan --target oitbench_scene_tests
 ctest --preset asan -L scenes

@@ -12,6 +12,7 @@ add_executable(oitbench_tests
   technique_peeling.cpp
   technique_bucket_peeling.cpp
   technique_msaa.cpp
+  technique_cpu.cpp
   cli.cpp)
 target_link_libraries(oitbench_tests PRIVATE oit_run oit_techniques oit_scenes oit_reference
                       GTest::gtest)

@@ -25,18 +25,18 @@ for b in j["benchmarks"]:
 PY
 /usr/bin/python3 /usr/share/benchmark/compare.py benchmarks "$work/a.json" "$work/b.json" >/dev/null
 
-"$exe" compare "$work/a.json" "$work/b.json" --time-ratio 3 >/dev/null ||
-  { echo "FAIL: two honest runs did not compare clean"; "$exe" compare "$work/a.json" "$work/b.json" --time-ratio 3; exit 1; }
+"$exe" compare "$work/a.json" "$work/b.json" --time-ratio 3 --time-floor-ms 5 >/dev/null ||
+  { echo "FAIL: two honest runs did not compare clean"; "$exe" compare "$work/a.json" "$work/b.json" --time-ratio 3 --time-floor-ms 5; exit 1; }
 python3 - "$work/a.json" "$work/error.json" "$work/time.json" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
 e = json.loads(json.dumps(j)); t = json.loads(json.dumps(j))
 e["benchmarks"][1]["rmse"] += 0.02
-for b in t["benchmarks"]: b["real_time"] *= 10
+for b in t["benchmarks"]: b["real_time"] = b["real_time"] * 10 + 10  # past ratio and floor
 json.dump(e, open(sys.argv[2], "w")); json.dump(t, open(sys.argv[3], "w"))
 PY
 for doctored in error time; do
-  if "$exe" compare "$work/a.json" "$work/$doctored.json" --time-ratio 3 >/dev/null; then
+  if "$exe" compare "$work/a.json" "$work/$doctored.json" --time-ratio 3 --time-floor-ms 5 >/dev/null; then
     echo "FAIL: compare passed a result whose $doctored got worse"; exit 1
   fi
 done

@@ -47,7 +47,14 @@ TEST(CliTest, RenderWritesAnImageAndOneJsonLine) {
   EXPECT_EQ(j["passes"].size(), 4u);
   EXPECT_GT(j["memory"]["by_purpose"]["nodes"], 0);
   EXPECT_EQ(j["fragments"]["dropped"], 0);
-  EXPECT_EQ(j["error"]["max"], 0.0);
+  // The fields, not the value: the reference is this technique at other knobs, so its error
+  // says little (DefaultKnobsMatchTheCpuRasterizer checks the image against the CPU).
+  EXPECT_EQ(j["error"]["reference"], "linked-list");
+  for (const char* k : {"rmse", "psnr", "max", "fraction_over"})
+    EXPECT_TRUE(j["error"][k].is_number()) << k;
+  EXPECT_TRUE(j["gpu_ms"].is_number());
+  EXPECT_TRUE(j["untimed_ms"].is_number());
+  EXPECT_TRUE(j["scene_stats"]["order_sensitivity"]["rmse"].is_number());
   EXPECT_TRUE(std::filesystem::exists(png));
   std::filesystem::remove(png);
 }

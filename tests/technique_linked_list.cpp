@@ -1,6 +1,10 @@
 // linked-list: order independence, exact drop counts, and refusal of sizes past device limits.
 #include "tests/gpu_test.hpp"
 
+#include "reference/cpu_rasterizer.hpp"
+#include "scenes/catalog.hpp"
+#include "shaders/common/interface.h"
+
 namespace oit::test {
 namespace {
 
@@ -20,11 +24,16 @@ TEST_F(LinkedListTest, ReversedDrawOrderIsBitIdentical) {
   EXPECT_TRUE(forward.image == reversed.image) << "image depends on submission order";
 }
 
-TEST_F(LinkedListTest, DefaultKnobsMatchTheReference) {
+TEST_F(LinkedListTest, DefaultKnobsMatchTheCpuRasterizer) {
+  // Not against the reference, which is this technique at other knobs: against the CPU.
   const Result r = run_linked_list(runner(), {});
-  ASSERT_TRUE(r.error);
-  EXPECT_EQ(r.error->max, 0.0);
-  EXPECT_EQ(r.stats.stored, r.scene_stats.fragments);
+  const CpuFrame cpu = render_cpu_reference(make_scene("quads"), kExtent.width, kExtent.height);
+  const ImageError e = compare_images(r.image, cpu.image);
+  EXPECT_LE(e.fraction_over, 0.001);
+  EXPECT_LE(e.max, 0.1);
+  uint64_t fragments = 0;
+  for (uint32_t n : cpu.depth_complexity) fragments += n;
+  EXPECT_EQ(r.stats.stored, fragments) << "stored is what the resolve composited";
 }
 
 TEST_F(LinkedListTest, TooSmallNodeBufferDropsExactlyTheExcess) {
@@ -57,21 +66,38 @@ TEST_F(LinkedListTest, NodeBufferPastStorageBufferRangeWorksThroughItsAddress) {
 }
 
 TEST_F(LinkedListTest, NodeBufferPastTheAllocationLimitIsRefused) {
-  // 256 nodes per pixel at 8192x8192: 192 GiB, past any device's single allocation.
-  EXPECT_THROW(runner().run({.scene = "quads", .technique = "linked-list",
-                             .knobs = {{"nodes_per_pixel", 256}}, .extent = {8192, 8192},
-                             .warmup = 0, .frames = 1, .compare = false}),
-               DeviceError);
+  // Nodes at 12 bytes past the device's largest single allocation, with indices that still
+  // fit 32 bits: refused by the allocator, naming the limit, not by the driver's out-of-memory.
+  vk::PhysicalDeviceMaintenance3Properties m3 =
+      gpu().physical()
+          .getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceMaintenance3Properties>()
+          .get<vk::PhysicalDeviceMaintenance3Properties>();
+  const uint64_t nodes = m3.maxMemoryAllocationSize / sizeof(shaderio::ListNode) + 1024;
+  if (nodes > (1u << 30)) GTEST_SKIP() << "the node_capacity knob stops short of this limit";
+  try {
+    runner().run({.scene = "quads", .technique = "linked-list",
+                  .knobs = {{"node_capacity", int(nodes)}}, .extent = {64, 64}, .warmup = 0,
+                  .frames = 1, .compare = false});
+    FAIL() << nodes << " nodes were allocated past maxMemoryAllocationSize";
+  } catch (const DeviceError& e) {
+    EXPECT_NE(std::string(e.what()).find("maxMemoryAllocationSize"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST_F(LinkedListTest, TimesEveryPass) {
   const Result r = runner().run({.scene = "quads", .technique = "linked-list", .extent = kExtent,
                                  .warmup = 1, .frames = 3});
   std::vector<std::string> names;
-  for (const PassTime& p : r.passes) {
-    names.push_back(p.name);
-    EXPECT_GE(p.ms, 0.0);
-  }
+  for (const PassTime& p : r.passes) names.push_back(p.name);
+  // One frame: the frame clock runs from before the first pass to after the last, the passes
+  // are parts of it, and what they do not cover is its untimed rest.
+  const Result one = runner().run({.scene = "quads", .technique = "linked-list",
+                                   .extent = kExtent, .warmup = 1, .frames = 1});
+  double parts = 0;
+  for (const PassTime& p : one.passes) parts += p.ms;
+  EXPECT_GE(one.gpu_ms, parts);
+  EXPECT_NEAR(parts + one.untimed_ms, one.gpu_ms, 1e-9);
   EXPECT_EQ(names, (std::vector<std::string>{"opaque", "clear", "build", "resolve"}));
   EXPECT_GT(r.gpu_ms, 0.0);
   // Memory: head image + 8 nodes of 12 bytes per pixel + counters.

@@ -8,6 +8,8 @@
 #include "scenes/catalog.hpp"
 #include "tests/gpu_test.hpp"
 
+#include <set>
+
 namespace oit::test {
 namespace {
 
@@ -95,6 +97,10 @@ TEST_P(MsaaTest, EveryTechniqueIsExactOrSaysItIsNotSupported) {
       EXPECT_EQ(r.stats.dropped, 0u) << t.name;
       std::cout << t.name << ": exact at 4 samples\n";
     } catch (const UnsupportedError& e) {
+      // Only the peeling family may say so; the rest must run multisampled.
+      const std::set<std::string> must_run{"linked-list", "linked-list-aggregated", "precalc",
+                                           "freepipe"};
+      EXPECT_EQ(must_run.count(t.name), 0u) << t.name << " must run at 4 samples: " << e.what();
       EXPECT_NE(std::string(e.what()).find("not supported at 4 samples"), std::string::npos);
       std::cout << t.name << ": " << e.what() << "\n";
     }

@@ -118,11 +118,13 @@ class PeelingLimitTest : public PeelingTest {};
 INSTANTIATE_TEST_SUITE_P(EqualDepths, PeelingLimitTest,
                          ::testing::Values("coplanar", "dragon:res=4"), test_name);
 
-TEST_P(PeelingLimitTest, DualDepthPeelingKeepsEqualDepthsItBlends) {
+TEST_P(PeelingLimitTest, DualDepthPeelingBlendsEveryTiedFragment) {
   // Fragments tied at the nearest or farthest depth are all blended (this implementation's
-  // accumulations); ties between them leave the order, not the fragment count, to chance.
+  // accumulations), so none is lost: the peel passes' own atomic counts add up to the harness's
+  // fragment count. Ties leave their order, not their count, to chance.
   const Result r = run("dual-depth-peeling");
-  EXPECT_EQ(r.stats.stored + r.stats.dropped, r.scene_stats.fragments);
+  EXPECT_EQ(r.stats.stored, r.scene_stats.fragments);
+  EXPECT_EQ(r.stats.dropped, 0u);
   std::cout << GetParam() << ": dual depth peeling dropped " << r.stats.dropped << " of "
             << r.scene_stats.fragments << ", max error " << r.error->max << "\n";
 }
@@ -130,7 +132,7 @@ TEST_P(PeelingLimitTest, DualDepthPeelingKeepsEqualDepthsItBlends) {
 TEST_P(PeelingLimitTest, DepthPeelingCountsWhatEqualDepthsCostIt) {
   const Result r = run("depth-peeling");
   EXPECT_GT(r.stats.dropped, 0u);
-  EXPECT_EQ(r.stats.stored + r.stats.dropped, r.scene_stats.fragments);
+  EXPECT_EQ(r.stats.fragments, r.scene_stats.fragments);  // the occlusion query, the harness
   ASSERT_TRUE(r.error);
   EXPECT_GT(r.error->max, 0.0);
 }

@@ -72,6 +72,9 @@ void setup_bench(CLI::App& app, int& exit_code) {
   cmp->add_option("new", c->now, "new results")->required();
   cmp->add_option("--time-ratio", c->tol.time_ratio, "allowed new/base GPU time ratio")
       ->capture_default_str();
+  cmp->add_option("--time-floor-ms", c->tol.time_floor_ms,
+                  "a rise in GPU time of at most this many ms never counts (noise on tiny frames)")
+      ->capture_default_str();
   cmp->add_option("--error-tolerance", c->tol.error, "allowed rise in rmse, max and fraction over")
       ->capture_default_str();
   cmp->add_option("--memory-tolerance", c->tol.memory, "allowed relative rise in bytes")
