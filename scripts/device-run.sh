@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Prepares a run of suites on a GPU machine that has a Vulkan driver and nothing else (the team's
 # device tool runs a command over a copy of this checkout there), and prints what to hand it.
-# Usage: scripts/device-run.sh [--validate] [--resume DIR] SUITE...
-#   --validate    run the suites with the validation layers too (SUITE-validate.json)
+# Usage: scripts/device-run.sh [--validate] [--resume DIR] SUITE[:validate]...
+#   --validate    run every suite with the validation layers too (SUITE-validate.json);
+#                 SUITE:validate asks it of one suite alone
 #   --resume DIR  a folder holding what an earlier, cut-off call brought back: its journals
 #                 (SUITE.partial.jsonl) travel along and the suites resume from them
 # It builds the release binary at this revision, bundles it with its libraries
@@ -57,23 +58,28 @@ fi
 
 runs=""
 for s in "${suites[@]}"; do
-  runs+=" $s"
-  [ "$validate" = 1 ] && runs+=" $s:validate"
+  case "$s" in
+    *:validate) runs+=" $s" ;;
+    *) runs+=" $s"; [ "$validate" = 1 ] && runs+=" $s:validate" ;;
+  esac
 done
+# The suites run under one deadline (SIGINT at 500 s: bench stops after the entry in flight and
+# writes what finished), so the artifacts and logs are packed before the tool's 600 s limit.
+# Files back: SUITE.json (or SUITE.incomplete.json and its journal), artifacts.tgz, logs.txt.
+loop="for r in$runs; do s=\${r%:validate}; n=\$s; v=; [ \$r != \$s ] && n=\$s-validate v=--validate;"
+loop+=' j=; [ -f $OUT/$n.partial.jsonl ] && j=--resume; a=; [ $n = talk ] && a=--artifacts=/tmp/a/$n.artifacts;'
+loop+=' build/device/run.sh bench --suite $s $v $j $a --benchmark_out=$OUT/$n.json'
+loop+=' --benchmark_out_format=json >/tmp/a/$n.log 2>&1 || echo "$n: exit $?" >>/tmp/a/status.txt;'
+loop+=' tail -1 /tmp/a/$n.log; done'
 cmd='for f in .gl/*.deb; do dpkg -x $f /; done; ldconfig;'
 cmd+=' n=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json; [ -f $n ] && export VK_DRIVER_FILES=$n;'
-cmd+=' export XDG_CACHE_HOME=/tmp/cache; mkdir -p $XDG_CACHE_HOME/oitbench;'
-cmd+=' cp build/device/models/*.tgz $XDG_CACHE_HOME/oitbench/ && scripts/fetch-models.sh &&'
-cmd+=' cp build/device/resume/* $OUT/ 2>/dev/null; mkdir -p $OUT/a;'
-cmd+=' [ -f $OUT/artifacts.tgz ] && tar xzf $OUT/artifacts.tgz -C $OUT/a; rc=0;'
-cmd+=" for r in$runs; do s=\${r%:validate}; n=\$s; v=;"
-cmd+=' [ $r != $s ] && n=$s-validate v=--validate;'
-cmd+=' j=; [ -f $OUT/$n.partial.jsonl ] && j=--resume;'
-cmd+=' a=; [ $n = talk ] && a=--artifacts=$OUT/a/$n.artifacts;'
-cmd+=' build/device/run.sh bench --suite $s $v $j $a'
-cmd+=' --benchmark_out=$OUT/$n.json --benchmark_out_format=json >$OUT/$n.log 2>&1 || rc=$?;'
-cmd+=' tail -2 $OUT/$n.log; done; tar czf $OUT/artifacts.tgz -C $OUT/a . && rm -rf $OUT/a;'
-cmd+=' cat $OUT/*.log >$OUT/logs.txt; rm -f $OUT/*.log; exit $rc'
+cmd+=' export XDG_CACHE_HOME=/tmp/cache OUT; mkdir -p $XDG_CACHE_HOME/oitbench /tmp/a;'
+cmd+=' cp build/device/models/*.tgz $XDG_CACHE_HOME/oitbench/ && scripts/fetch-models.sh >/dev/null &&'
+cmd+=' cp build/device/resume/*.partial.jsonl $OUT/ 2>/dev/null;'
+cmd+=' [ -f build/device/resume/artifacts.tgz ] && tar xzf build/device/resume/artifacts.tgz -C /tmp/a;'
+cmd+=" timeout -s INT 500 bash -c '$loop';"
+cmd+=' (cd /tmp/a && tar czf $OUT/artifacts.tgz --exclude="*.log" --exclude=status.txt .);'
+cmd+=' cat /tmp/a/status.txt /tmp/a/*.log >$OUT/logs.txt 2>/dev/null; ls $OUT'
 
 cat <<EOF
 device-run: bundle ready in build/device ($(du -sh build/device | cut -f1)) at revision $(git describe --always --dirty --abbrev=12)
