@@ -280,7 +280,9 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
   if (reporter) {
     const size_t expected = already + called.size();
     const auto path = reporter->write(expected);
-    if (reporter->finished() < expected)
+    if (path.empty())
+      std::cerr << fmt::format("bench: nothing measured; {} left as it was\n", results);
+    else if (reporter->finished() < expected)
       std::cerr << fmt::format(
           "bench: stopped: {} of {} entries written to {} (marked incomplete); the journal {} "
           "keeps them: rerun with --resume to finish\n",

@@ -103,8 +103,9 @@ ResultsReporter::ResultsReporter(benchmark::BenchmarkReporter* display,
                                  std::filesystem::path results, std::vector<std::string> order,
                                  Journal resumed)
     : display_(display), results_(std::move(results)), journal_path_(Journal::path_for(results_)),
-      order_(std::move(order)), runs_(std::move(resumed.entries)),
+      order_(std::move(order)), context_(resumed.context), runs_(std::move(resumed.entries)),
       context_journaled_(!resumed.context.is_null()) {
+  // context_ is the journal's until this run reports its own (it may run nothing new).
   // Rewritten from what was read, so a torn last line is gone before anything is appended.
   std::string text;
   if (context_journaled_) text += nlohmann::json{{"context", resumed.context}}.dump() + "\n";
@@ -150,14 +151,33 @@ void ResultsReporter::ReportRuns(const std::vector<Run>& runs) {
   json.SetOutputStream(&text);
   json.SetErrorStream(&text);
   json.ReportRuns(runs);
-  nlohmann::json array = parse_benchmark_json("[" + text.str() + "]");
-  journal({{"entry", entry}, {"benchmarks", array}});
-  runs_.emplace_back(entry, std::move(array));
+  const nlohmann::json array = parse_benchmark_json("[" + text.str() + "]");
+  if (entry != pending_entry_) flush_pending();
+  pending_entry_ = entry;
+  if (pending_runs_.is_null()) pending_runs_ = nlohmann::json::array();
+  for (const auto& run : array) pending_runs_.push_back(run);
 }
 
-void ResultsReporter::Finalize() { display_->Finalize(); }
+void ResultsReporter::flush_pending() {
+  if (pending_entry_.empty()) return;
+  if (!dropped_.count(pending_entry_)) {
+    journal({{"entry", pending_entry_}, {"benchmarks", pending_runs_}});
+    runs_.emplace_back(pending_entry_, std::move(pending_runs_));
+  }
+  pending_entry_.clear();
+  pending_runs_ = nullptr;
+}
+
+void ResultsReporter::Finalize() {
+  flush_pending();
+  display_->Finalize();
+}
 
 std::filesystem::path ResultsReporter::write(size_t expected) {
+  flush_pending();
+  // Nothing measured now and nothing before: a filter matched nothing, or the run was stopped
+  // before its first entry. Whatever files exist stay as they are.
+  if (expected == 0 || context_.is_null()) return {};
   std::map<std::string, const nlohmann::json*> by_name;
   for (const auto& [entry, runs] : runs_) by_name[entry] = &runs;
   nlohmann::json benchmarks = nlohmann::json::array();
@@ -180,6 +200,7 @@ std::filesystem::path ResultsReporter::write(size_t expected) {
     std::fclose(journal_);
     journal_ = nullptr;
     std::filesystem::remove(journal_path_);
+    std::filesystem::remove(with_suffix(results_, ".incomplete.json"));  // superseded
   }
   return path;
 }

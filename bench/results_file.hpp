@@ -30,9 +30,10 @@ struct Journal {
 };
 
 // The context keys that must match for a journal to be resumed: the same revision, device,
-// driver and suite.
+// driver, suite and build type.
 inline constexpr const char* kResumeKeys[] = {"oitbench_revision", "oitbench_device",
-                                              "oitbench_driver", "oitbench_suite"};
+                                              "oitbench_driver", "oitbench_suite",
+                                              "oitbench_build_type"};
 // Throws std::invalid_argument naming the first key that differs.
 void check_resumable(const nlohmann::json& journal_context, const nlohmann::json& context,
                      const std::filesystem::path& journal);
@@ -60,12 +61,19 @@ class ResultsReporter : public benchmark::BenchmarkReporter {
   // Writes the results file: complete, or marked incomplete ("oitbench_complete": "false",
   // "oitbench_entries": "N of M"). An incomplete file never replaces a complete one at the same
   // path: it goes to RESULTS.incomplete.json instead. Removes the journal once complete.
-  // `expected`: how many entries this run would have made. Returns the path written.
+  // `expected`: how many entries this run would have made. Returns the path written, or an
+  // empty path when nothing was measured (a filter that matched nothing): then no file is
+  // touched.
   std::filesystem::path write(size_t expected);
   size_t finished() const { return runs_.size(); }
 
  private:
   void journal(const nlohmann::json& line);
+  // Google Benchmark reports an entry's repetitions and its aggregates in two calls: they are
+  // gathered here and journaled as one line when the next entry reports, or at Finalize.
+  void flush_pending();
+  std::string pending_entry_;
+  nlohmann::json pending_runs_;
   benchmark::BenchmarkReporter* display_;
   std::filesystem::path results_, journal_path_;
   std::vector<std::string> order_;

@@ -21,7 +21,8 @@ struct PassTime {
 
 class PassTimer {
  public:
-  explicit PassTimer(const Gpu& gpu, uint32_t max_scopes = 512);
+  // Enough for a frame of 512 peel passes, each with its readback wait, and the rest.
+  explicit PassTimer(const Gpu& gpu, uint32_t max_scopes = 1088);
 
   class Scope {
    public:

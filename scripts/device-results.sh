@@ -17,10 +17,7 @@ assert "benchmarks" in j and j["context"].get("oitbench_complete") != "false"
 PY
 done
 rm -rf "reports/results/$device" && mkdir -p "reports/results/$device"
-for f in "${files[@]}"; do
-  case "$(basename "$f")" in *.incomplete.json) continue ;; esac
-  cp "$f" "reports/results/$device/"
-done
+cp "${files[@]}" "reports/results/$device/"
 if [ -f "$from/artifacts.tgz" ]; then
   rm -rf "out/$device" && mkdir -p "out/$device"
   tar xzf "$from/artifacts.tgz" -C "out/$device"

@@ -63,21 +63,23 @@ for s in "${suites[@]}"; do
     *) runs+=" $s"; [ "$validate" = 1 ] && runs+=" $s:validate" ;;
   esac
 done
-# The suites run under one deadline (SIGINT at 500 s: bench stops after the entry in flight and
-# writes what finished), so the artifacts and logs are packed before the tool's 600 s limit.
+# The suites run under one deadline (SIGINT at 480 s: bench stops after the entry in flight and
+# writes what finished, and the loop ends), so the artifacts and logs are packed before the
+# tool's 600 s limit.
 # Files back: SUITE.json (or SUITE.incomplete.json and its journal), artifacts.tgz, logs.txt.
 loop="for r in$runs; do s=\${r%:validate}; n=\$s; v=; [ \$r != \$s ] && n=\$s-validate v=--validate;"
 loop+=' j=; [ -f $OUT/$n.partial.jsonl ] && j=--resume; a=; [ $n = talk ] && a=--artifacts=/tmp/a/$n.artifacts;'
 loop+=' build/device/run.sh bench --suite $s $v $j $a --benchmark_out=$OUT/$n.json'
-loop+=' --benchmark_out_format=json >/tmp/a/$n.log 2>&1 || echo "$n: exit $?" >>/tmp/a/status.txt;'
-loop+=' tail -1 /tmp/a/$n.log; done'
+loop+=' --benchmark_out_format=json >/tmp/a/$n.log 2>&1; rc=$?; tail -1 /tmp/a/$n.log;'
+# A suite stopped by the deadline exits 128 + SIGINT: the loop ends there too.
+loop+=' [ $rc = 0 ] || echo "$n: exit $rc" >>/tmp/a/status.txt; [ $rc -ge 128 ] && break; done'
 cmd='for f in .gl/*.deb; do dpkg -x $f /; done; ldconfig;'
 cmd+=' n=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json; [ -f $n ] && export VK_DRIVER_FILES=$n;'
 cmd+=' export XDG_CACHE_HOME=/tmp/cache OUT; mkdir -p $XDG_CACHE_HOME/oitbench /tmp/a;'
 cmd+=' cp build/device/models/*.tgz $XDG_CACHE_HOME/oitbench/ && scripts/fetch-models.sh >/dev/null &&'
 cmd+=' cp build/device/resume/*.partial.jsonl $OUT/ 2>/dev/null;'
 cmd+=' [ -f build/device/resume/artifacts.tgz ] && tar xzf build/device/resume/artifacts.tgz -C /tmp/a;'
-cmd+=" timeout -s INT 500 bash -c '$loop';"
+cmd+=" timeout -s INT 480 bash -c '$loop';"
 cmd+=' (cd /tmp/a && tar czf $OUT/artifacts.tgz --exclude="*.log" --exclude=status.txt .);'
 cmd+=' cat /tmp/a/status.txt /tmp/a/*.log >$OUT/logs.txt 2>/dev/null; ls $OUT'
 

@@ -102,4 +102,22 @@ if bench --benchmark_out="$work/x.json" --resume >/dev/null 2>"$work/x.log"; the
 fi
 grep -q "oitbench_revision '0123abcd'" "$work/x.log" || fail "the refusal does not name the revision"
 if "$exe" bench --suite smoke --resume >/dev/null 2>"$work/x.log"; then fail "--resume without a file"; fi
-echo "resume: SIGINT, SIGKILL, a torn line and a foreign journal behave ($total entries)"
+# Repetitions: an entry's repetitions and aggregates come in two reports; both land, once.
+"$exe" bench --suite smoke --benchmark_filter='^quads/(precalc|freepipe)/160x120/' \
+  --benchmark_repetitions=2 --benchmark_out="$work/rep.json" >/dev/null 2>"$work/rep.log" ||
+  fail "repetitions"
+python3 - "$work/rep.json" <<'PY' || fail "repetitions and aggregates are not all in the file"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["context"].get("oitbench_complete") != "false", j["context"]
+for e in ("quads/precalc/160x120", "quads/freepipe/160x120"):
+    runs = [b for b in j["benchmarks"] if b["name"].startswith(e + "/")]
+    kinds = sorted(b.get("aggregate_name", "iteration") for b in runs)
+    assert kinds.count("iteration") == 2 and "mean" in kinds and "median" in kinds, (e, kinds)
+PY
+# A filter that matches nothing leaves an existing results file alone.
+cp "$work/full.json" "$work/keep.json"
+bench --benchmark_filter='^no-such-entry' --benchmark_out="$work/keep.json" >/dev/null \
+  2>"$work/none.log" || true
+cmp -s "$work/full.json" "$work/keep.json" || fail "a run that measured nothing replaced the results"
+echo "resume: SIGINT, SIGKILL, a torn line, a foreign journal, repetitions and an empty filter behave ($total entries)"

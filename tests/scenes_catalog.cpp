@@ -34,7 +34,9 @@ TEST(SceneCatalogTest, OrdersKeepTheGeometryAndSortByDistance) {
   const Scene shuffled = make_scene("intersecting");
   const Scene near = make_scene("intersecting:order=near-to-far");
   EXPECT_EQ(built.triangles(true), shuffled.triangles(true));
-  EXPECT_EQ(shuffled.name, make_scene("intersecting").name);
+  const Scene again = make_scene("intersecting");  // seeded: the same order every time
+  for (size_t i = 0; i < shuffled.meshes.size(); ++i)
+    EXPECT_EQ(shuffled.meshes[i].indices, again.meshes[i].indices);
   bool moved = false;
   for (size_t i = 0; i < built.meshes.size(); ++i)
     moved |= built.meshes[i].indices != shuffled.meshes[i].indices;

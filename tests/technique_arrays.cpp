@@ -145,9 +145,11 @@ TEST_F(ResolveCapTest, DeeperThanTheResolveArrayIsCountedAsLost) {
 }
 
 TEST_F(ResolveCapTest, AListLongerThanTheWalkBoundCountsItsUnseenTailAsLost) {
+  // A walk that reaches kMaxResolveWalk ends the resolve after its first chunk (so no list can
+  // hang it): such a pixel composites kResolveChunk fragments and loses the rest.
   const Extent e{8, 8};
   const std::string scene = "layers:n=5000";
-  const uint64_t lost = cpu_excess(scene, e, shaderio::kMaxResolveArray);
+  const uint64_t lost = cpu_excess(scene, e, shaderio::kResolveChunk);
   const Result r = run(scene, "linked-list", reference_knobs(), e);
   expect_counts(r, 5000u * e.pixels(), lost, "linked-list");
   // The walk sees kMaxResolveWalk nodes of each list; the rest were never offered.

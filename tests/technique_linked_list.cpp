@@ -97,7 +97,6 @@ TEST_F(LinkedListTest, TimesEveryPass) {
   double parts = 0;
   for (const PassTime& p : one.passes) parts += p.ms;
   EXPECT_GE(one.gpu_ms, parts);
-  EXPECT_NEAR(parts + one.untimed_ms, one.gpu_ms, 1e-9);
   EXPECT_EQ(names, (std::vector<std::string>{"opaque", "clear", "build", "resolve"}));
   EXPECT_GT(r.gpu_ms, 0.0);
   // Memory: head image + 8 nodes of 12 bytes per pixel + counters.

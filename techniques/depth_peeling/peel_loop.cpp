@@ -13,19 +13,21 @@ Knob reuse_passes_knob() {
 }
 
 uint32_t record_peel_loop(const FrameContext& ctx, PassTimer& timer, uint32_t max_passes,
-                          uint32_t fixed, const std::function<void(uint32_t)>& peel,
+                          uint32_t fixed, const std::function<void(uint32_t, bool)>& peel,
                           const std::function<uint32_t(uint32_t)>& peeled) {
   const uint32_t cap = std::min(max_passes, shaderio::kMaxPeelPasses);
   if (fixed == 0 && !ctx.wait_for_gpu)
     throw std::logic_error("a peel loop that decides per pass needs a frame that can wait");
   uint32_t passes = 0;
   for (uint32_t i = 0; i < (fixed ? std::min(fixed, cap) : cap); ++i) {
+    // At the cap there is nothing left to decide: no readback, no wait.
+    const bool decide = !fixed && i + 1 < cap;
     {
       auto scope = timer.scope(ctx.cmd, fmt::format("peel {}", i));
-      peel(i);
+      peel(i, decide);
     }
     ++passes;
-    if (fixed) continue;
+    if (!decide) continue;
     ctx.wait_for_gpu();
     if (peeled(i) == 0) break;  // nothing peeled: done
   }

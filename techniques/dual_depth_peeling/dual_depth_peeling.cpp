@@ -105,9 +105,9 @@ class DualDepthPeeling : public Technique {
     const uint32_t fixed = reuse_ ? passes_ : 0;
     passes_ = record_peel_loop(
         ctx, timer, max_passes_, fixed,
-        [&](uint32_t i) {
+        [&](uint32_t i, bool read_back) {
           record_peel(ctx, i);
-          if (!fixed)
+          if (read_back)
             copy_to_host(ctx.cmd, counters_, readback_, Stage::eFragmentShader,
                          Access::eShaderStorageWrite);
         },
