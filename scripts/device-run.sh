@@ -34,7 +34,7 @@ if [ -n "$(git status --porcelain --untracked-files=no)" ]; then
 fi
 scripts/fetch-models.sh >/dev/null
 scripts/build.sh release >/dev/null
-for s in "${suites[@]}"; do build/release/bin/oitbench bench --suite "$s" --list-entries >/dev/null; done
+for s in "${suites[@]}"; do build/release/bin/oitbench bench --suite "${s%:validate}" --list-entries >/dev/null; done
 scripts/device-bundle.sh >/dev/null
 
 cache="${XDG_CACHE_HOME:-$HOME/.cache}/oitbench"
