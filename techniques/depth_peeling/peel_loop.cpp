@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "harness/sync.hpp"
+
 namespace oit {
 
 Knob reuse_passes_knob() {
@@ -13,8 +15,8 @@ Knob reuse_passes_knob() {
 }
 
 uint32_t record_peel_loop(const FrameContext& ctx, PassTimer& timer, uint32_t max_passes,
-                          uint32_t fixed, const std::function<void(uint32_t, bool)>& peel,
-                          const std::function<uint32_t(uint32_t)>& peeled) {
+                          uint32_t fixed, const Buffer& counters, const Buffer& readback,
+                          const std::function<void(uint32_t)>& peel) {
   const uint32_t cap = std::min(max_passes, shaderio::kMaxPeelPasses);
   if (fixed == 0 && !ctx.wait_for_gpu)
     throw std::logic_error("a peel loop that decides per pass needs a frame that can wait");
@@ -24,12 +26,15 @@ uint32_t record_peel_loop(const FrameContext& ctx, PassTimer& timer, uint32_t ma
     const bool decide = !fixed && i + 1 < cap;
     {
       auto scope = timer.scope(ctx.cmd, fmt::format("peel {}", i));
-      peel(i, decide);
+      peel(i);
+      if (decide)
+        copy_to_host(ctx.cmd, counters, readback, vk::PipelineStageFlagBits2::eFragmentShader,
+                     vk::AccessFlagBits2::eShaderStorageWrite);
     }
     ++passes;
     if (!decide) continue;
     ctx.wait_for_gpu();
-    if (peeled(i) == 0) break;  // nothing peeled: done
+    if (read_mapped<shaderio::PeelCounters>(readback).peeled[i] == 0) break;  // nothing peeled
   }
   return passes;
 }

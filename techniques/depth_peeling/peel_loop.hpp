@@ -14,14 +14,15 @@ namespace oit {
 // 1 reuses the previous frame's count (the common shortcut: no round trip, one frame late).
 Knob reuse_passes_knob();
 
-// Records peel passes "peel 0", "peel 1", ... each in its own scope: `peel(i, read_back)` records
-// pass i, and with read_back the copy of its counters to the host. With `fixed` > 0 it records
-// that many and never waits; otherwise, after each pass but one at the cap, the frame waits for
-// the GPU (ctx.wait_for_gpu, timed as "readback wait") and `peeled(i)` reads its count: the loop
-// stops after the first pass that peels nothing, or at `max_passes`. Returns the passes recorded.
+// Records peel passes "peel 0", "peel 1", ... each in its own scope: `peel(i)` records pass i,
+// whose shader counts what it peeled into `counters` (shaderio::PeelCounters). With `fixed` > 0
+// it records that many and never waits; otherwise, after each pass but one at the cap, it
+// copies `counters` into `readback`, the frame waits for the GPU (ctx.wait_for_gpu, timed as
+// "readback wait"), and the loop stops after the first pass that peeled nothing, or at
+// `max_passes`. Returns the passes recorded.
 uint32_t record_peel_loop(const FrameContext& ctx, PassTimer& timer, uint32_t max_passes,
-                          uint32_t fixed, const std::function<void(uint32_t, bool)>& peel,
-                          const std::function<uint32_t(uint32_t)>& peeled);
+                          uint32_t fixed, const Buffer& counters, const Buffer& readback,
+                          const std::function<void(uint32_t)>& peel);
 
 // Stats of `peels` peel passes over `total` fragments: stored = peeled, dropped = never peeled.
 // `passes` counts every geometry pass (dual adds its min-max pass).

@@ -103,15 +103,8 @@ class DualDepthPeeling : public Technique {
       record_init(ctx);
     }
     const uint32_t fixed = reuse_ ? passes_ : 0;
-    passes_ = record_peel_loop(
-        ctx, timer, max_passes_, fixed,
-        [&](uint32_t i, bool read_back) {
-          record_peel(ctx, i);
-          if (read_back)
-            copy_to_host(ctx.cmd, counters_, readback_, Stage::eFragmentShader,
-                         Access::eShaderStorageWrite);
-        },
-        [&](uint32_t i) { return read_counters().peeled[i]; });
+    passes_ = record_peel_loop(ctx, timer, max_passes_, fixed, counters_, readback_,
+                               [&](uint32_t i) { record_peel(ctx, i); });
     auto scope = timer.scope(ctx.cmd, "composite");
     record_final(ctx);
   }
