@@ -5,6 +5,22 @@
 #include <fmt/format.h>
 
 namespace oit {
+namespace {
+
+// A stamp, then an execution barrier: the work after a stamp starts only once it is written.
+// Without it lavapipe bins the stamp with the pass's draws and writes it when its last tile
+// reaches it, so a scope's first stamp lands at the end of its own work (unsorted blending
+// measured 0.09 ms of a 4.4 ms pass, the rest untimed). On a GPU, stamps sit at pass boundaries,
+// where the passes' own barriers already wait.
+void stamp(vk::CommandBuffer cmd, vk::QueryPool pool, uint32_t query) {
+  using Stage = vk::PipelineStageFlagBits2;
+  cmd.writeTimestamp2(Stage::eAllCommands, pool, query);
+  const vk::MemoryBarrier2 after{.srcStageMask = Stage::eAllCommands,
+                                 .dstStageMask = Stage::eAllCommands};
+  cmd.pipelineBarrier2({.memoryBarrierCount = 1, .pMemoryBarriers = &after});
+}
+
+}  // namespace
 
 PassTimer::PassTimer(const Gpu& gpu, uint32_t max_scopes)
     : gpu_(gpu), capacity_(max_scopes) {
@@ -19,11 +35,11 @@ PassTimer::PassTimer(const Gpu& gpu, uint32_t max_scopes)
 void PassTimer::reset(vk::CommandBuffer cmd) {
   cmd.resetQueryPool(*pool_, 0, 2 * capacity_ + 2);
   names_.clear();
-  cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *pool_, 2 * capacity_);
+  stamp(cmd, *pool_, 2 * capacity_);
 }
 
 void PassTimer::end_frame(vk::CommandBuffer cmd) {
-  cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *pool_, 2 * capacity_ + 1);
+  stamp(cmd, *pool_, 2 * capacity_ + 1);
 }
 
 double PassTimer::frame_ms() const {
@@ -42,12 +58,12 @@ uint32_t PassTimer::open(vk::CommandBuffer cmd, std::string name) {
   names_.push_back(std::move(name));
   // ALL_COMMANDS: the stamp is written once every earlier command has finished, so a scope
   // measures its own work and not the tail of the previous pass.
-  cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *pool_, 2 * index);
+  stamp(cmd, *pool_, 2 * index);
   return index;
 }
 
 void PassTimer::close(vk::CommandBuffer cmd, uint32_t index) {
-  cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *pool_, 2 * index + 1);
+  stamp(cmd, *pool_, 2 * index + 1);
 }
 
 PassTimer::Scope::Scope(PassTimer& timer, vk::CommandBuffer cmd, std::string name)
