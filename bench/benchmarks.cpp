@@ -43,9 +43,13 @@ void set_counters(benchmark::State& state, const Result& r) {
   for (const auto& [purpose, bytes] : r.memory.items) c["bytes_" + counter_name(purpose)] += double(bytes);
   c["bytes_shared"] = double(r.shared_memory.total());  // scene and frame targets (MSAA ones too)
   c["bytes_per_fragment"] = r.stats.stored ? double(r.memory.total()) / double(r.stats.stored) : 0.0;
+  // What the stored fragments and the per-pixel state occupy, beside what was allocated.
+  c["bytes_needed"] = double(r.needed_bytes());
+  c["needed_bytes_per_fragment"] = r.stats.stored ? double(r.needed_bytes()) / double(r.stats.stored) : 0.0;
   c["fragments"] = double(r.scene_stats.fragments);
   c["stored"] = double(r.stats.stored);
   c["dropped"] = double(r.stats.dropped);
+  c["unordered"] = double(r.stats.unordered);
   c["passes"] = double(r.stats.passes);
   c["triangles"] = double(r.scene_stats.triangles_opaque + r.scene_stats.triangles_transparent);
   c["triangles_transparent"] = double(r.scene_stats.triangles_transparent);

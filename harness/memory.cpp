@@ -1,5 +1,6 @@
-#include <algorithm>
 #include "harness/memory.hpp"
+
+#include <algorithm>
 
 #include <fmt/format.h>
 
@@ -124,6 +125,29 @@ Image make_image(const Gpu& gpu, vk::Format format, vk::Extent2D extent, vk::Ima
                      .format = format,
                      .subresourceRange = {img.aspect, 0, 1, 0, layers}});
   return img;
+}
+
+Buffer MemoryLedger::buffer(vk::DeviceSize size, vk::BufferUsageFlags usage, std::string purpose,
+                            MemoryUse use) {
+  Buffer b = make_buffer(gpu_, size, usage, std::move(purpose), use);
+  count(b.purpose, b.bytes);
+  return b;
+}
+
+Image MemoryLedger::image(vk::Format format, vk::Extent2D extent, vk::ImageUsageFlags usage,
+                          std::string purpose, uint32_t array_layers, uint32_t samples) {
+  Image i = make_image(gpu_, format, extent, usage, std::move(purpose), array_layers, samples);
+  count(i.purpose, i.bytes);
+  return i;
+}
+
+void MemoryLedger::count(const std::string& purpose, vk::DeviceSize bytes) {
+  for (auto& [p, b] : report_.items)
+    if (p == purpose) {
+      b = bytes;
+      return;
+    }
+  report_.items.emplace_back(purpose, bytes);
 }
 
 }  // namespace oit

@@ -1,5 +1,6 @@
-// Buffers and images that account every byte they hold, by purpose. Each technique owns its
-// resources and reports them in a MemoryReport; nothing is allocated behind its back.
+// Buffers and images that account every byte they hold, by purpose. A technique creates its
+// resources through the MemoryLedger the harness gives it, which counts each one: nothing is
+// allocated behind the harness's back, and nothing is listed by hand.
 #pragma once
 
 #include <cstring>
@@ -57,6 +58,24 @@ Image make_image(const Gpu& gpu, vk::Format format, vk::Extent2D extent, vk::Ima
                  std::string purpose, uint32_t array_layers = 0, uint32_t samples = 1);
 
 std::string format_bytes(vk::DeviceSize bytes);
+
+// The harness's allocator for one technique. Every buffer and image, readbacks included, is made
+// here and counted by purpose; making one again under a purpose already counted (a pool grown
+// after a frame) replaces its count, as the new resource replaces the old.
+class MemoryLedger {
+ public:
+  explicit MemoryLedger(const Gpu& gpu) : gpu_(gpu) {}
+  Buffer buffer(vk::DeviceSize size, vk::BufferUsageFlags usage, std::string purpose,
+                MemoryUse use = MemoryUse::kDevice);
+  Image image(vk::Format format, vk::Extent2D extent, vk::ImageUsageFlags usage,
+              std::string purpose, uint32_t array_layers = 0, uint32_t samples = 1);
+  const MemoryReport& report() const { return report_; }
+
+ private:
+  void count(const std::string& purpose, vk::DeviceSize bytes);
+  const Gpu& gpu_;
+  MemoryReport report_;
+};
 
 // The contents of a mapped (readback) buffer as a T, e.g. a technique's counters after a frame.
 template <class T>

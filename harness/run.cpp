@@ -116,7 +116,7 @@ ImageError Runner::order_sensitivity(const std::string& spec, Extent extent,
 
 Runner::Session::Session(const Gpu& gpu, Prepared& p, const RunRequest& req,
                          const ImageRGBA8* reference)
-    : gpu_(gpu), prepared_(p), reference_(reference), timer_(gpu),
+    : gpu_(gpu), prepared_(p), reference_(reference), memory_(gpu), timer_(gpu),
       readback_(make_buffer(gpu, req.extent.pixels() * 4, vk::BufferUsageFlagBits::eTransferDst,
                             "image readback", MemoryUse::kReadback)),
       cmd_(gpu.allocate_command_buffer()) {
@@ -125,11 +125,13 @@ Runner::Session::Session(const Gpu& gpu, Prepared& p, const RunRequest& req,
   result_ = {.scene = p.scene.name, .technique = info.name, .knobs = knobs, .extent = req.extent,
              .device = gpu.info()};
   technique_ = info.create();
-  result_.memory = technique_->allocate(
-      gpu, {.extent = req.extent, .scene = p.gpu, .targets = p.targets, .opaque = p.opaque,
-            .complexity = p.complexity, .knobs = knobs});
+  technique_->allocate(gpu, {.extent = req.extent, .scene = p.gpu, .targets = p.targets,
+                             .opaque = p.opaque, .complexity = p.complexity, .knobs = knobs,
+                             .memory = memory_});
+  result_.memory = memory_.report();
   result_.shared_memory = p.gpu.memory();
   for (const auto& item : p.targets.memory().items) result_.shared_memory.items.push_back(item);
+  result_.shared_memory.add(readback_);
   result_.scene_stats = {.triangles_opaque = p.scene.triangles(false),
                          .triangles_transparent = p.scene.triangles(true),
                          .draws_opaque = p.scene.draws(false),
@@ -216,6 +218,7 @@ Runner::Frame Runner::Session::render(bool read_back) {
     std::memcpy(result_.image.pixels.data(), readback_.mapped, result_.image.pixels.size());
   }
   result_.stats = technique_->collect(gpu_);
+  result_.memory = memory_.report();  // with what the technique grew after its frames
   return f;
 }
 

@@ -3,6 +3,7 @@
 // by every technique that runs on them.
 #pragma once
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <optional>
@@ -58,6 +59,10 @@ struct Result {
   double cpu_ms = 0;             // median CPU time from submit to fence
   int frames = 0;
   MemoryReport memory;           // the technique's own allocations
+  // Of those, what the stored fragments and per-pixel state occupy.
+  uint64_t needed_bytes() const {
+    return memory.total() - std::min<uint64_t>(memory.total(), stats.unneeded_bytes);
+  }
   MemoryReport shared_memory;    // scene and opaque targets, the same for every technique
   TechniqueStats stats;
   SceneStats scene_stats;
@@ -101,6 +106,7 @@ class Runner {
     const Gpu& gpu_;
     Prepared& prepared_;
     const ImageRGBA8* reference_;
+    MemoryLedger memory_;  // the technique's allocations, as they stand after its last frame
     std::unique_ptr<Technique> technique_;
     PassTimer timer_;
     Buffer readback_;

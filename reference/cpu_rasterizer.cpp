@@ -251,11 +251,15 @@ CpuFrame render_cpu_reference(const Scene& scene, uint32_t width, uint32_t heigh
   CpuFrame out;
   out.image = {width, height, std::vector<uint8_t>(pixels * 4)};
   out.depth_complexity.resize(pixels);
+  out.tied.resize(pixels);
   for (size_t p = 0; p < pixels; ++p) {
     std::vector<Fragment>& list = lists[p];
     out.depth_complexity[p] = uint32_t(list.size());
     // Sorted once, by the depth at the pixel center, as the GPU's per-pixel lists are.
     std::sort(list.begin(), list.end());
+    for (size_t i = 0; i < list.size(); ++i)
+      out.tied[p] += (i > 0 && list[i - 1].depth_bits == list[i].depth_bits) ||
+                     (i + 1 < list.size() && list[i + 1].depth_bits == list[i].depth_bits);
     uint32_t sum[4] = {0, 0, 0, 0};
     for (uint32_t s = 0; s < samples; ++s) {
       float acc[4] = {0, 0, 0, 0};

@@ -16,6 +16,8 @@ namespace oit {
 struct CpuFrame {
   ImageRGBA8 image;
   std::vector<uint32_t> depth_complexity;  // transparent fragments per pixel
+  // Per pixel, fragments that share their (center) depth with another fragment of the pixel.
+  std::vector<uint32_t> tied;
 };
 
 // samples > 1: coverage and depth at Vulkan's standard sample positions, shading at the pixel

@@ -25,11 +25,11 @@ std::string format_value(double v) { return fmt::format("{:g}", v); }
 const SceneParam kPalette{"palette", double(Palette::kVaried), 0, 1,
                           "colors of the transparent surfaces: uniform (one, as in the talk) or "
                           "varied (changing through depth, so order shows)",
-                          false, {"uniform", "varied"}};
+                          false, {"uniform", "varied"}, false};
 const SceneParam kOrder{"order", double(Order::kShuffled), 0, 3,
                         "submission order of transparent draws and their triangles: shuffled "
                         "(seeded), near-to-far, far-to-near, or built (as the builder made them)",
-                        false, {"shuffled", "near-to-far", "far-to-near", "built"}};
+                        false, {"shuffled", "near-to-far", "far-to-near", "built"}, false};
 
 double parse_value(const std::string& scene, const SceneParam& p, std::string_view text) {
   if (!p.names.empty()) {
@@ -108,9 +108,7 @@ Scene make_scene(std::string_view spec) {
   size_t i = 0;
   for (const SceneParam& p : it->params) {
     const double v = params.at(p.name);
-    if ((p.name == kPalette.name || p.name == kOrder.name) &&
-        v == p.value)
-      continue;  // the scene-wide defaults stay out of names
+    if (!p.in_name_at_default && v == p.value) continue;
     scene.name += fmt::format("{}{}={}", i++ == 0 ? ":" : ",", p.name, p.text(v));
   }
   scene.validate();

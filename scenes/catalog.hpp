@@ -20,6 +20,9 @@ struct SceneParam {
   std::string help;
   bool integer = false;            // only whole numbers (kInteger)
   std::vector<std::string> names;  // named values: the value is the index of its name
+  // False for a parameter added after results named scenes without it: at its default it stays
+  // out of the scene's name, so those names (and baselines) still match.
+  bool in_name_at_default = true;
   // The value's text as specs carry it: its name, or the number.
   std::string text(double v) const;
 };

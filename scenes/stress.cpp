@@ -2,6 +2,9 @@
 // order at all (intersecting), many draws (many-draws), equal depths (coplanar), and the two
 // ends of alpha (faint, dense).
 #include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "scenes/catalog.hpp"
 #include "scenes/geometry.hpp"
@@ -10,8 +13,9 @@ namespace oit {
 namespace {
 
 // n screen-filling planes facing the camera: exactly n fragments at every pixel. `spacing`
-// scales the gaps between all but the farthest plane (clustered: packed in front of it).
-Scene build_planes(int n, float alpha, float spacing) {
+// scales the gaps between all but the farthest plane (clustered: packed in front of it). The
+// nearest `tied` planes are drawn twice, as separate draws: exactly equal depths, on any device.
+Scene build_planes(int n, float alpha, float spacing, int tied = 0) {
   Scene s;
   s.camera = {.eye = {0, 0, 0}, .target = {0, 0, -1}, .fov_y = 0.8f, .z_near = 0.5f,
               .z_far = 2.0f + 0.1f * float(n)};
@@ -23,13 +27,18 @@ Scene build_planes(int n, float alpha, float spacing) {
                                         .color = hue(float(i) * 0.618034f - std::floor(float(i) * 0.618034f)),
                                         .alpha = alpha,
                                         .transparent = true});
-    add_quad(s, m, {0, 0, -d}, {half, 0, 0}, {0, half, 0}, "layer" + std::to_string(i));
+    for (int copy = 0; copy < (i < tied ? 2 : 1); ++copy)
+      add_quad(s, m, {0, 0, -d}, {half, 0, 0}, {0, half, 0},
+               "layer" + std::to_string(i) + (copy ? " again" : ""));
   }
   return s;
 }
 
 Scene build_layers(const SceneParams& p) {
-  return build_planes(int(p.at("n")), float(p.at("alpha")), 1.0f);
+  if (p.at("tied") > p.at("n"))
+    throw std::invalid_argument(fmt::format("layers: tied={} is more than its n={} planes",
+                                            p.at("tied"), p.at("n")));
+  return build_planes(int(p.at("n")), float(p.at("alpha")), 1.0f, int(p.at("tied")));
 }
 
 Scene build_clustered(const SceneParams& p) {
@@ -123,7 +132,10 @@ Scene scatter(float alpha, uint64_t seed) {
 OIT_REGISTER_SCENE({.name = "layers",
                     .summary = "n screen-filling transparent planes: depth complexity exactly n",
                     .params = {{"n", 16, 1, 8192, "planes, and fragments per pixel", kInteger},
-                               {"alpha", 0.2, 0, 1, "alpha of every plane"}},
+                               {"alpha", 0.2, 0, 1, "alpha of every plane"},
+                               {"tied", 0, 0, 8192, "the nearest planes drawn twice: equal "
+                                                    "depths (fragments: n + tied)",
+                                kInteger, {}, false}},
                     .build = build_layers});
 OIT_REGISTER_SCENE({.name = "clustered",
                     .summary = "layers with the nearer planes packed in front of a far one",

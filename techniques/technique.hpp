@@ -1,5 +1,5 @@
 // The interface every OIT technique implements, and the registry that names them. A technique
-// owns all of its GPU memory, records its passes inside named timer scopes, and reports what it
+// owns its GPU memory (made through the harness's ledger, which counts it), records its passes inside named timer scopes, and reports what it
 // stored and what it lost. Adding one touches its own folder and shaders, nothing else.
 #pragma once
 
@@ -39,22 +39,32 @@ struct TechniqueSetup {
   // discover what they need on the GPU.
   const DepthComplexity& complexity;
   Knobs knobs;  // every knob of the technique, defaults filled in
+  // Every buffer and image the technique makes, now or after a frame (a growth), comes from
+  // here: the harness counts them. It outlives the technique.
+  MemoryLedger& memory;
 };
 
 struct TechniqueStats {
   uint64_t fragments = 0;  // fragments the technique saw (e.g. nodes asked for)
   uint64_t stored = 0;     // fragments that reached the composite
   uint64_t dropped = 0;    // fragments lost: overflow, collisions, unpeeled layers
+  // Of the stored, those composited in an order the method cannot control (equal depths that
+  // blend in arrival order): the image may differ from an ordered composite there.
+  uint64_t unordered = 0;
   uint32_t passes = 0;     // geometry passes over the transparent scene
+  // Bytes allocated ahead for fragments that did not come (unused nodes, slots, array): the
+  // allocation less this is what the stored fragments and the per-pixel state need.
+  uint64_t unneeded_bytes = 0;
   std::vector<std::pair<std::string, uint64_t>> counters;  // technique-specific, by name
 };
 
 class Technique {
  public:
   virtual ~Technique() = default;
-  // Creates every buffer, image and pipeline the technique needs for this scene and extent.
-  // Throws DeviceError when the device cannot (missing feature, size past a limit).
-  virtual MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& setup) = 0;
+  // Creates every buffer and image (through setup.memory) and pipeline the technique needs for
+  // this scene and extent. Throws DeviceError when the device cannot (missing feature, size
+  // past a limit).
+  virtual void allocate(const Gpu& gpu, const TechniqueSetup& setup) = 0;
   // Records the technique's passes for one frame, each inside timer.scope(cmd, "<pass>").
   virtual void record(const FrameContext& ctx, PassTimer& timer) = 0;
   // Reads back its counters after the frame completed.

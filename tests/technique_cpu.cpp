@@ -3,7 +3,8 @@
 // talk's scenes and every stress scene but coplanar (equal depths: the CPU does not reproduce
 // the GPU's depth rounding, reference_cpu.cpp says why). The rule: where a technique reports
 // nothing lost, at least 99.9% of its pixels are within 2/255 of the CPU's and none is off by
-// more than kMaxError; where its image departs further, it reports a loss.
+// more than kMaxError; where its image departs further, it reports a loss or fragments it
+// composited in an order it could not control (unordered).
 #include <cctype>
 #include <map>
 
@@ -61,10 +62,62 @@ TEST_P(CpuExactTest, MatchesTheCpuRasterizerWhereNothingIsLost) {
                 0.002 * double(fragments) + 2)
         << technique;
     const bool matches = e.fraction_over <= 0.001 && e.max <= kMaxError;
-    EXPECT_TRUE(matches || r.stats.dropped > 0)
-        << technique << " reports nothing lost but is off on " << e.pixels_over
+    EXPECT_TRUE(matches || r.stats.dropped > 0 || r.stats.unordered > 0)
+        << technique << " reports nothing lost or unordered but is off on " << e.pixels_over
         << " pixels, max " << e.max;
   }
+}
+
+uint64_t sum(const std::vector<uint32_t>& v) {
+  uint64_t s = 0;
+  for (uint32_t x : v) s += x;
+  return s;
+}
+
+// Exactly equal depths (the three nearest planes drawn twice, so every device rasterizes the
+// twins alike): dual depth peeling blends each tied pair in arrival order and must count every
+// fragment of it as unordered, as many as the CPU finds tied; depth peeling keeps one of each
+// pair and loses the other. No other fragment is tied, so the counts are exact.
+TEST_F(GpuTest, EqualDepthsAreCountedAsTheCpuFindsThem) {
+  const std::string scene = "layers:n=6,tied=3";
+  const CpuFrame cpu = render_cpu_reference(make_scene(scene), kExtent.width, kExtent.height);
+  const uint64_t tied = sum(cpu.tied);
+  ASSERT_EQ(tied, 6 * kExtent.pixels());  // three pairs at every pixel
+  const auto run = [&](const char* technique) {
+    return runner().run({.scene = scene, .technique = technique,
+                         .knobs = {{"max_passes", 512}}, .extent = kExtent, .warmup = 0,
+                         .frames = 1, .compare = false});
+  };
+  const Result dual = run("dual-depth-peeling");
+  EXPECT_EQ(dual.stats.unordered, tied);
+  EXPECT_EQ(dual.stats.dropped, 0u);
+  const Result single = run("depth-peeling");
+  EXPECT_EQ(single.stats.dropped, tied / 2);
+  EXPECT_EQ(single.stats.unordered, 0u);
+  // Where no depth is tied, nothing is unordered.
+  const Result distinct = runner().run({.scene = "layers:n=6", .technique = "dual-depth-peeling",
+                                        .extent = kExtent, .warmup = 0, .frames = 1,
+                                        .compare = false});
+  EXPECT_EQ(distinct.stats.unordered, 0u);
+}
+
+// Coplanar quads seen at an angle: the GPU's depth rounding decides which fragments tie (the CPU
+// finds far fewer ties), so the check is between the two peelings, which see the same depths:
+// of a group of m >= 2 tied fragments depth peeling loses m - 1 and dual peeling counts m
+// unordered, so the unordered count lies in (lost, 2 * lost].
+TEST_F(GpuTest, DualDepthPeelingCountsCoplanarTiesThatDepthPeelingLoses) {
+  const auto run = [&](const char* technique) {
+    return runner().run({.scene = "coplanar", .technique = technique,
+                         .knobs = {{"max_passes", 512}}, .extent = kExtent, .warmup = 0,
+                         .frames = 1, .compare = false});
+  };
+  const Result dual = run("dual-depth-peeling");
+  const Result single = run("depth-peeling");
+  std::cout << "coplanar: dual peeling unordered " << dual.stats.unordered
+            << ", depth peeling lost " << single.stats.dropped << "\n";
+  EXPECT_GT(single.stats.dropped, 0u);
+  EXPECT_GT(dual.stats.unordered, single.stats.dropped);
+  EXPECT_LE(dual.stats.unordered, 2 * single.stats.dropped);
 }
 
 }  // namespace

@@ -120,10 +120,11 @@ INSTANTIATE_TEST_SUITE_P(EqualDepths, PeelingLimitTest,
 TEST_P(PeelingLimitTest, DualDepthPeelingBlendsEveryTiedFragment) {
   // Fragments tied at the nearest or farthest depth are all blended (this implementation's
   // accumulations), so none is lost: the peel passes' own atomic counts add up to the harness's
-  // fragment count. Ties leave their order, not their count, to chance.
+  // fragment count. Ties leave their order, not their count, to chance, and are counted.
   const Result r = run("dual-depth-peeling");
   EXPECT_EQ(r.stats.stored, r.scene_stats.fragments);
   EXPECT_EQ(r.stats.dropped, 0u);
+  EXPECT_GT(r.stats.unordered, 0u);  // and says that their order was left to chance
   std::cout << GetParam() << ": dual depth peeling dropped " << r.stats.dropped << " of "
             << r.scene_stats.fragments << ", max error " << r.error->max << "\n";
 }

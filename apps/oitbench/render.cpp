@@ -39,8 +39,8 @@ void render(const RenderOptions& o) {
     for (const PassTime& p : r.passes) fmt::print("  {:<12} {:9.3f} ms\n", p.name, p.ms);
     fmt::print("  {:<12} {:9.3f} ms (no pass covers it)\n", "untimed", r.untimed_ms);
     fmt::print("  {:<12} {:9.3f} ms (GPU frame), {:.3f} ms CPU\n", "total", r.gpu_ms, r.cpu_ms);
-    fmt::print("  memory {} ; fragments {} stored, {} dropped\n", format_bytes(r.memory.total()),
-               r.stats.stored, r.stats.dropped);
+    fmt::print("  memory {} ; fragments {} stored, {} dropped, {} unordered\n",
+               format_bytes(r.memory.total()), r.stats.stored, r.stats.dropped, r.stats.unordered);
     if (r.error)
       fmt::print("  error vs reference: rmse {:.5f}, max {:.4f}, {:.3f}% pixels over 2/255\n",
                  r.error->rms, r.error->max, 100 * r.error->fraction_over);

@@ -144,7 +144,13 @@ def memory_cell(r):
     if r is None or r.value("bytes") is None:
         return MISSING
     return mark(f"{num(r.value('bytes'), '.1f', 2**-20)} MiB "
-                f"({num(r.value('bytes_per_fragment'), '.0f')} B/fragment)", r)
+                f"({num(r.value('bytes_per_fragment'), '.0f')} B/fragment, "
+                f"{num(r.value('needed_bytes_per_fragment'), '.0f')} needed)", r)
+
+
+MEMORY_NOTE = ("Each cell: the technique's own allocations (readbacks included, counted by the "
+               "harness after the last frame), per stored fragment, and what the stored fragments "
+               "and per-pixel state need of it (the rest is capacity sized ahead).")
 
 
 def memory_table(runs):
@@ -153,7 +159,7 @@ def memory_table(runs):
     for _, tech in TALK_ROWS + [(t, t) for t in EXTRA_ROWS]:
         rows.append([tech] + [memory_cell(pick(runs, d, tech, scene))
                               for _, scene in TALK_SCENES for d in devices(runs)])
-    return Table(header, rows)
+    return Table(header, rows, note=MEMORY_NOTE)
 
 
 AA_ROWS = [(t, {}) for _, t in TALK_ROWS] + [(t, {}) for t in EXTRA_ROWS] + [
@@ -239,9 +245,12 @@ def stability_cell(r):
         return mark("unsupported", r)
     if r.failed:
         return mark("FAILS: " + str(r.get("error_message") or "error")[:60], r)
+    unordered = r.value("unordered")  # said where some were (older results lack the counter)
     return mark(("FAILS " if fails(r) else "") +
                 f"{num(r.value('frac_over_2_255'), '.2f', 100, '%')} px, "
-                f"{num(r.value('dropped'), '.0f')} lost, {num(r.value('passes'), '.0f')} pass", r)
+                f"{num(r.value('dropped'), '.0f')} lost, " +
+                (f"{unordered:.0f} unordered, " if unordered else "") +
+                f"{num(r.value('passes'), '.0f')} pass", r)
 
 
 def stability_table(run):
@@ -251,25 +260,27 @@ def stability_table(run):
     by = {(r["technique"], r["scene"]): r for r in run.rows if not r["knobs"]}
     rows = [[t] + [stability_cell(by.get((t, s))) for s in scenes] for t in techniques]
     note = (f"Each cell: pixels off by over 2/255, fragments lost (dropped, unpeeled, collided), "
-            f"geometry passes. FAILS: over {100 * FAIL_FRACTION:.0f}% of pixels off, or the "
+            f"fragments composited in an order the method cannot control (unordered: equal "
+            f"depths blended as they arrived), where there were any, geometry passes. FAILS: over {100 * FAIL_FRACTION:.0f}% of pixels off, or the "
             f"technique could not run. `---`: not run, or not measured.")
     return Table(["technique"] + scenes, rows, note=note)
 
 
 def entries_table(run):
     header = ["entry", "GPU ms per pass", "frame ms", "fps", "memory MiB", "B/fragment",
-              "dropped", "RMSE", "max error", "pixels > 2/255"]
+              "needed B/fragment", "dropped", "unordered", "RMSE", "max error", "pixels > 2/255"]
     rows = []
     for r in sorted(run.rows, key=lambda r: r["name"]):
         if r.failed:
             rows.append([mark(r["name"], r), "failed: " + str(r.get("error_message") or "")] +
-                        [MISSING] * 8)
+                        [MISSING] * 10)
             continue
         passes = ", ".join(f"{k} {v:.2f}" for k, v in r.passes_ms().items()) or MISSING
         v = r.value
         rows.append([mark(r["name"], r), passes, num(v("gpu_ms"), ".3f"),
                      num(fps(r), ".1f"), num(v("bytes"), ".2f", 2**-20),
-                     num(v("bytes_per_fragment"), ".1f"), num(v("dropped"), ".0f"),
-                     num(v("rmse"), ".5f"), num(v("max_error"), ".0f", 255, "/255"),
+                     num(v("bytes_per_fragment"), ".1f"),
+                     num(v("needed_bytes_per_fragment"), ".1f"), num(v("dropped"), ".0f"),
+                     num(v("unordered"), ".0f"), num(v("rmse"), ".5f"), num(v("max_error"), ".0f", 255, "/255"),
                      num(v("frac_over_2_255"), ".3f", 100, "%")])
-    return Table(header, rows, align=["left", "left"] + ["right"] * 8)
+    return Table(header, rows, align=["left", "left"] + ["right"] * 10)

@@ -141,6 +141,7 @@ struct PeelParams {
 };
 struct PeelCounters {
   uint total;                   // fragments in front of the opaque depth (dual: init pass)
+  uint unordered;               // dual: fragments blended among equal depths, in arrival order
   uint peeled[kMaxPeelPasses];  // fragments composited by each peel pass
 };
 
@@ -161,6 +162,9 @@ struct PeelCounters {
 #define OIT_BINDING_DUAL_BACK 3          // sampler2D: back accumulation, for the final blend
 #define OIT_BINDING_DUAL_PARAMS 4        // PeelParams
 #define OIT_BINDING_DUAL_COUNTERS 5      // PeelCounters
+#define OIT_BINDING_DUAL_TIES 6          // uint[2 * pixels]: this pass's fragments at near, far
+// A tie entry: the pass (+ 1) in the bits above kDualTieBits, its fragments so far below.
+OIT_CONST kDualTieBits = 20u;
 
 // ---- Bucket depth peeling (uniform and adaptive) -------------------------------------------------
 // Buckets are the channels of up to kMaxBucketTargets RGBA32F color attachments (MAX blending of

@@ -13,4 +13,9 @@ layout(std140, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_DUAL_PARAMS) unifo
 layout(std430, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_DUAL_COUNTERS) buffer CounterBlock {
   PeelCounters counters;
 };
+// Per pixel, how many fragments of the current pass arrived at its nearest depth (2p) and at its
+// farthest (2p + 1), tagged by pass so that no pass needs a clear: see count_tie in peel.frag.
+layout(std430, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_DUAL_TIES) buffer TieBlock {
+  uint ties[];
+};
 #endif

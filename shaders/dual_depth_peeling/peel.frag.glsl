@@ -13,6 +13,17 @@ layout(location = 0) out vec2 out_minmax;  // MAX
 layout(location = 1) out vec4 out_front;   // ONE_MINUS_DST_ALPHA, ONE: under
 layout(location = 2) out vec4 out_back;    // ONE, ONE_MINUS_SRC_ALPHA: over
 
+// Fragments that share the nearest (or farthest) depth all blend, in the order they arrive: the
+// method cannot order them, so each fragment of such a group of two or more counts as unordered.
+// The entry's tag is raised to this pass's first (MAX keeps a later pass's tag above any count
+// of an earlier one), then the add returns how many of this pass came before.
+void count_tie(uint slot) {
+  const uint tag = (params.pass + 1u) << kDualTieBits;
+  atomicMax(ties[slot], tag);
+  const uint before = atomicAdd(ties[slot], 1u) - tag;
+  if (before > 0u) atomicAdd(counters.unordered, before == 1u ? 2u : 1u);
+}
+
 void main() {
   const ivec2 p = ivec2(gl_FragCoord.xy);
   const float z = gl_FragCoord.z;
@@ -32,4 +43,5 @@ void main() {
   if (z == near) out_front = color;  // near == far (the last layer) goes to the front
   else out_back = color;
   atomicAdd(counters.peeled[params.pass], 1u);
+  count_tie(2u * (uint(p.y) * frame.extent.x + uint(p.x)) + (z == near ? 0u : 1u));
 }

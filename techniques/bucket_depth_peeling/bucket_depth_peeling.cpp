@@ -32,7 +32,7 @@ std::vector<Knob> bucket_knobs() {
            "buckets per pixel, 4 per RGBA32F attachment; fewer collide more"}};
 }
 
-MemoryReport BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
+void BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   require_single_sample(s, "its buckets are single-sampled render targets; per-sample buckets "
                            "would need 4x the attachments the device has");
   const uint32_t max_targets = gpu.limits().maxColorAttachments;
@@ -57,27 +57,27 @@ MemoryReport BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& 
   }
 
   const auto target = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
-  bounds_ = make_image(gpu, kBoundsFormat, s.extent.size(), target, "depth bounds");
+  bounds_ = s.memory.image(kBoundsFormat, s.extent.size(), target, "depth bounds");
   depths_.clear();
   for (uint32_t t = 0; t < depth_targets_; ++t)
-    depths_.push_back(make_image(gpu, kDepthsFormat, s.extent.size(), target,
+    depths_.push_back(s.memory.image(kDepthsFormat, s.extent.size(), target,
                                  fmt::format("bucket depths {}", t)));
   histogram_.clear();
   for (uint32_t t = 0; t < histogram_targets_; ++t)
-    histogram_.push_back(make_image(gpu, kHistogramFormat, s.extent.size(), target,
+    histogram_.push_back(s.memory.image(kHistogramFormat, s.extent.size(), target,
                                     fmt::format("depth histogram {}", t)));
   // The shaders declare the histogram either way; the uniform variant binds a texel there.
   if (!adaptive())
-    unused_histogram_ = make_image(gpu, kHistogramFormat, {1, 1}, vk::ImageUsageFlagBits::eSampled,
+    unused_histogram_ = s.memory.image(kHistogramFormat, {1, 1}, vk::ImageUsageFlagBits::eSampled,
                                    "unused histogram");
-  colors_ = make_image(gpu, vk::Format::eR32Uint, s.extent.size(),
+  colors_ = s.memory.image(vk::Format::eR32Uint, s.extent.size(),
                        vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
                        "bucket colors", buckets_);
   using Usage = vk::BufferUsageFlagBits;
-  counters_ = make_buffer(gpu, sizeof(shaderio::BucketCounters),
+  counters_ = s.memory.buffer(sizeof(shaderio::BucketCounters),
                           Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
                           "counters");
-  readback_ = make_buffer(gpu, sizeof(shaderio::BucketCounters), Usage::eTransferDst,
+  readback_ = s.memory.buffer(sizeof(shaderio::BucketCounters), Usage::eTransferDst,
                           "counter readback", MemoryUse::kReadback);
   sampler_ = make_nearest_sampler(gpu);
 
@@ -137,13 +137,6 @@ MemoryReport BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& 
                     Stage::eFragmentShader, Access::eShaderSampledRead);
     });
 
-  MemoryReport m;
-  m.add(bounds_);
-  for (const Image& i : depths_) m.add(i);
-  for (const Image& i : histogram_) m.add(i);
-  m.add(colors_);
-  m.add(counters_);
-  return m;
 }
 
 void BucketDepthPeeling::to_attachment(vk::CommandBuffer cmd, const Image& image) const {

@@ -20,7 +20,7 @@ std::vector<Knob> bucket_knobs();
 
 class BucketDepthPeeling : public Technique {
  public:
-  MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& setup) override;
+  void allocate(const Gpu& gpu, const TechniqueSetup& setup) override;
   void record(const FrameContext& ctx, PassTimer& timer) override;
   TechniqueStats collect(const Gpu& gpu) override;
 

@@ -28,32 +28,32 @@ constexpr auto kSampled = vk::ImageLayout::eShaderReadOnlyOptimal;
 
 class DepthPeeling : public Technique {
  public:
-  MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& s) override {
+  void allocate(const Gpu& gpu, const TechniqueSetup& s) override {
     require_single_sample(s, "its peel depths and layer colors are single-sampled");
     max_passes_ = uint32_t(s.knobs.at("max_passes"));
     reuse_ = s.knobs.at("reuse_passes") != 0;
     const auto depth_usage = vk::ImageUsageFlagBits::eDepthStencilAttachment |
                              vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst;
     for (int i = 0; i < 2; ++i)
-      depth_[i] = make_image(gpu, kDepthFormat, s.extent.size(), depth_usage,
+      depth_[i] = s.memory.image(kDepthFormat, s.extent.size(), depth_usage,
                              fmt::format("peel depth {}", i));
     const auto color_usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
-    layer_ = make_image(gpu, kColorFormat, s.extent.size(), color_usage, "peeled layer");
+    layer_ = s.memory.image(kColorFormat, s.extent.size(), color_usage, "peeled layer");
     accumulation_format_ = blendable(gpu, vk::Format::eR32G32B32A32Sfloat)
                                ? vk::Format::eR32G32B32A32Sfloat
                                : vk::Format::eR16G16B16A16Sfloat;
-    accumulation_ = make_image(gpu, accumulation_format_, s.extent.size(), color_usage,
+    accumulation_ = s.memory.image(accumulation_format_, s.extent.size(), color_usage,
                                "accumulation");
     sampler_ = make_nearest_sampler(gpu);
     queries_ = vk::raii::QueryPool(gpu.device(), {.queryType = vk::QueryType::eOcclusion,
                                                   .queryCount = 1});
     using Usage = vk::BufferUsageFlagBits;
-    params_ = make_buffer(gpu, sizeof(shaderio::PeelParams),
+    params_ = s.memory.buffer(sizeof(shaderio::PeelParams),
                           Usage::eUniformBuffer | Usage::eTransferDst, "pass index");
-    counters_ = make_buffer(gpu, sizeof(shaderio::PeelCounters),
+    counters_ = s.memory.buffer(sizeof(shaderio::PeelCounters),
                             Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
                             "counters");
-    readback_ = make_buffer(gpu, sizeof(shaderio::PeelCounters), Usage::eTransferDst,
+    readback_ = s.memory.buffer(sizeof(shaderio::PeelCounters), Usage::eTransferDst,
                             "counter readback", MemoryUse::kReadback);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
     const auto sampler = vk::DescriptorType::eCombinedImageSampler;
@@ -100,11 +100,6 @@ class DepthPeeling : public Technique {
                                           .depth_format = kDepthFormat,
                                           .depth_test = true});
     count_fragments(gpu, s);
-    MemoryReport m;
-    for (const Image* i : {&depth_[0], &depth_[1], &layer_, &accumulation_}) m.add(*i);
-    m.add(params_);
-    m.add(counters_);
-    return m;
   }
 
   void record(const FrameContext& ctx, PassTimer& timer) override {

@@ -9,7 +9,8 @@
 // persistent float accumulations (under and over blending, with independent blend states)
 // instead of MAX-blended temporaries plus a back-blend pass per peel; that saves a full-screen
 // pass per peel and keeps both fragments when two share the nearest or farthest depth (the
-// paper's MAX keeps one). Peeled fragments are counted with an atomic per pass.
+// paper's MAX keeps one), in the order they arrive: those are counted as `unordered` (a per-pixel
+// tie count per pass). Peeled fragments are counted with an atomic per pass.
 #include <cstring>
 
 #include <fmt/format.h>
@@ -29,7 +30,7 @@ constexpr auto kAccumulationFormat = vk::Format::eR32G32B32A32Sfloat;
 
 class DualDepthPeeling : public Technique {
  public:
-  MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& s) override {
+  void allocate(const Gpu& gpu, const TechniqueSetup& s) override {
     require_single_sample(s, "its min-max depths and accumulations are single-sampled");
     max_passes_ = uint32_t(s.knobs.at("max_passes"));
     reuse_ = s.knobs.at("reuse_passes") != 0;
@@ -43,16 +44,18 @@ class DualDepthPeeling : public Technique {
                                       vk::to_string(f), gpu.info().name));
     const auto usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
     for (int i = 0; i < 2; ++i)
-      minmax_[i] = make_image(gpu, kMinMaxFormat, s.extent.size(), usage, fmt::format("min-max depth {}", i));
-    front_ = make_image(gpu, kAccumulationFormat, s.extent.size(), usage, "front accumulation");
-    back_ = make_image(gpu, kAccumulationFormat, s.extent.size(), usage, "back accumulation");
+      minmax_[i] = s.memory.image(kMinMaxFormat, s.extent.size(), usage, fmt::format("min-max depth {}", i));
+    front_ = s.memory.image(kAccumulationFormat, s.extent.size(), usage, "front accumulation");
+    back_ = s.memory.image(kAccumulationFormat, s.extent.size(), usage, "back accumulation");
     using Usage = vk::BufferUsageFlagBits;
-    params_ = make_buffer(gpu, sizeof(shaderio::PeelParams),
+    params_ = s.memory.buffer(sizeof(shaderio::PeelParams),
                           Usage::eUniformBuffer | Usage::eTransferDst, "pass index");
-    counters_ = make_buffer(gpu, sizeof(shaderio::PeelCounters),
+    counters_ = s.memory.buffer(sizeof(shaderio::PeelCounters),
                             Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
                             "counters");
-    readback_ = make_buffer(gpu, sizeof(shaderio::PeelCounters), Usage::eTransferDst,
+    ties_ = s.memory.buffer(2 * sizeof(uint32_t) * s.extent.pixels(),
+                        Usage::eStorageBuffer | Usage::eTransferDst, "equal-depth counts");
+    readback_ = s.memory.buffer(sizeof(shaderio::PeelCounters), Usage::eTransferDst,
                             "counter readback", MemoryUse::kReadback);
     sampler_ = make_nearest_sampler(gpu);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
@@ -64,13 +67,15 @@ class DualDepthPeeling : public Technique {
                            binding(OIT_BINDING_DUAL_FRONT, sampler, frag),
                            binding(OIT_BINDING_DUAL_BACK, sampler, frag),
                            binding(OIT_BINDING_DUAL_PARAMS, vk::DescriptorType::eUniformBuffer, frag),
-                           binding(OIT_BINDING_DUAL_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)});
+                           binding(OIT_BINDING_DUAL_COUNTERS, vk::DescriptorType::eStorageBuffer, frag),
+                           binding(OIT_BINDING_DUAL_TIES, vk::DescriptorType::eStorageBuffer, frag)});
       write_opaque_depth(*sets_[i], OIT_BINDING_DUAL_OPAQUE_DEPTH, s.targets);
       sets_[i]->write(OIT_BINDING_DUAL_MINMAX, minmax_[i], kSampled, *sampler_);
       sets_[i]->write(OIT_BINDING_DUAL_FRONT, front_, kSampled, *sampler_);
       sets_[i]->write(OIT_BINDING_DUAL_BACK, back_, kSampled, *sampler_);
       sets_[i]->write(OIT_BINDING_DUAL_PARAMS, params_);
       sets_[i]->write(OIT_BINDING_DUAL_COUNTERS, counters_);
+      sets_[i]->write(OIT_BINDING_DUAL_TIES, ties_);
     }
     const std::vector layouts{s.scene.frame_layout(), sets_[0]->layout()};
     const auto max = blend_op(vk::BlendOp::eMax, vk::BlendFactor::eOne, vk::BlendFactor::eOne);
@@ -90,11 +95,6 @@ class DualDepthPeeling : public Technique {
                                           .set_layouts = layouts,
                                           .color_formats = {kColorFormat},
                                           .blends = {blend_over()}});
-    MemoryReport m;
-    for (const Image* i : {&minmax_[0], &minmax_[1], &front_, &back_}) m.add(*i);
-    m.add(counters_);
-    m.add(params_);
-    return m;
   }
 
   void record(const FrameContext& ctx, PassTimer& timer) override {
@@ -111,7 +111,9 @@ class DualDepthPeeling : public Technique {
 
   TechniqueStats collect(const Gpu&) override {
     const shaderio::PeelCounters c = read_counters();
-    return peel_stats(c, c.total, passes_, max_passes_, passes_ + 1);  // + the min-max pass
+    TechniqueStats s = peel_stats(c, c.total, passes_, max_passes_, passes_ + 1);  // + min-max
+    s.unordered = c.unordered;
+    return s;
   }
 
  private:
@@ -119,6 +121,7 @@ class DualDepthPeeling : public Technique {
     const vk::CommandBuffer cmd = ctx.cmd;
     opaque_depth_to_sampled(cmd, ctx.targets);
     clear_counters(cmd, counters_, Stage::eFragmentShader);
+    clear_counters(cmd, ties_, Stage::eFragmentShader);  // their pass tags are per frame
     image_barrier(cmd, minmax_[0], vk::ImageLayout::eUndefined, vk::ImageLayout::eColorAttachmentOptimal,
                   Stage::eFragmentShader, {}, Stage::eColorAttachmentOutput,
                   Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
@@ -183,7 +186,7 @@ class DualDepthPeeling : public Technique {
   uint32_t max_passes_ = 64, passes_ = 0;  // passes_: the last frame's
   bool reuse_ = false;
   Image minmax_[2], front_, back_;
-  Buffer params_, counters_, readback_;
+  Buffer params_, counters_, ties_, readback_;
   vk::raii::Sampler sampler_{nullptr};
   std::unique_ptr<DescriptorSet> sets_[2];
   Pipeline init_, peel_, final_;

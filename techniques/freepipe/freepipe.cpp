@@ -17,23 +17,23 @@ namespace {
 
 class FreePipe : public Technique {
  public:
-  MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& s) override {
+  void allocate(const Gpu& gpu, const TechniqueSetup& s) override {
     k_ = uint32_t(s.knobs.at("k"));
     const uint32_t samples = s.extent.samples;
     using Usage = vk::BufferUsageFlagBits;
-    counts_ = make_image(gpu, vk::Format::eR32Uint, s.extent.size(),
+    counts_ = s.memory.image(vk::Format::eR32Uint, s.extent.size(),
                          vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
                          "per-pixel counters");
-    slots_ = make_buffer(gpu, s.extent.pixels() * k_ * sizeof(shaderio::FragmentSlot),
+    slots_ = s.memory.buffer(s.extent.pixels() * k_ * sizeof(shaderio::FragmentSlot),
                          Usage::eStorageBuffer, "fragment arrays");
     // The cost of coverage: 4 more bytes per slot, beside it.
     if (samples > 1)
-      coverage_ = make_buffer(gpu, s.extent.pixels() * k_ * sizeof(uint32_t), Usage::eStorageBuffer,
+      coverage_ = s.memory.buffer(s.extent.pixels() * k_ * sizeof(uint32_t), Usage::eStorageBuffer,
                               "slot coverage");
-    counters_ = make_buffer(gpu, sizeof(shaderio::ArrayCounters),
+    counters_ = s.memory.buffer(sizeof(shaderio::ArrayCounters),
                             Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
                             "counters");
-    readback_ = make_buffer(gpu, sizeof(shaderio::ArrayCounters), Usage::eTransferDst,
+    readback_ = s.memory.buffer(sizeof(shaderio::ArrayCounters), Usage::eTransferDst,
                             "counter readback", MemoryUse::kReadback);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
     std::vector bindings{binding(OIT_BINDING_ARRAY_COUNTS, vk::DescriptorType::eStorageImage, frag),
@@ -70,12 +70,6 @@ class FreePipe : public Technique {
                                             .blends = {blend_over()},
                                             .fragment_constants = k,
                                             .samples = samples});
-    MemoryReport m;
-    m.add(counts_);
-    m.add(slots_);
-    if (samples > 1) m.add(coverage_);
-    m.add(counters_);
-    return m;
   }
 
   void record(const FrameContext& ctx, PassTimer& timer) override {
@@ -108,6 +102,10 @@ class FreePipe : public Technique {
     s.stored = c.composited;  // what the resolve composited, observed
     s.dropped = c.arrived - std::min(c.arrived, c.composited);
     s.passes = 1;
+    const uint64_t in_slots = c.arrived - std::min(c.arrived, c.dropped);
+    s.unneeded_bytes = slots_.bytes - std::min<uint64_t>(slots_.bytes, in_slots * sizeof(shaderio::FragmentSlot));
+    if (coverage_.bytes > 0)
+      s.unneeded_bytes += coverage_.bytes - std::min<uint64_t>(coverage_.bytes, in_slots * sizeof(uint32_t));
     s.counters = {{"slots_per_pixel", k_}, {"dropped_past_k", c.dropped}};
     return s;
   }

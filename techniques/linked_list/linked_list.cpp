@@ -10,7 +10,7 @@
 
 namespace oit {
 
-MemoryReport LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
+void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   check_device(gpu);
   const int per_pixel = s.knobs.at("nodes_per_pixel");
   const int absolute = s.knobs.at("node_capacity");
@@ -30,21 +30,21 @@ MemoryReport LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   const uint32_t array_size = uint32_t(s.knobs.at("array_size"));  // 0: composite all
 
   using Usage = vk::BufferUsageFlagBits;
-  heads_ = make_image(gpu, vk::Format::eR32Uint, s.extent.size(),
+  heads_ = s.memory.image(vk::Format::eR32Uint, s.extent.size(),
                       vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
                       "head pointers");
   // Reached by device address: a node buffer may be larger than maxStorageBufferRange.
-  nodes_ = make_buffer(gpu, capacity_ * sizeof(shaderio::ListNode), Usage::eShaderDeviceAddress,
+  nodes_ = s.memory.buffer(capacity_ * sizeof(shaderio::ListNode), Usage::eShaderDeviceAddress,
                        "nodes");
-  params_ = make_buffer(gpu, sizeof(shaderio::ListParams), Usage::eUniformBuffer, "list params",
+  params_ = s.memory.buffer(sizeof(shaderio::ListParams), Usage::eUniformBuffer, "list params",
                         MemoryUse::kUpload);
   const shaderio::ListParams params{.node_address = {uint32_t(nodes_.address), uint32_t(nodes_.address >> 32)},
                                     .capacity = uint32_t(capacity_)};
   std::memcpy(params_.mapped, &params, sizeof(params));
-  counters_ = make_buffer(gpu, sizeof(shaderio::ListCounters),
+  counters_ = s.memory.buffer(sizeof(shaderio::ListCounters),
                           Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
                           "counters");
-  readback_ = make_buffer(gpu, sizeof(shaderio::ListCounters), Usage::eTransferDst,
+  readback_ = s.memory.buffer(sizeof(shaderio::ListCounters), Usage::eTransferDst,
                           "counter readback", MemoryUse::kReadback);
 
   const auto frag = vk::ShaderStageFlagBits::eFragment;
@@ -81,12 +81,6 @@ MemoryReport LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
             .fragment_constants = {{OIT_SPEC_RESOLVE_ARRAY, array_size}, {OIT_SPEC_SAMPLES, samples}},
             .samples = samples});
 
-  MemoryReport m;
-  m.add(heads_);
-  m.add(nodes_);
-  m.add(params_);
-  m.add(counters_);
-  return m;
 }
 
 void LinkedList::record(const FrameContext& ctx, PassTimer& timer) {
@@ -119,6 +113,7 @@ TechniqueStats LinkedList::collect(const Gpu&) {
   s.stored = c.composited;  // what the resolve composited, observed
   s.dropped = c.allocated - std::min<uint64_t>(c.allocated, c.composited);
   s.passes = 1;
+  s.unneeded_bytes = nodes_.bytes - std::min<uint64_t>(nodes_.bytes, in_nodes * sizeof(shaderio::ListNode));
   // Lost in the resolve: past array_size (counted as the walk left them) or past the walk's
   // bound of kMaxResolveWalk nodes (never seen: the rest of in_nodes - composited).
   s.counters = {{"node_capacity", capacity_},

@@ -13,7 +13,7 @@ std::vector<Knob> linked_list_knobs();
 
 class LinkedList : public Technique {
  public:
-  MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& setup) override;
+  void allocate(const Gpu& gpu, const TechniqueSetup& setup) override;
   void record(const FrameContext& ctx, PassTimer& timer) override;
   TechniqueStats collect(const Gpu& gpu) override;
 

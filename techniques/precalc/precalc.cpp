@@ -21,19 +21,20 @@ constexpr auto kAllStages = vk::ShaderStageFlagBits::eFragment | vk::ShaderStage
 
 class PreCalc : public Technique {
  public:
-  MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& s) override {
+  void allocate(const Gpu& gpu, const TechniqueSetup& s) override {
+    memory_ = &s.memory;  // the fragment array grows after a frame, through the same ledger
     pixels_ = uint32_t(s.extent.pixels());
     samples_ = s.extent.samples;
     blocks_count_ = (pixels_ + shaderio::kScanBlock - 1) / shaderio::kScanBlock;
     const auto image_usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst;
-    counts_ = make_image(gpu, vk::Format::eR32Uint, s.extent.size(), image_usage, "per-pixel counts");
-    fill_ = make_image(gpu, vk::Format::eR32Uint, s.extent.size(), image_usage, "fill counters");
-    offsets_ = make_buffer(gpu, pixels_ * 4ull, Usage::eStorageBuffer, "offsets");
-    blocks_ = make_buffer(gpu, blocks_count_ * 4ull, Usage::eStorageBuffer, "scan blocks");
-    counters_ = make_buffer(gpu, sizeof(shaderio::PrecalcCounters),
+    counts_ = s.memory.image(vk::Format::eR32Uint, s.extent.size(), image_usage, "per-pixel counts");
+    fill_ = s.memory.image(vk::Format::eR32Uint, s.extent.size(), image_usage, "fill counters");
+    offsets_ = s.memory.buffer(pixels_ * 4ull, Usage::eStorageBuffer, "offsets");
+    blocks_ = s.memory.buffer(blocks_count_ * 4ull, Usage::eStorageBuffer, "scan blocks");
+    counters_ = s.memory.buffer(sizeof(shaderio::PrecalcCounters),
                             Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
                             "counters");
-    readback_ = make_buffer(gpu, sizeof(shaderio::PrecalcCounters), Usage::eTransferDst,
+    readback_ = s.memory.buffer(sizeof(shaderio::PrecalcCounters), Usage::eTransferDst,
                             "counter readback", MemoryUse::kReadback);
     std::vector bindings{
         binding(OIT_BINDING_PRECALC_COUNTS, vk::DescriptorType::eStorageImage, kAllStages),
@@ -98,11 +99,6 @@ class PreCalc : public Technique {
     });
     resize_fragments(gpu, read_counters().total);
 
-    MemoryReport m;
-    for (const Image* i : {&counts_, &fill_}) m.add(*i);
-    for (const Buffer* b : {&offsets_, &blocks_, &fragments_, &counters_}) m.add(*b);
-    if (samples_ > 1) m.add(coverage_);
-    return m;
   }
 
   void record(const FrameContext& ctx, PassTimer& timer) override {
@@ -130,6 +126,8 @@ class PreCalc : public Technique {
     s.stored = c.composited;  // what the resolve composited, observed
     s.dropped = c.total - std::min(c.total, c.composited);
     s.passes = 2;
+    const uint64_t spare = capacity_ - std::min<uint64_t>(capacity_, c.total);  // a scene shrank
+    s.unneeded_bytes = spare * (sizeof(shaderio::FragmentSlot) + (samples_ > 1 ? 4 : 0));
     if (c.total > capacity_) {  // the scene grew: the next frame gets an exact array
       resize_fragments(gpu, c.total);
       ++growths_;
@@ -174,12 +172,12 @@ class PreCalc : public Technique {
   void resize_fragments(const Gpu& gpu, uint64_t capacity) {
     capacity_ = std::max<uint64_t>(capacity, 1);
     gpu.device().waitIdle();  // the old array may still be bound by a finished frame
-    fragments_ = make_buffer(gpu, capacity_ * sizeof(shaderio::FragmentSlot),
-                             Usage::eStorageBuffer, "fragment array");
+    fragments_ = memory_->buffer(capacity_ * sizeof(shaderio::FragmentSlot),
+                                 Usage::eStorageBuffer, "fragment array");
     set_->write(OIT_BINDING_PRECALC_FRAGMENTS, fragments_);
     if (samples_ > 1) {  // the cost of coverage: 4 more bytes per fragment, beside it
-      coverage_ = make_buffer(gpu, capacity_ * sizeof(uint32_t), Usage::eStorageBuffer,
-                              "fragment coverage");
+      coverage_ = memory_->buffer(capacity_ * sizeof(uint32_t), Usage::eStorageBuffer,
+                                  "fragment coverage");
       set_->write(OIT_BINDING_PRECALC_COVERAGE, coverage_);
     }
   }
@@ -188,6 +186,7 @@ class PreCalc : public Technique {
     return read_mapped<shaderio::PrecalcCounters>(readback_);
   }
 
+  MemoryLedger* memory_ = nullptr;
   uint32_t pixels_ = 0, blocks_count_ = 0, samples_ = 1;
   uint64_t capacity_ = 0, growths_ = 0;
   Image counts_, fill_;

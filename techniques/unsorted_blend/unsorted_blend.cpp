@@ -9,7 +9,7 @@ namespace {
 
 class UnsortedBlend : public Technique {
  public:
-  MemoryReport allocate(const Gpu& gpu, const TechniqueSetup& s) override {
+  void allocate(const Gpu& gpu, const TechniqueSetup& s) override {
     blend_ = make_graphics_pipeline(gpu, {.fragment = "unsorted_blend/blend.frag",
                                           .set_layouts = {s.scene.frame_layout()},
                                           .color_formats = {kColorFormat},
@@ -19,7 +19,7 @@ class UnsortedBlend : public Technique {
                                           .samples = s.extent.samples});
     // Fixed-function blending composites every fragment that passes the opaque depth test.
     fragments_ = s.complexity.total;
-    return {};  // draws straight into the shared targets: no memory of its own
+    // Draws straight into the shared targets: no memory of its own.
   }
 
   void record(const FrameContext& ctx, PassTimer& timer) override {
