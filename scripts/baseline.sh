@@ -11,4 +11,4 @@ fi
 scripts/build.sh release >/dev/null
 build/release/bin/oitbench bench --suite smoke --benchmark_out=reports/baselines/lavapipe-smoke.json \
   --benchmark_out_format=json >/dev/null
-echo "baseline: wrote reports/baselines/lavapipe-smoke.json at $(git describe --always --dirty --abbrev=12)"
+echo "baseline: wrote reports/baselines/lavapipe-smoke.json ($(build/release/bin/oitbench --version))"
