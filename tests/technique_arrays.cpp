@@ -120,12 +120,14 @@ class ResolveCapTest : public GpuTest {
     return runner().run({.scene = scene, .technique = technique, .knobs = std::move(knobs),
                          .extent = e, .warmup = 0, .frames = 1, .compare = false});
   }
-  // llvmpipe (Mesa 22.3) composites fewer fragments than it should in pixels a few hundred
-  // deep (the chunked walk; README, notes on lavapipe). Its counters now show that loss, so
-  // there the loss is held to at least the CPU's excess. Elsewhere it is exact.
-  void expect_counts(const Result& r, uint64_t fragments, uint64_t lost, const char* t) {
+  // llvmpipe (Mesa 22.3) composites fewer fragments than it should in precalc's pixels a few
+  // hundred deep, and in any walk of a few thousand steps (README, notes on lavapipe). Its
+  // counters show that loss, so there such a loss (`llvmpipe_loses`) is held to at least the
+  // CPU's excess. Everything else is exact.
+  void expect_counts(const Result& r, uint64_t fragments, uint64_t lost, const char* t,
+                     bool llvmpipe_loses) {
     EXPECT_EQ(r.stats.fragments, fragments) << t;
-    if (gpu().info().name.find("llvmpipe") != std::string::npos) {
+    if (llvmpipe_loses && gpu().info().name.find("llvmpipe") != std::string::npos) {
       EXPECT_GE(r.stats.dropped, lost) << t;
     } else {
       EXPECT_EQ(r.stats.dropped, lost) << t;
@@ -140,7 +142,7 @@ TEST_F(ResolveCapTest, DeeperThanTheResolveArrayIsCountedAsLost) {
   ASSERT_EQ(lost, uint64_t(300 - 256) * e.pixels());
   for (const char* t : {"precalc", "linked-list", "linked-list-aggregated"}) {
     const Result r = run(scene, t, t == std::string("precalc") ? Knobs{} : reference_knobs(), e);
-    expect_counts(r, 300u * e.pixels(), lost, t);
+    expect_counts(r, 300u * e.pixels(), lost, t, t == std::string("precalc"));
   }
 }
 
@@ -151,7 +153,7 @@ TEST_F(ResolveCapTest, AListLongerThanTheWalkBoundCountsItsUnseenTailAsLost) {
   const std::string scene = "layers:n=5000";
   const uint64_t lost = cpu_excess(scene, e, shaderio::kResolveChunk);
   const Result r = run(scene, "linked-list", reference_knobs(), e);
-  expect_counts(r, 5000u * e.pixels(), lost, "linked-list");
+  expect_counts(r, 5000u * e.pixels(), lost, "linked-list", true);
   // The walk sees kMaxResolveWalk nodes of each list; the rest were never offered.
   uint64_t array = 0;
   for (const auto& [name, value] : r.stats.counters)

@@ -15,13 +15,22 @@ layout(location = 0) out vec4 out_color;
 
 #ifdef OIT_MSAA
 const uint kEnd = kNodeIndexEnd;
-uint next_of(uint n) { return load_node(n).next & kNodeIndexEnd; }
+uint stored_next(uint n) { return load_node(n).next & kNodeIndexEnd; }
 uint id_of(uint n) { return key_id(load_node(n).next >> kNodeIndexBits, n); }
 #else
 const uint kEnd = kListEnd;
-uint next_of(uint n) { return load_node(n).next; }
+uint stored_next(uint n) { return load_node(n).next; }
 uint id_of(uint n) { return n; }
 #endif
+// A node that points at itself ends the walk. No list has one, but on llvmpipe some lanes of a
+// SIMD group run the loop with loads that read zeros (lanes no pixel of the pass needs, as far
+// as we can tell): node 0 "points at" node 0, and each such lane walked to kMaxResolveWalk and
+// restarted up to the cap. That was 95 ms of a 96 ms resolve at 64x64 (with a walk bound of 64
+// instead of 4096 it fell to 5 ms), and 390 of the teapot's 420 ms at 1024x768.
+uint next_of(uint n) {
+  const uint next = stored_next(n);
+  return next == n ? kEnd : next;
+}
 
 void main() {
   const uint head = imageLoad(heads, ivec2(gl_FragCoord.xy)).r & kEnd;
