@@ -20,6 +20,7 @@
 #include "bench/results_file.hpp"
 #include "bench/revision.hpp"
 #include "harness/image.hpp"
+#include "harness/results.hpp"
 #include "harness/run.hpp"
 
 namespace oit {
@@ -209,8 +210,10 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
 
   std::unique_ptr<benchmark::BenchmarkReporter> display(benchmark::CreateDefaultDisplayReporter());
   std::unique_ptr<ResultsReporter> reporter;
-  if (!results.empty())
+  if (!results.empty()) {
     reporter = std::make_unique<ResultsReporter>(display.get(), results, order, std::move(resumed));
+    reporter->add_context("oitbench_techniques", technique_registry_json());  // self-describing
+  }
 
   Runner runner(gpu);
   std::unique_ptr<Artifacts> artifacts;

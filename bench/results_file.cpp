@@ -136,6 +136,7 @@ bool ResultsReporter::ReportContext(const Context& context) {
   json.SetErrorStream(&text);
   json.ReportContext(context);
   context_ = parse_benchmark_json(text.str() + "]}")["context"];
+  context_.update(extra_);
   if (!context_journaled_) journal({{"context", context_}});
   context_journaled_ = true;
   return display_->ReportContext(context);

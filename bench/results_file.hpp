@@ -52,6 +52,9 @@ class ResultsReporter : public benchmark::BenchmarkReporter {
                   std::vector<std::string> order, Journal resumed);
   ~ResultsReporter() override;
 
+  // Context that is JSON, not a string (Google Benchmark's custom context holds strings, and
+  // its console prints them): merged into the file's context.
+  void add_context(const std::string& key, nlohmann::json value) { extra_[key] = std::move(value); }
   bool ReportContext(const Context& context) override;
   void ReportRuns(const std::vector<Run>& runs) override;
   void Finalize() override;
@@ -80,6 +83,7 @@ class ResultsReporter : public benchmark::BenchmarkReporter {
   std::FILE* journal_ = nullptr;
   nlohmann::json context_;
   std::vector<std::pair<std::string, nlohmann::json>> runs_;  // entry -> its runs
+  nlohmann::json extra_ = nlohmann::json::object();
   std::set<std::string> dropped_;
   bool context_journaled_;
 };

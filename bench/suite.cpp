@@ -81,10 +81,26 @@ Suite load_suite(const std::string& spec) {
       throw std::invalid_argument(fmt::format("{}: no 'groups' list", where));
     for (const auto& g : j["groups"]) {
       const auto scenes = strings(g, "scenes", where);
-      const auto techniques = strings(g, "techniques", where);
+      // Names, "*", "tag:NAME" or "kind:NAME" (the registration's tags and kinds).
+      std::vector<std::string> techniques;
+      for (const auto& selector : strings(g, "techniques", where)) {
+        try {
+          for (auto& t : select_techniques(selector))
+            if (std::find(techniques.begin(), techniques.end(), t) == techniques.end())
+              techniques.push_back(std::move(t));
+        } catch (const std::invalid_argument& e) {
+          throw std::invalid_argument(fmt::format("{}: {}", where, e.what()));
+        }
+      }
       const auto extents = strings(g, "extents", where);
       std::vector<Knobs> knob_sets{Knobs{}};
-      if (g.contains("knobs")) {
+      // "knobs": "sweep": each technique's registered sweep, one knob at a time (its defaults
+      // where it registers none).
+      const bool sweep = g.contains("knobs") && g["knobs"].is_string();
+      if (sweep && g["knobs"].get<std::string>() != "sweep")
+        throw std::invalid_argument(fmt::format("{}: \"knobs\" is a list of knob sets or \"sweep\"",
+                                                where));
+      if (g.contains("knobs") && !sweep) {
         knob_sets.clear();
         for (const auto& k : g["knobs"]) {
           if (!k.is_object())
@@ -101,9 +117,18 @@ Suite load_suite(const std::string& spec) {
           knob_sets.push_back(set);
         }
       }
+      std::map<std::string, std::vector<Knobs>> sets;
       for (const auto& t : techniques) {
         const TechniqueInfo& info = find_technique(t);
-        for (const Knobs& k : knob_sets) resolve_knobs(info, k);  // check names and ranges
+        std::vector<Knobs>& mine = sets[t];
+        if (sweep) {
+          for (const Knob& k : info.knobs)
+            for (int v : k.sweep) mine.push_back({{k.name, v}});
+          if (mine.empty()) mine.push_back({});
+        } else {
+          mine = knob_sets;
+        }
+        for (const Knobs& k : mine) resolve_knobs(info, k);  // check names and ranges
       }
       for (const auto& s : scenes) {
         const size_t colon = s.find(':');
@@ -113,8 +138,7 @@ Suite load_suite(const std::string& spec) {
           throw std::invalid_argument(fmt::format("{}: unknown scene '{}'", where, s));
         for (const auto& e : extents)
           for (const auto& t : techniques)
-            for (const Knobs& k : knob_sets)
-              suite.entries.push_back({s, t, k, parse_extent(e)});
+            for (const Knobs& k : sets[t]) suite.entries.push_back({s, t, k, parse_extent(e)});
       }
     }
   } catch (const nlohmann::json::exception& e) {

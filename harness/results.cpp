@@ -26,7 +26,7 @@ nlohmann::json to_json(const MemoryReport& m) {
 }  // namespace
 
 nlohmann::json to_json(const ImageError& e) {
-  return {{"reference", kReferenceTechnique}, {"rmse", e.rms},
+  return {{"reference", reference_technique().name}, {"rmse", e.rms},
           {"psnr", e.psnr}, {"max", e.max}, {"mean", e.mean},
           {"pixels_over", e.pixels_over},
           {"fraction_over", e.fraction_over},
@@ -74,13 +74,35 @@ nlohmann::json to_json(const Result& r) {
         {"depth_histogram", r.scene_stats.depth_histogram},
         {"order_sensitivity", r.scene_stats.order_sensitivity
                                   ? to_json(*r.scene_stats.order_sensitivity)
-                                  : nlohmann::json()}}},  // kOrderBaseline's error
+                                  : nlohmann::json()}}},  // the baseline technique's error
   };
   if (r.error)
     j["error"] = to_json(*r.error);
   else
     j["error"] = nullptr;
   return j;
+}
+
+nlohmann::json to_json(const TechniqueInfo& t) {
+  nlohmann::json knobs = nlohmann::json::array();
+  for (const Knob& k : t.knobs)
+    knobs.push_back({{"name", k.name}, {"default", k.value}, {"min", k.min}, {"max", k.max},
+                     {"help", k.help}, {"sweep", k.sweep}});
+  return {{"name", t.name},
+          {"summary", t.summary},
+          {"paper", t.paper},
+          {"kind", to_string(t.kind)},
+          {"tags", t.tags},
+          {"knobs", knobs},
+          {"lossless", t.lossless ? nlohmann::json(*t.lossless) : nlohmann::json()},
+          {"passes", t.passes},
+          {"samples", t.samples}};
+}
+
+nlohmann::json technique_registry_json() {
+  nlohmann::json out = nlohmann::json::array();
+  for (const TechniqueInfo& t : technique_registry()) out.push_back(to_json(t));
+  return out;
 }
 
 }  // namespace oit

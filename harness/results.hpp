@@ -12,5 +12,8 @@ nlohmann::json to_json(const Result& result);
 nlohmann::json to_json(const DeviceInfo& device);
 nlohmann::json to_json(const DepthComplexity& complexity);
 nlohmann::json to_json(const ImageError& error);  // against the reference
+// The registration (`list --json`, and results files' context "oitbench_techniques").
+nlohmann::json to_json(const TechniqueInfo& technique);
+nlohmann::json technique_registry_json();
 
 }  // namespace oit

@@ -13,7 +13,7 @@
 
 namespace oit {
 
-Knobs reference_knobs() { return {{"nodes_per_pixel", 0}, {"node_capacity", 0}, {"array_size", 0}}; }
+Knobs reference_knobs() { return reference_technique().lossless.value_or(Knobs{}); }
 
 struct Runner::Prepared {
   std::string spec;
@@ -78,7 +78,7 @@ const ImageRGBA8& Runner::reference(const std::string& spec, Extent extent,
   for (const auto& [k, image] : references_)
     if (k == key) return image;
   RunRequest r{.scene = spec,
-               .technique = kReferenceTechnique,
+               .technique = reference_technique().name,
                .knobs = reference_knobs(),
                .extent = extent,
                .warmup = 0,
@@ -102,7 +102,7 @@ ImageError Runner::order_sensitivity(const std::string& spec, Extent extent,
   for (const auto& [k, error] : sensitivities_)
     if (k == key) return error;
   Result res = run({.scene = spec,
-                    .technique = kOrderBaseline,
+                    .technique = baseline_technique().name,
                     .extent = extent,
                     .warmup = 0,
                     .frames = 1,

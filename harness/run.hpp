@@ -17,12 +17,9 @@
 
 namespace oit {
 
-// The reference: linked-list sized from the exact fragment count, full sort.
-inline constexpr const char* kReferenceTechnique = "linked-list";
+// The reference is the registered technique tagged "reference", at its lossless knobs; order
+// sensitivity is the baseline technique's error against it (techniques/technique.hpp).
 Knobs reference_knobs();
-// A scene's order sensitivity is this baseline's error against the reference: blending in draw
-// order without sorting, how far the wrong order takes the image.
-inline constexpr const char* kOrderBaseline = "unsorted-blend";
 
 struct RunRequest {
   std::string scene;      // catalog spec, e.g. "layers:n=64"
@@ -33,7 +30,7 @@ struct RunRequest {
   int frames = 3;         // timed frames; timings are their medians
   bool reverse_order = false;
   bool compare = true;    // measure image error against the reference
-  bool order_sensitivity = true;  // with compare: also the scene's (kOrderBaseline's error)
+  bool order_sensitivity = true;  // with compare: also the scene's (the baseline's error)
   std::optional<Camera> camera;  // replaces the scene's own (the viewer's orbit)
 };
 
@@ -44,7 +41,7 @@ struct SceneStats {
   double mean_depth_complexity = 0;  // over covered pixels
   uint64_t covered_pixels = 0;
   std::vector<uint64_t> depth_histogram;  // [i] = pixels with exactly i fragments
-  std::optional<ImageError> order_sensitivity;  // kOrderBaseline against the reference
+  std::optional<ImageError> order_sensitivity;  // the baseline technique against the reference
 };
 
 struct Result {
@@ -122,7 +119,7 @@ class Runner {
                              const std::optional<Camera>& camera = {});
   const ImageRGBA8& reference(const std::string& scene, Extent extent,
                               const std::optional<Camera>& camera = {});
-  // kOrderBaseline's error against the reference on this scene (cached like the reference).
+  // the baseline's error against the reference on this scene (cached like the reference).
   ImageError order_sensitivity(const std::string& scene, Extent extent,
                                const std::optional<Camera>& camera = {});
   // The scene as built from its spec (kept: the viewer asks for its camera and bounds).

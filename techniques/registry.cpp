@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <stdexcept>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -57,8 +58,55 @@ std::vector<TechniqueInfo>& registry() {
 
 const std::vector<TechniqueInfo>& technique_registry() { return registry(); }
 
+std::string to_string(TechniqueKind kind) {
+  switch (kind) {
+    case TechniqueKind::kExact: return "exact";
+    case TechniqueKind::kApproximate: return "approximate";
+    case TechniqueKind::kBaseline: return "baseline";
+  }
+  return "unknown";
+}
+
+bool TechniqueInfo::has_tag(const std::string& tag) const {
+  return std::find(tags.begin(), tags.end(), tag) != tags.end();
+}
+
+const TechniqueInfo& reference_technique() {
+  for (const TechniqueInfo& t : registry())
+    if (t.has_tag("reference")) return t;
+  throw std::logic_error("no technique is registered with the tag 'reference'");
+}
+
+const TechniqueInfo& baseline_technique() {
+  for (const TechniqueInfo& t : registry())
+    if (t.kind == TechniqueKind::kBaseline) return t;
+  throw std::logic_error("no technique of kind baseline is registered");
+}
+
+std::vector<std::string> select_techniques(const std::string& selector) {
+  std::vector<std::string> out;
+  const auto starts = [&](std::string_view p) { return selector.rfind(p, 0) == 0; };
+  for (const TechniqueInfo& t : registry()) {
+    const bool chosen = selector == "*"                ? true
+                        : starts("tag:")   ? t.has_tag(selector.substr(4))
+                        : starts("kind:")  ? to_string(t.kind) == selector.substr(5)
+                                           : t.name == selector;
+    if (chosen) out.push_back(t.name);
+  }
+  if (out.empty()) {
+    if (starts("tag:") || starts("kind:") || selector == "*")
+      throw std::invalid_argument(fmt::format("no technique matches '{}'", selector));
+    find_technique(selector);  // throws, naming the known ones
+  }
+  return out;
+}
+
 bool register_technique(TechniqueInfo info) {
   auto& r = registry();
+  if (info.lossless) resolve_knobs(info, *info.lossless);  // a registration error fails loudly
+  for (const TechniqueInfo& t : r)
+    if (t.name == info.name)
+      throw std::logic_error(fmt::format("technique '{}' is registered twice", info.name));
   auto at = std::lower_bound(r.begin(), r.end(), info.name,
                              [](const TechniqueInfo& t, const std::string& n) { return t.name < n; });
   r.insert(at, std::move(info));

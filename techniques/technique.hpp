@@ -7,7 +7,10 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -24,6 +27,7 @@ struct Knob {
   std::string name;
   int value, min, max;  // default and inclusive range
   std::string help;
+  std::vector<int> sweep = {};  // the values the knobs suite runs, one knob at a time
 };
 using Knobs = std::map<std::string, int>;  // name -> value; ordered, so names are deterministic
 
@@ -86,15 +90,38 @@ void require_single_sample(const TechniqueSetup& setup, const std::string& why);
 Knob per_pixel_resolve_knob();
 std::string resolve_shader(const Gpu& gpu, const TechniqueSetup& setup, const std::string& folder);
 
+// Exact: composites every fragment in depth order where it loses nothing (counted where it
+// does); approximate: bounded memory, an error it reports; baseline: not OIT, for comparison.
+enum class TechniqueKind { kExact, kApproximate, kBaseline };
+std::string to_string(TechniqueKind kind);
+
+// The registration: everything the CLI, suites, reports and tests know of a technique.
 struct TechniqueInfo {
   std::string name;
   std::string summary;
+  std::string paper;  // where the method comes from
+  TechniqueKind kind = TechniqueKind::kExact;
+  // Selectable in suites as "tag:NAME": talk (a row of the talk's table), extra, peeling,
+  // arrays, lists; "reference" marks the technique every image is compared with.
+  std::vector<std::string> tags;
   std::vector<Knob> knobs;
+  // The knob setting under which it loses nothing, where one exists (exact techniques).
+  std::optional<Knobs> lossless;
+  // Its timed passes, in order; "peel *" stands for "peel 0", "peel 1", ...
+  std::vector<std::string> passes;
+  std::vector<uint32_t> samples = {1};  // sample counts it runs at (others: UnsupportedError)
   std::function<std::unique_ptr<Technique>()> create;
+  bool has_tag(const std::string& tag) const;
 };
 
 const std::vector<TechniqueInfo>& technique_registry();  // sorted by name
 const TechniqueInfo& find_technique(const std::string& name);  // throws std::invalid_argument
+// The technique tagged "reference" (exactly one), and its kind's baseline (the first registered
+// technique of kind baseline, which order sensitivity measures).
+const TechniqueInfo& reference_technique();
+const TechniqueInfo& baseline_technique();
+// Technique names a suite's selector means: "*" (all), "tag:NAME", "kind:NAME" or a name.
+std::vector<std::string> select_techniques(const std::string& selector);
 bool register_technique(TechniqueInfo info);
 // Fills defaults, rejects unknown knobs and values out of range (std::invalid_argument).
 Knobs resolve_knobs(const TechniqueInfo& info, const Knobs& given);
@@ -107,8 +134,18 @@ std::string knob_string(const Knobs& knobs);
 
 #define OIT_TECHNIQUE_CONCAT2(a, b) a##b
 #define OIT_TECHNIQUE_CONCAT(a, b) OIT_TECHNIQUE_CONCAT2(a, b)
-// OIT_REGISTER_TECHNIQUE("linked-list", LinkedList, "summary", {{"nodes_per_pixel", 8, 0, 256, "..."}});
-#define OIT_REGISTER_TECHNIQUE(name, Class, summary, ...)                          \
-  static const bool OIT_TECHNIQUE_CONCAT(oit_technique_registered_, __LINE__) =    \
-      ::oit::register_technique({name, summary, __VA_ARGS__,                        \
-                                 [] { return std::unique_ptr<::oit::Technique>(new Class()); }})
+// OIT_REGISTER_TECHNIQUE(LinkedList, {.name = "linked-list", .summary = "...", ...}): a
+// TechniqueInfo whose `create` (when not given) makes a Class.
+#define OIT_REGISTER_TECHNIQUE(Class, ...)                                                \
+  static const bool OIT_TECHNIQUE_CONCAT(oit_technique_registered_, __LINE__) =          \
+      ::oit::register_technique(::oit::with_factory<Class>(::oit::TechniqueInfo __VA_ARGS__))
+
+namespace oit {
+template <class Class>
+TechniqueInfo with_factory(TechniqueInfo info) {
+  if constexpr (std::is_default_constructible_v<Class>)
+    if (!info.create) info.create = [] { return std::unique_ptr<Technique>(new Class()); };
+  if (!info.create) throw std::logic_error(info.name + ": a variant with arguments needs .create");
+  return info;
+}
+}  // namespace oit

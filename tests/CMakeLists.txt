@@ -1,20 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(oitbench_tests
-  test_main.cpp
-  harness_gpu.cpp
-  harness_image.cpp
-  reference_cpu.cpp
-  technique_linked_list.cpp
-  technique_unsorted_blend.cpp
-  technique_arrays.cpp
-  technique_peeling.cpp
-  technique_bucket_peeling.cpp
-  technique_msaa.cpp
-  technique_cpu.cpp
-  cli.cpp)
-target_link_libraries(oitbench_tests PRIVATE oit_run oit_techniques oit_scenes oit_reference
+# Every test file here but the scene tests (below): a new technique's tests are picked up, not
+# listed.
+file(GLOB gpu_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM gpu_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/scenes_catalog.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/scenes_files.cpp)
+add_executable(oitbench_tests ${gpu_test_sources})
+target_link_libraries(oitbench_tests PRIVATE oit_bench oit_run oit_techniques oit_scenes oit_reference
                       GTest::gtest)
 target_compile_definitions(oitbench_tests PRIVATE
   OITBENCH_EXE="$<TARGET_FILE:oitbench>"

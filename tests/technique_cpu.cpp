@@ -21,17 +21,6 @@ const Extent kExtent{128, 96};
 // differs); a wrong order or a lost layer spreads over many pixels and fails 99.9% instead.
 constexpr double kMaxError = 0.1;
 
-// Each technique at its lossless setting, as its own tests name it.
-const std::pair<const char*, Knobs> kExact[] = {
-    {"linked-list", reference_knobs()},
-    {"linked-list-aggregated", reference_knobs()},
-    {"precalc", {}},
-    {"freepipe", {{"k", 64}}},
-    {"depth-peeling", {{"max_passes", 512}}},
-    {"dual-depth-peeling", {{"max_passes", 512}}},
-    {"bucket-depth-peeling", {}},  // exact only where no two fragments share a bucket
-    {"bucket-depth-peeling-adaptive", {}},
-};
 
 class CpuExactTest : public GpuTest, public ::testing::WithParamInterface<const char*> {};
 
@@ -50,7 +39,12 @@ TEST_P(CpuExactTest, MatchesTheCpuRasterizerWhereNothingIsLost) {
   const CpuFrame cpu = render_cpu_reference(make_scene(GetParam()), kExtent.width, kExtent.height);
   uint64_t fragments = 0;
   for (uint32_t n : cpu.depth_complexity) fragments += n;
-  for (const auto& [technique, knobs] : kExact) {
+  // Every registered exact technique, at its lossless setting (bucket peeling has none: it is
+  // exact only where no two fragments share a bucket, and counts the collisions).
+  for (const TechniqueInfo& info : technique_registry()) {
+    if (info.kind != TechniqueKind::kExact) continue;
+    const std::string& technique = info.name;
+    const Knobs knobs = info.lossless.value_or(Knobs{});
     const Result r = runner().run({.scene = GetParam(), .technique = technique, .knobs = knobs,
                                    .extent = kExtent, .warmup = 0, .frames = 1,
                                    .compare = false});

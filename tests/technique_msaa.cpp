@@ -2,13 +2,12 @@
 // positions, per-pixel against per-sample resolve (linked list, precalc, freepipe), every
 // technique either exact against the 4-sample reference or saying it is not supported, and what
 // coverage costs the node.
+#include <algorithm>
 #include <cctype>
 
 #include "reference/cpu_rasterizer.hpp"
 #include "scenes/catalog.hpp"
 #include "tests/gpu_test.hpp"
-
-#include <set>
 
 namespace oit::test {
 namespace {
@@ -83,24 +82,21 @@ TEST_P(MsaaTest, PerPixelResolveIsWithinItsToleranceOfPerSample) {
   }
 }
 
+// Every exact technique at its lossless setting: those registered for 4 samples must match the
+// 4-sample reference, the others must say they are not supported.
 TEST_P(MsaaTest, EveryTechniqueIsExactOrSaysItIsNotSupported) {
   for (const TechniqueInfo& t : technique_registry()) {
-    if (t.name == "unsorted-blend") continue;  // not OIT: not expected to match
-    Knobs knobs;
-    for (const Knob& k : t.knobs)  // each technique's exact setting, where it has one
-      if (k.name == "nodes_per_pixel" || k.name == "array_size") knobs[k.name] = 0;
-      else if (k.name == "k") knobs[k.name] = k.max;  // freepipe: as many slots as it takes
+    if (t.kind != TechniqueKind::kExact) continue;
+    const bool registered = std::count(t.samples.begin(), t.samples.end(), kExtent.samples) > 0;
     try {
-      const Result r = run(t.name, knobs);
+      const Result r = run(t.name, t.lossless.value_or(Knobs{}));
+      EXPECT_TRUE(registered) << t.name << " runs at 4 samples but does not register them";
       ASSERT_TRUE(r.error) << t.name;
       EXPECT_LE(r.error->max, 1.0 / 255.0) << t.name;
       EXPECT_EQ(r.stats.dropped, 0u) << t.name;
       std::cout << t.name << ": exact at 4 samples\n";
     } catch (const UnsupportedError& e) {
-      // Only the peeling family may say so; the rest must run multisampled.
-      const std::set<std::string> must_run{"linked-list", "linked-list-aggregated", "precalc",
-                                           "freepipe"};
-      EXPECT_EQ(must_run.count(t.name), 0u) << t.name << " must run at 4 samples: " << e.what();
+      EXPECT_FALSE(registered) << t.name << " registers 4 samples but: " << e.what();
       EXPECT_NE(std::string(e.what()).find("not supported at 4 samples"), std::string::npos);
       std::cout << t.name << ": " << e.what() << "\n";
     }

@@ -69,7 +69,7 @@ struct Orbit {
 };
 
 struct Options {
-  std::string scene = "quads", technique = "linked-list", screenshot, device;
+  std::string scene = "quads", technique = reference_technique().name, screenshot, device;
   std::vector<std::string> knobs;
   uint32_t width = 1024, height = 768, samples = 1;
   int frames = 0;

@@ -41,7 +41,7 @@ void info(const InfoOptions& o) {
                         {"bounds", {{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}}},
                         {"depth_complexity", to_json(c)},
                         {"order_sensitivity", to_json(order)}};
-    j["order_sensitivity"]["technique"] = kOrderBaseline;
+    j["order_sensitivity"]["technique"] = baseline_technique().name;
     j["order_sensitivity"]["fraction_over_covered"] = order_covered;
     std::cout << j.dump() << "\n";
     return;
@@ -59,7 +59,7 @@ void info(const InfoOptions& o) {
   const auto h = c.histogram();
   for (size_t i = 0; i < h.size(); ++i)
     if (h[i]) fmt::print("    {:>4}: {}\n", i, h[i]);
-  fmt::print("order sensitivity ({} against the reference)\n", kOrderBaseline);
+  fmt::print("order sensitivity ({} against the reference)\n", baseline_technique().name);
   fmt::print("  over 2/255  {:.2f}% of covered pixels ({} pixels), max {:.3f}, RMSE {:.4f}\n",
              100.0 * order_covered, order.pixels_over, order.max, order.rms);
 }

@@ -5,19 +5,14 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/oitbench/options.hpp"
+#include "harness/results.hpp"
 #include "scenes/catalog.hpp"
 
 namespace oit::cli {
 
 void print_json() {
-  nlohmann::json j = {{"techniques", nlohmann::json::array()}, {"scenes", nlohmann::json::array()}};
-  for (const TechniqueInfo& t : technique_registry()) {
-    nlohmann::json knobs = nlohmann::json::array();
-    for (const Knob& k : t.knobs)
-      knobs.push_back({{"name", k.name}, {"default", k.value}, {"min", k.min}, {"max", k.max},
-                       {"help", k.help}});
-    j["techniques"].push_back({{"name", t.name}, {"summary", t.summary}, {"knobs", knobs}});
-  }
+  nlohmann::json j = {{"techniques", technique_registry_json()},
+                      {"scenes", nlohmann::json::array()}};
   for (const SceneInfo& s : scene_catalog()) {
     nlohmann::json params = nlohmann::json::array();
     for (const SceneParam& p : s.params) {
@@ -43,7 +38,8 @@ void setup_list(CLI::App& app) {
     if (json) return print_json();
     fmt::print("Techniques:\n");
     for (const TechniqueInfo& t : technique_registry()) {
-      fmt::print("  {:<30} {}\n", t.name, t.summary);
+      fmt::print("  {:<30} {} ({}; {})\n", t.name, t.summary, to_string(t.kind),
+                 fmt::join(t.tags, ", "));
       for (const Knob& k : t.knobs)
         fmt::print("      {}={} [{}..{}]  {}\n", k.name, k.value, k.min, k.max, k.help);
     }

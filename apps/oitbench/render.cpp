@@ -13,7 +13,7 @@ struct RenderOptions {
   DeviceOptions device;
   ExtentOptions extent;
   std::string scene = "quads";
-  std::string technique = "linked-list";
+  std::string technique = reference_technique().name;
   std::vector<std::string> knobs;
   std::string out;
   bool json = false, reverse = false, no_compare = false;

@@ -17,17 +17,33 @@ TALK_ROWS = [("Linked List", "linked-list"), ("Precalc", "precalc"),
              ("Depth Peeling", "depth-peeling"), ("Bucket Depth Peeling", "bucket-depth-peeling"),
              ("Dual Depth Peeling", "dual-depth-peeling")]
 TALK_SCENES = [("Teapot", "teapot"), ("Dragon", "dragon")]
-EXTRA_ROWS = ["unsorted-blend", "linked-list-aggregated", "freepipe",
-              "bucket-depth-peeling-adaptive"]
 # A technique "fails" a scene when more pixels than this are off by over 2/255.
 FAIL_FRACTION = 0.01
 
 
-# The passes techniques record, in the order a frame runs them; "untimed" is what the frame
-# clock saw that no pass covered.
-PASS_ORDER = ["opaque", "clear", "count", "scan", "bounds", "histogram", "init", "build",
-              "buckets", "fill", "blend", "colors", "peel passes", "readback wait", "composite",
-              "resolve", "sample resolve", "untimed"]
+def registry(run):
+    """{technique: its registration} from a results file's context (oitbench_techniques), or
+    {} for files written before bench recorded it."""
+    techniques = run.context.get("oitbench_techniques") if run else None
+    if not isinstance(techniques, list):
+        return {}
+    return {t["name"]: t for t in techniques if isinstance(t, dict) and "name" in t}
+
+
+def extra_rows(runs):
+    """Every technique the files register or measured, but the talk's rows, by name."""
+    talk = {t for _, t in TALK_ROWS}
+    names = set()
+    for run in runs:
+        names |= set(registry(run)) or {r["technique"] for r in run.rows}
+    return sorted(names - talk)
+
+
+def pass_order(registration):
+    """A frame's passes in order: the harness's opaque pass, the technique's as registered
+    (peel passes summed into one), the harness's multisample resolve, and what no pass covered."""
+    own = ["peel passes" if p == "peel *" else p for p in registration.get("passes", [])]
+    return ["opaque"] + own + ["sample resolve", "untimed"]
 
 
 class ResultsError(Exception):
@@ -85,7 +101,8 @@ class Row(dict):
 
     def passes_ms(self):
         """GPU ms per pass in frame order, peel passes summed into one. (Google Benchmark
-        writes counters sorted by name, so the order is oitbench's pass order, known here.)"""
+        writes counters sorted by name: the order is the technique's registered one, from the
+        file's context; by name, opaque first, in files without it.)"""
         out = {}
         for k, v in self.items():
             if k.startswith("pass_") and k.endswith("_ms"):
@@ -93,7 +110,7 @@ class Row(dict):
                 if re.fullmatch(r"peel \d+", name):
                     name = "peel passes"
                 out[name] = out.get(name, 0.0) + v
-        rank = {n: i for i, n in enumerate(PASS_ORDER)}
+        rank = {n: i for i, n in enumerate(pass_order(registry(self.run).get(self["technique"], {})))}
         return dict(sorted(out.items(), key=lambda kv: (rank.get(kv[0], len(rank)), kv[0])))
 
 

@@ -4,7 +4,7 @@ older revision carries the dagger (provenance.label_runs marks the files)."""
 import re
 
 from .cells import MISSING, Table, mark, num
-from .data import EXTRA_ROWS, FAIL_FRACTION, TALK_FPS, TALK_ROWS, TALK_SCENES, devices, newest
+from .data import FAIL_FRACTION, TALK_FPS, TALK_ROWS, TALK_SCENES, devices, extra_rows, newest
 
 FRAME = "1024x768"
 
@@ -37,19 +37,22 @@ def fps(row):
     return 1000.0 / row.value("gpu_ms") if measured(row) else None
 
 
+TALK_BASE = TALK_ROWS[0][1]  # the talk's ratios are to its first row, the linked list
+
+
 def talk_cells(runs):
     """{(technique, scene, source): (fps, ratio to linked list or None, entry or None)}; source
     is 'talk' or a device. The ratio's linked list comes from the entry's own file."""
     cells = {}
-    for _, tech in TALK_ROWS + [(t, t) for t in EXTRA_ROWS]:
+    for _, tech in TALK_ROWS + [(t, t) for t in extra_rows(runs)]:
         for _, scene in TALK_SCENES:
-            talk, talk_ll = TALK_FPS.get(tech, {}).get(scene), TALK_FPS["linked-list"][scene]
+            talk, talk_ll = TALK_FPS.get(tech, {}).get(scene), TALK_FPS[TALK_BASE][scene]
             if talk:
                 cells[(tech, scene, "talk")] = (talk, talk / talk_ll, None)
             for d in devices(runs):
                 row = pick(runs, d, tech, scene)
                 if measured(row):
-                    ll = fps(row.run.find("linked-list", scene, FRAME))
+                    ll = fps(row.run.find(TALK_BASE, scene, FRAME))
                     cells[(tech, scene, d)] = (fps(row), fps(row) / ll if ll else None, row)
     return cells
 
@@ -68,7 +71,7 @@ def talk_table(runs, extra=False):
     sources = ([] if extra else ["talk"]) + devices(runs)
     header = ["technique"] + [f"{label}: {s}" for label, _ in TALK_SCENES for s in sources]
     rows = []
-    for label, tech in ([(t, t) for t in EXTRA_ROWS] if extra else TALK_ROWS):
+    for label, tech in ([(t, t) for t in extra_rows(runs)] if extra else TALK_ROWS):
         rows.append([label] + [format_cell(cells.get((tech, scene, s)))
                                for _, scene in TALK_SCENES for s in sources])
     return Table(header, rows)
@@ -156,14 +159,22 @@ MEMORY_NOTE = ("Each cell: the technique's own allocations (readbacks included, 
 def memory_table(runs):
     header = ["technique"] + [f"{label}: {d}" for label, _ in TALK_SCENES for d in devices(runs)]
     rows = []
-    for _, tech in TALK_ROWS + [(t, t) for t in EXTRA_ROWS]:
+    for _, tech in TALK_ROWS + [(t, t) for t in extra_rows(runs)]:
         rows.append([tech] + [memory_cell(pick(runs, d, tech, scene))
                               for _, scene in TALK_SCENES for d in devices(runs)])
     return Table(header, rows, note=MEMORY_NOTE)
 
 
-AA_ROWS = [(t, {}) for _, t in TALK_ROWS] + [(t, {}) for t in EXTRA_ROWS] + [
-    ("linked-list", {"per_pixel_resolve": 1})]
+def aa_rows(runs, samples):
+    """(technique, knobs) of every entry measured at `samples` on a talk scene: the talk's rows
+    first, then the rest by name; knob variants after their technique's defaults."""
+    talk = [t for _, t in TALK_ROWS]
+    seen = {(r["technique"], tuple(sorted(r["knobs"].items())))
+            for run in runs for r in run.rows
+            if r.samples == samples and r["scene"] in {s for _, s in TALK_SCENES}}
+    order = {t: i for i, t in enumerate(talk + extra_rows(runs))}
+    return [(t, dict(k)) for t, k in sorted(seen, key=lambda tk: (order.get(tk[0], len(order)),
+                                                                  tk[0], tk[1]))]
 
 
 def memory_with_targets(r):
@@ -192,7 +203,7 @@ def aa_table(runs, samples=4):
     and talk scene. Memory counts the technique's own and the frame targets (multisampled)."""
     header = ["technique"] + [f"{label}: {d}" for label, _ in TALK_SCENES for d in devices(runs)]
     rows = []
-    for tech, knobs in AA_ROWS:
+    for tech, knobs in aa_rows(runs, samples):
         rows.append([tech + "".join(f" {k}={v}" for k, v in knobs.items())] +
                     [aa_cell(runs, d, tech, scene, knobs, samples)
                      for _, scene in TALK_SCENES for d in devices(runs)])

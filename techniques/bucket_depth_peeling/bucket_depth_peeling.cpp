@@ -29,7 +29,7 @@ void require_format(const Gpu& gpu, vk::Format format, vk::FormatFeatureFlags ne
 
 std::vector<Knob> bucket_knobs() {
   return {{"buckets", int(shaderio::kMaxBuckets), 1, int(shaderio::kMaxBuckets),
-           "buckets per pixel, 4 per RGBA32F attachment; fewer collide more"}};
+           "buckets per pixel, 4 per RGBA32F attachment; fewer collide more", {2, 4, 8, 16, 32}}};
 }
 
 void BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
@@ -47,7 +47,7 @@ void BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   require_format(gpu, kBoundsFormat, Feature::eColorAttachmentBlend | Feature::eSampledImage);
   require_format(gpu, kDepthsFormat, Feature::eColorAttachmentBlend | Feature::eSampledImage);
   require_format(gpu, vk::Format::eR32Uint, Feature::eStorageImageAtomic);
-  if (adaptive()) {
+  if (adaptive_) {
     if (!gpu.physical().getFeatures().logicOp)
       throw DeviceError(fmt::format(
           "bucket-depth-peeling-adaptive needs logicOp for its histogram, which {} lacks",
@@ -67,7 +67,7 @@ void BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
     histogram_.push_back(s.memory.image(kHistogramFormat, s.extent.size(), target,
                                     fmt::format("depth histogram {}", t)));
   // The shaders declare the histogram either way; the uniform variant binds a texel there.
-  if (!adaptive())
+  if (!adaptive_)
     unused_histogram_ = s.memory.image(kHistogramFormat, {1, 1}, vk::ImageUsageFlagBits::eSampled,
                                    "unused histogram");
   colors_ = s.memory.image(vk::Format::eR32Uint, s.extent.size(),
@@ -97,7 +97,7 @@ void BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   for (uint32_t i = 0; i < slots; ++i) {
     set_->write(OIT_BINDING_BUCKET_DEPTHS, depths_[std::min(i, depth_targets_ - 1)], kSampled,
                 *sampler_, i);
-    const Image& h = adaptive() ? histogram_[std::min(i, histogram_targets_ - 1)] : unused_histogram_;
+    const Image& h = adaptive_ ? histogram_[std::min(i, histogram_targets_ - 1)] : unused_histogram_;
     set_->write(OIT_BINDING_BUCKET_HISTOGRAM, h, kSampled, *sampler_, i);
   }
   set_->write(OIT_BINDING_BUCKET_COLORS, colors_, vk::ImageLayout::eGeneral);
@@ -116,7 +116,7 @@ void BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   };
   bounds_pass_ = make_graphics_pipeline(
       gpu, pipeline("bucket_depth_peeling/bounds.frag", kBoundsFormat, 1, blend_max()));
-  if (adaptive()) {
+  if (adaptive_) {
     auto d = pipeline("bucket_depth_peeling/histogram.frag", kHistogramFormat, histogram_targets_,
                       blend_none());
     d.logic_op = vk::LogicOp::eOr;
@@ -131,7 +131,7 @@ void BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   resolve_pass_ = make_graphics_pipeline(gpu, resolve);
 
   // The uniform variant's stand-in histogram only ever sits in the sampled layout.
-  if (!adaptive())
+  if (!adaptive_)
     gpu.submit_and_wait([&](vk::CommandBuffer cmd) {
       image_barrier(cmd, unused_histogram_, vk::ImageLayout::eUndefined, kSampled, Stage::eNone, {},
                     Stage::eFragmentShader, Access::eShaderSampledRead);
@@ -175,7 +175,7 @@ void BucketDepthPeeling::record(const FrameContext& ctx, PassTimer& timer) {
     const ColorTarget bounds = cleared(bounds_, vk::ClearColorValue{std::array{-1.0f, -1.0f, 0.0f, 0.0f}});
     record_geometry_pass(ctx, bounds_pass_, {&bounds, 1});
   }
-  if (adaptive()) {
+  if (adaptive_) {
     auto scope = timer.scope(cmd, "histogram");
     std::vector<ColorTarget> bins;
     for (const Image& h : histogram_) bins.push_back(cleared(h, vk::ClearColorValue{std::array{0u, 0u, 0u, 0u}}));
@@ -206,16 +206,28 @@ TechniqueStats BucketDepthPeeling::collect(const Gpu&) {
   s.fragments = c.total;
   s.stored = std::min(c.stored, c.total);
   s.dropped = c.total - s.stored;
-  s.passes = adaptive() ? 4 : 3;  // bounds, (histogram,) buckets, colors
+  s.passes = adaptive_ ? 4 : 3;  // bounds, (histogram,) buckets, colors
   const uint64_t overflow = std::min<uint64_t>(c.overflow, s.dropped);
   s.counters = {{"buckets", buckets_}, {"collisions", s.dropped - overflow}};
-  if (adaptive()) s.counters.emplace_back("past_last_bucket", overflow);
+  if (adaptive_) s.counters.emplace_back("past_last_bucket", overflow);
   return s;
 }
 
-OIT_REGISTER_TECHNIQUE("bucket-depth-peeling", BucketDepthPeeling,
-                       "sorts fragments into depth buckets held in MRT, one geometry pass "
-                       "(Liu et al. 2009)",
-                       bucket_knobs());
+OIT_REGISTER_TECHNIQUE(BucketDepthPeeling,
+                       {.name = "bucket-depth-peeling",
+                        .summary = "sorts fragments into depth buckets held in MRT, one geometry pass",
+                        .paper = "Liu et al. 2009, Efficient Depth Peeling via Bucket Sort",
+                        .tags = {"talk", "peeling"},
+                        .knobs = bucket_knobs(),
+                        .passes = {"bounds", "buckets", "colors", "resolve"},
+                        .create = [] { return std::make_unique<BucketDepthPeeling>(false); }});
+OIT_REGISTER_TECHNIQUE(BucketDepthPeeling,
+                       {.name = "bucket-depth-peeling-adaptive",
+                        .summary = "bucket depth peeling with buckets equalized by a depth histogram pass",
+                        .paper = "Liu et al. 2009, Efficient Depth Peeling via Bucket Sort (adaptive)",
+                        .tags = {"extra", "peeling"},
+                        .knobs = bucket_knobs(),
+                        .passes = {"bounds", "histogram", "buckets", "colors", "resolve"},
+                        .create = [] { return std::make_unique<BucketDepthPeeling>(true); }});
 
 }  // namespace oit

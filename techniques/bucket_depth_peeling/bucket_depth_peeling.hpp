@@ -10,6 +10,13 @@
 // kept stores its color into an r32ui image layer per bucket (imageAtomicMax, so ties are
 // deterministic). The paper's multi-pass remedy for collisions is left out; the `buckets` knob
 // trades attachments for collisions instead.
+//
+// bucket-depth-peeling-adaptive, the paper's adaptive scheme (the same class, adaptive = true): a
+// histogram pass ORs one bit per occupied depth bin (up to 8 x 128 bins over the pixel's range,
+// logic op on RGBA32UI attachments); a fragment's bucket is then the number of occupied bins in
+// front of its own, so buckets follow the depth distribution and fragments collide only when
+// they share a bin or when more bins are occupied than there are buckets. One more geometry
+// pass than uniform.
 #pragma once
 
 #include "techniques/technique.hpp"
@@ -20,15 +27,16 @@ std::vector<Knob> bucket_knobs();
 
 class BucketDepthPeeling : public Technique {
  public:
+  // adaptive: the paper's adaptive scheme (bucket-depth-peeling-adaptive), with its histogram
+  // pass; else uniform buckets over each pixel's depth range.
+  explicit BucketDepthPeeling(bool adaptive) : adaptive_(adaptive) {}
   void allocate(const Gpu& gpu, const TechniqueSetup& setup) override;
   void record(const FrameContext& ctx, PassTimer& timer) override;
   TechniqueStats collect(const Gpu& gpu) override;
 
- protected:
-  // bucket-depth-peeling-adaptive: the paper's adaptive scheme, with its histogram pass.
-  virtual bool adaptive() const { return false; }
 
  private:
+  const bool adaptive_;
   void record_geometry_pass(const FrameContext& ctx, const Pipeline& pipeline,
                             std::span<const ColorTarget> targets);
   void to_sampled(vk::CommandBuffer cmd, const Image& image) const;

@@ -233,10 +233,16 @@ class DepthPeeling : public Technique {
 
 }  // namespace
 
-OIT_REGISTER_TECHNIQUE("depth-peeling", DepthPeeling,
-                       "front-to-back depth peeling, one geometry pass per layer (Everitt 2001)",
-                       {{"max_passes", 64, 1, int(shaderio::kMaxPeelPasses),
-                         "cap on peel passes; fragments of deeper layers stay unpeeled"},
-                        reuse_passes_knob()});
+OIT_REGISTER_TECHNIQUE(DepthPeeling,
+                       {.name = "depth-peeling",
+                        .summary = "front-to-back depth peeling, one geometry pass per layer",
+                        .paper = "Everitt 2001, Interactive Order-Independent Transparency",
+                        .tags = {"talk", "peeling"},
+                        .knobs = {{"max_passes", 64, 1, int(shaderio::kMaxPeelPasses),
+                                   "cap on peel passes; fragments of deeper layers stay unpeeled",
+                                   {1, 2, 3, 4, 6, 8, 12, 16}},
+                                  reuse_passes_knob()},
+                        .lossless = Knobs{{"max_passes", int(shaderio::kMaxPeelPasses)}},
+                        .passes = {"peel *", "readback wait", "composite"}});
 
 }  // namespace oit

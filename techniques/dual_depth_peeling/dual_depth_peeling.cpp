@@ -194,10 +194,16 @@ class DualDepthPeeling : public Technique {
 
 }  // namespace
 
-OIT_REGISTER_TECHNIQUE("dual-depth-peeling", DualDepthPeeling,
-                       "peels the nearest and farthest layer per pass (Bavoil and Myers 2008)",
-                       {{"max_passes", 64, 1, int(shaderio::kMaxPeelPasses),
-                         "cap on peel passes (two layers each); deeper layers stay unpeeled"},
-                        reuse_passes_knob()});
+OIT_REGISTER_TECHNIQUE(DualDepthPeeling,
+                       {.name = "dual-depth-peeling",
+                        .summary = "peels the nearest and farthest layer per pass",
+                        .paper = "Bavoil and Myers 2008, Order Independent Transparency with Dual Depth Peeling",
+                        .tags = {"talk", "peeling"},
+                        .knobs = {{"max_passes", 64, 1, int(shaderio::kMaxPeelPasses),
+                                   "cap on peel passes (two layers each); deeper layers stay unpeeled",
+                                   {1, 2, 3, 4, 6, 8}},
+                                  reuse_passes_knob()},
+                        .lossless = Knobs{{"max_passes", int(shaderio::kMaxPeelPasses)}},
+                        .passes = {"init", "peel *", "readback wait", "composite"}});
 
 }  // namespace oit

@@ -120,9 +120,16 @@ class FreePipe : public Technique {
 
 }  // namespace
 
-OIT_REGISTER_TECHNIQUE("freepipe", FreePipe,
-                       "fixed k-slot array per pixel with a per-pixel counter (Liu et al. 2010)",
-                       {{"k", 16, 1, 64, "slots per pixel; fragments past k are dropped"},
-                        per_pixel_resolve_knob()});
+OIT_REGISTER_TECHNIQUE(FreePipe,
+                       {.name = "freepipe",
+                        .summary = "fixed k-slot array per pixel with a per-pixel counter",
+                        .paper = "Liu et al. 2010, FreePipe: a Programmable Parallel Rendering Architecture",
+                        .tags = {"extra", "arrays"},
+                        .knobs = {{"k", 16, 1, 64, "slots per pixel; fragments past k are dropped",
+                                   {1, 2, 4, 8, 16, 32, 64}},
+                                  per_pixel_resolve_knob()},
+                        .lossless = Knobs{{"k", 64}},  // for scenes at most 64 deep
+                        .passes = {"clear", "build", "resolve"},
+                        .samples = {1, 2, 4, 8}});
 
 }  // namespace oit

@@ -124,15 +124,25 @@ TechniqueStats LinkedList::collect(const Gpu&) {
 }
 
 std::vector<Knob> linked_list_knobs() {
-  return {{"nodes_per_pixel", 8, 0, 256, "node buffer size per pixel; 0 = exact (reference mode)"},
+  return {{"nodes_per_pixel", 8, 0, 256, "node buffer size per pixel; 0 = exact (reference mode)",
+           {1, 2, 4, 8}},
           {"node_capacity", 0, 0, 1 << 30, "absolute node count; overrides nodes_per_pixel when > 0"},
           {"array_size", 64, 0, int(shaderio::kMaxResolveArray),
-           "most fragments the resolve composites per pixel; 0 = all (reference mode)"},
+           "most fragments the resolve composites per pixel; 0 = all (reference mode)",
+           {1, 2, 4, 8, 16}},
           per_pixel_resolve_knob()};
 }
 
-OIT_REGISTER_TECHNIQUE("linked-list", LinkedList,
-                       "per-pixel linked lists with a global atomic counter (McKee 2011)",
-                       linked_list_knobs());
+Knobs linked_list_lossless() { return {{"nodes_per_pixel", 0}, {"node_capacity", 0}, {"array_size", 0}}; }
+
+OIT_REGISTER_TECHNIQUE(LinkedList,
+                       {.name = "linked-list",
+                        .summary = "per-pixel linked lists with a global atomic counter",
+                        .paper = "McKee 2011, Real-Time Concurrent Linked List Construction on the GPU",
+                        .tags = {"talk", "lists", "reference"},
+                        .knobs = linked_list_knobs(),
+                        .lossless = linked_list_lossless(),
+                        .passes = {"clear", "build", "resolve"},
+                        .samples = {1, 2, 4, 8}});
 
 }  // namespace oit

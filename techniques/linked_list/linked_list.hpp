@@ -10,6 +10,8 @@ namespace oit {
 
 // The knobs of the list family: node capacity and the resolve's per-pixel limit.
 std::vector<Knob> linked_list_knobs();
+// Sized from the exact fragment count, every fragment composited: the reference mode.
+Knobs linked_list_lossless();
 
 class LinkedList : public Technique {
  public:

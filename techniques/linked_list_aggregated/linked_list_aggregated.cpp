@@ -28,8 +28,14 @@ class LinkedListAggregated : public LinkedList {
 
 }  // namespace
 
-OIT_REGISTER_TECHNIQUE("linked-list-aggregated", LinkedListAggregated,
-                       "linked lists whose nodes are taken with one atomic per subgroup",
-                       linked_list_knobs());
+OIT_REGISTER_TECHNIQUE(LinkedListAggregated,
+                       {.name = "linked-list-aggregated",
+                        .summary = "linked lists whose nodes are taken with one atomic per subgroup",
+                        .paper = "McKee 2011, with subgroup-aggregated atomics",
+                        .tags = {"extra", "lists"},
+                        .knobs = linked_list_knobs(),
+                        .lossless = linked_list_lossless(),
+                        .passes = {"clear", "build", "resolve"},
+                        .samples = {1, 2, 4, 8}});
 
 }  // namespace oit

@@ -197,8 +197,14 @@ class PreCalc : public Technique {
 
 }  // namespace
 
-OIT_REGISTER_TECHNIQUE("precalc", PreCalc,
-                       "count, prefix sum, exact per-pixel arrays (DX11 SDK OIT11, PreCalc)",
-                       {per_pixel_resolve_knob()});
+OIT_REGISTER_TECHNIQUE(PreCalc,
+                       {.name = "precalc",
+                        .summary = "count, prefix sum, exact per-pixel arrays",
+                        .paper = "DirectX 11 SDK, OIT11 sample (PreCalc)",
+                        .tags = {"talk", "arrays"},
+                        .knobs = {per_pixel_resolve_knob()},
+                        .lossless = Knobs{},
+                        .passes = {"count", "scan", "fill", "resolve"},
+                        .samples = {1, 2, 4, 8}});
 
 }  // namespace oit

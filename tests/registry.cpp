@@ -1,0 +1,86 @@
+// The registration is the single description of a technique: what it declares (passes, sample
+// counts, lossless knobs, sweeps) is checked against what it does, for every technique, so a
+// new one is covered without being named here.
+#include <algorithm>
+
+#include "bench/suite.hpp"
+#include "tests/gpu_test.hpp"
+
+namespace oit::test {
+namespace {
+
+// "peel *" matches "peel 0", "peel 1", ...
+bool pass_matches(const std::string& declared, const std::string& name) {
+  if (declared.size() > 2 && declared.ends_with(" *"))
+    return name.rfind(declared.substr(0, declared.size() - 1), 0) == 0;
+  return declared == name;
+}
+
+TEST_F(GpuTest, EveryTechniqueRecordsThePassesItRegisters) {
+  for (const TechniqueInfo& t : technique_registry()) {
+    const Result r = runner().run({.scene = "quads", .technique = t.name,
+                                   .extent = {64, 48}, .warmup = 0, .frames = 1,
+                                   .compare = false});
+    ASSERT_FALSE(r.passes.empty()) << t.name;
+    EXPECT_EQ(r.passes.front().name, "opaque") << t.name;  // the harness's
+    for (size_t i = 1; i < r.passes.size(); ++i)
+      EXPECT_TRUE(std::any_of(t.passes.begin(), t.passes.end(),
+                              [&](const std::string& d) { return pass_matches(d, r.passes[i].name); }))
+          << t.name << " records '" << r.passes[i].name << "', which it does not register";
+    for (const std::string& d : t.passes)
+      EXPECT_TRUE(std::any_of(r.passes.begin(), r.passes.end(),
+                              [&](const PassTime& p) { return pass_matches(d, p.name); }) ||
+                  d == "readback wait")  // only when a frame decides midway
+          << t.name << " registers '" << d << "' but did not record it";
+  }
+}
+
+TEST(Registry, DescribesEveryTechniqueCompletely) {
+  size_t references = 0;
+  for (const TechniqueInfo& t : technique_registry()) {
+    EXPECT_FALSE(t.summary.empty()) << t.name;
+    EXPECT_FALSE(t.passes.empty()) << t.name;
+    EXPECT_TRUE(std::count(t.samples.begin(), t.samples.end(), 1u)) << t.name;
+    if (t.kind != TechniqueKind::kBaseline) EXPECT_FALSE(t.paper.empty()) << t.name;
+    for (const Knob& k : t.knobs)
+      for (int v : k.sweep) EXPECT_TRUE(v >= k.min && v <= k.max) << t.name << " " << k.name;
+    if (t.lossless) EXPECT_NO_THROW(resolve_knobs(t, *t.lossless)) << t.name;
+    references += t.has_tag("reference");
+  }
+  EXPECT_EQ(references, 1u);
+  EXPECT_TRUE(reference_technique().lossless.has_value());
+  EXPECT_EQ(baseline_technique().kind, TechniqueKind::kBaseline);
+}
+
+TEST(Registry, SuitesSelectByStarTagAndKind) {
+  std::vector<std::string> all;
+  for (const TechniqueInfo& t : technique_registry()) all.push_back(t.name);
+  EXPECT_EQ(select_techniques("*"), all);
+  for (const std::string& name : select_techniques("tag:peeling"))
+    EXPECT_TRUE(find_technique(name).has_tag("peeling")) << name;
+  const auto baselines = select_techniques("kind:baseline");
+  EXPECT_EQ(baselines.front(), baseline_technique().name);
+  for (const std::string& name : baselines)
+    EXPECT_EQ(find_technique(name).kind, TechniqueKind::kBaseline) << name;
+  EXPECT_THROW(select_techniques("tag:no-such-tag"), std::invalid_argument);
+  EXPECT_THROW(select_techniques("no-such-technique"), std::invalid_argument);
+  // The smoke suite runs every technique; the knobs suite sweeps every registered value.
+  const Suite smoke = load_suite("smoke");
+  for (const std::string& name : all)
+    EXPECT_TRUE(std::any_of(smoke.entries.begin(), smoke.entries.end(),
+                            [&](const BenchEntry& e) { return e.technique == name; }))
+        << name;
+  const Suite knobs = load_suite("knobs");
+  for (const TechniqueInfo& t : technique_registry())
+    for (const Knob& k : t.knobs)
+      for (int v : k.sweep)
+        EXPECT_TRUE(std::any_of(knobs.entries.begin(), knobs.entries.end(),
+                                [&](const BenchEntry& e) {
+                                  return e.technique == t.name && e.knobs.count(k.name) &&
+                                         e.knobs.at(k.name) == v;
+                                }))
+            << t.name << " " << k.name << "=" << v;
+}
+
+}  // namespace
+}  // namespace oit::test
