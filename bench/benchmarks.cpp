@@ -1,6 +1,8 @@
 #include "bench/benchmarks.hpp"
 
 #include <benchmark/benchmark.h>
+#include <fmt/format.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -10,12 +12,9 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "bench/results_file.hpp"
 #include "bench/revision.hpp"
@@ -41,12 +40,15 @@ void set_counters(benchmark::State& state, const Result& r) {
   for (const PassTime& p : r.passes) c["pass_" + counter_name(p.name) + "_ms"] = p.ms;
   c["pass_untimed_ms"] = r.untimed_ms;  // the frame clock less every named pass
   c["bytes"] = double(r.memory.total());
-  for (const auto& [purpose, bytes] : r.memory.items) c["bytes_" + counter_name(purpose)] += double(bytes);
+  for (const auto& [purpose, bytes] : r.memory.items)
+    c["bytes_" + counter_name(purpose)] += double(bytes);
   c["bytes_shared"] = double(r.shared_memory.total());  // scene and frame targets (MSAA ones too)
-  c["bytes_per_fragment"] = r.stats.stored ? double(r.memory.total()) / double(r.stats.stored) : 0.0;
+  c["bytes_per_fragment"] =
+      r.stats.stored ? double(r.memory.total()) / double(r.stats.stored) : 0.0;
   // What the stored fragments and the per-pixel state occupy, beside what was allocated.
   c["bytes_needed"] = double(r.needed_bytes());
-  c["needed_bytes_per_fragment"] = r.stats.stored ? double(r.needed_bytes()) / double(r.stats.stored) : 0.0;
+  c["needed_bytes_per_fragment"] =
+      r.stats.stored ? double(r.needed_bytes()) / double(r.stats.stored) : 0.0;
   c["fragments"] = double(r.scene_stats.fragments);
   c["stored"] = double(r.stats.stored);
   c["dropped"] = double(r.stats.dropped);
@@ -70,7 +72,8 @@ void set_counters(benchmark::State& state, const Result& r) {
   }
 }
 
-// File names from entry names: "teapot:tess=4/freepipe/k:8/160x120" -> "teapot_tess_4-freepipe-k_8-160x120".
+// File names from entry names: "teapot:tess=4/freepipe/k:8/160x120" ->
+// "teapot_tess_4-freepipe-k_8-160x120".
 std::string file_stem(const std::string& name) {
   std::string s;
   for (char c : name)
@@ -91,8 +94,8 @@ class Artifacts {
       try {
         manifest_ = nlohmann::json::parse(in);
       } catch (const nlohmann::json::exception& e) {
-        throw std::runtime_error(fmt::format("cannot resume the artifacts in {}: {}",
-                                             dir_.string(), e.what()));
+        throw std::runtime_error(
+            fmt::format("cannot resume the artifacts in {}: {}", dir_.string(), e.what()));
       }
     }
   }
@@ -171,13 +174,11 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
   benchmark::Initialize(&bench_argc, args.data());
   if (benchmark::ReportUnrecognizedArguments(bench_argc, args.data())) return 2;
   const DeviceInfo& d = gpu.info();
-  const nlohmann::json ours{{"oitbench_suite", suite.name},
-                            {"oitbench_device", d.name},
-                            {"oitbench_device_type", d.type},
-                            {"oitbench_driver", d.driver},
-                            {"oitbench_vulkan", d.api_version},
-                            {"oitbench_build_type", OITBENCH_BUILD_TYPE},
-                            {"oitbench_revision", git_revision()}};
+  const nlohmann::json ours{
+      {"oitbench_suite", suite.name},       {"oitbench_device", d.name},
+      {"oitbench_device_type", d.type},     {"oitbench_driver", d.driver},
+      {"oitbench_vulkan", d.api_version},   {"oitbench_build_type", OITBENCH_BUILD_TYPE},
+      {"oitbench_revision", git_revision()}};
   for (const auto& [key, value] : ours.items())
     benchmark::AddCustomContext(key, value.get<std::string>());
 
@@ -193,16 +194,17 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
     if (!resumed.context.is_null()) check_resumable(resumed.context, ours, journal);
     for (const auto& [entry, runs] : resumed.entries)
       if (std::find(order.begin(), order.end(), entry) == order.end())
-        throw std::invalid_argument(fmt::format(
-            "cannot resume {}: its entry '{}' is not in suite '{}'", journal.string(), entry,
-            suite.name));
+        throw std::invalid_argument(
+            fmt::format("cannot resume {}: its entry '{}' is not in suite '{}'", journal.string(),
+                        entry, suite.name));
     std::cerr << fmt::format("bench: resuming {}: {} entries already measured{}\n",
                              journal.string(), resumed.entries.size(),
                              resumed.torn_lines ? ", a torn last line ignored (rerun)" : "");
   } else if (!results.empty() && std::filesystem::exists(Journal::path_for(results))) {
-    std::cerr << fmt::format("bench: starting over; the journal {} of an earlier run is "
-                             "replaced (--resume continues it)\n",
-                             Journal::path_for(results).string());
+    std::cerr << fmt::format(
+        "bench: starting over; the journal {} of an earlier run is "
+        "replaced (--resume continues it)\n",
+        Journal::path_for(results).string());
   }
   std::set<std::string> skip;
   for (const auto& [entry, runs] : resumed.entries) skip.insert(entry);
@@ -232,8 +234,9 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
   size_t total = 0;
   for (const BenchEntry& e : suite.entries)
     if (!skip.count(e.name()) &&
-        (all || std::regex_search(e.name() + fmt::format("/iterations:{}/manual_time", suite.frames),
-                                  filter_re) != negate))
+        (all ||
+         std::regex_search(e.name() + fmt::format("/iterations:{}/manual_time", suite.frames),
+                           filter_re) != negate))
       ++total;
   std::set<std::string> called;  // entries Google Benchmark ran (the filter passed them)
   g_stop_signal = 0;
@@ -241,38 +244,40 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
   std::signal(SIGTERM, on_stop_signal);
   for (const BenchEntry& e : suite.entries) {
     if (skip.count(e.name())) continue;
-    benchmark::RegisterBenchmark(e.name().c_str(), [&, e](benchmark::State& state) {
-      called.insert(e.name());
-      if (g_stop_signal) {
-        if (reporter) reporter->drop(e.name());
-        state.SkipWithError("stopped before it ran");
-        return;
-      }
-      const double elapsed =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const size_t done = called.size();
-      const double eta = done > 1 ? elapsed / double(done - 1) * double(total - done + 1) : 0.0;
-      std::cerr << fmt::format("bench: [{}/{}] {} ({:.0f} s elapsed, about {:.0f} s left)\n",
-                               done, total, e.name(), elapsed, eta);
-      try {
-        auto session = runner.open({.scene = e.scene, .technique = e.technique, .knobs = e.knobs,
-                                    .extent = e.extent});
-        for (int i = 0; i < suite.warmup; ++i) session->render(false);
-        std::vector<Runner::Frame> frames;
-        for (auto _ : state) {
-          frames.push_back(session->render(false));
-          state.SetIterationTime(frames.back().gpu_ms() * 1e-3);
-        }
-        session->render(true);  // read back once, untimed, for the error
-        const Result r = session->finish(frames);
-        set_counters(state, r);
-        if (artifacts) artifacts->add(runner, e, r);
-      } catch (const std::exception& ex) {
-        // The device cannot run it (feature, limit) or the entry is bad: data, and the suite
-        // goes on.
-        state.SkipWithError(ex.what());
-      }
-    })
+    benchmark::RegisterBenchmark(
+        e.name().c_str(),
+        [&, e](benchmark::State& state) {
+          called.insert(e.name());
+          if (g_stop_signal) {
+            if (reporter) reporter->drop(e.name());
+            state.SkipWithError("stopped before it ran");
+            return;
+          }
+          const double elapsed =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          const size_t done = called.size();
+          const double eta = done > 1 ? elapsed / double(done - 1) * double(total - done + 1) : 0.0;
+          std::cerr << fmt::format("bench: [{}/{}] {} ({:.0f} s elapsed, about {:.0f} s left)\n",
+                                   done, total, e.name(), elapsed, eta);
+          try {
+            auto session = runner.open(
+                {.scene = e.scene, .technique = e.technique, .knobs = e.knobs, .extent = e.extent});
+            for (int i = 0; i < suite.warmup; ++i) session->render(false);
+            std::vector<Runner::Frame> frames;
+            for (auto _ : state) {
+              frames.push_back(session->render(false));
+              state.SetIterationTime(frames.back().gpu_ms() * 1e-3);
+            }
+            session->render(true);  // read back once, untimed, for the error
+            const Result r = session->finish(frames);
+            set_counters(state, r);
+            if (artifacts) artifacts->add(runner, e, r);
+          } catch (const std::exception& ex) {
+            // The device cannot run it (feature, limit) or the entry is bad: data, and the suite
+            // goes on.
+            state.SkipWithError(ex.what());
+          }
+        })
         ->UseManualTime()
         ->Unit(benchmark::kMillisecond)
         ->Iterations(suite.frames);

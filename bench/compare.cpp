@@ -1,14 +1,14 @@
 #include "bench/compare.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <stdexcept>
 #include <vector>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 namespace oit {
 namespace {
@@ -35,7 +35,8 @@ std::map<std::string, Entry> load(const std::string& path) {
     throw std::runtime_error(fmt::format("{}: {}", path, e.what()));
   }
   if (!j.contains("benchmarks") || !j["benchmarks"].is_array())
-    throw std::runtime_error(fmt::format("{}: not Google Benchmark JSON (no benchmarks list)", path));
+    throw std::runtime_error(
+        fmt::format("{}: not Google Benchmark JSON (no benchmarks list)", path));
   // Iteration runs only: aggregates (mean, median, stddev) are recomputed here as medians.
   std::map<std::string, std::vector<const nlohmann::json*>> runs;
   for (const auto& b : j["benchmarks"]) {
@@ -74,9 +75,8 @@ int compare_results(const std::string& base_path, const std::string& new_path,
                     const CompareTolerances& tol, std::ostream& out) {
   const auto base = load(base_path), now = load(new_path);
   int regressions = 0;
-  out << fmt::format("{:<58} {:>9} {:>9} {:>7} {:>10} {:>10} {:>9} {:>9}  {}\n", "entry",
-                     "base ms", "new ms", "ratio", "rmse base", "rmse new", "MiB base", "MiB new",
-                     "verdict");
+  out << fmt::format("{:<58} {:>9} {:>9} {:>7} {:>10} {:>10} {:>9} {:>9}  {}\n", "entry", "base ms",
+                     "new ms", "ratio", "rmse base", "rmse new", "MiB base", "MiB new", "verdict");
   for (const auto& [name, b] : base) {
     auto it = now.find(name);
     if (it == now.end()) {
@@ -96,21 +96,25 @@ int compare_results(const std::string& base_path, const std::string& new_path,
         if (counter(n, k) > counter(b, k) + tol.error)
           why.push_back(fmt::format("{} {:.6g} -> {:.6g}", k, counter(b, k), counter(n, k)));
       if (counter(n, "dropped") > counter(b, "dropped"))
-        why.push_back(fmt::format("dropped {:.0f} -> {:.0f}", counter(b, "dropped"), counter(n, "dropped")));
+        why.push_back(
+            fmt::format("dropped {:.0f} -> {:.0f}", counter(b, "dropped"), counter(n, "dropped")));
       if (counter(n, "bytes") > counter(b, "bytes") * (1 + tol.memory))
-        why.push_back(fmt::format("bytes {:.0f} -> {:.0f}", counter(b, "bytes"), counter(n, "bytes")));
+        why.push_back(
+            fmt::format("bytes {:.0f} -> {:.0f}", counter(b, "bytes"), counter(n, "bytes")));
     }
     regressions += !why.empty();
     std::string verdict = why.empty() ? "ok" : "REGRESSED:";
     for (const auto& w : why) verdict += " " + w + ";";
-    out << fmt::format("{:<58} {:>9.3f} {:>9.3f} {:>7.2f} {:>10.6f} {:>10.6f} {:>9.2f} {:>9.2f}  {}\n",
-                       name, b.time, n.time, ratio, counter(b, "rmse"), counter(n, "rmse"),
-                       counter(b, "bytes") / 1048576.0, counter(n, "bytes") / 1048576.0, verdict);
+    out << fmt::format(
+        "{:<58} {:>9.3f} {:>9.3f} {:>7.2f} {:>10.6f} {:>10.6f} {:>9.2f} {:>9.2f}  {}\n", name,
+        b.time, n.time, ratio, counter(b, "rmse"), counter(n, "rmse"),
+        counter(b, "bytes") / 1048576.0, counter(n, "bytes") / 1048576.0, verdict);
   }
   for (const auto& [name, n] : now)
     if (!base.count(name)) out << fmt::format("{:<58} new entry (not in the baseline)\n", name);
-  out << fmt::format("{} of {} entries regressed (time ratio limit {:.2f}, error +{:g}, memory +{:g}%)\n",
-                     regressions, base.size(), tol.time_ratio, tol.error, 100 * tol.memory);
+  out << fmt::format(
+      "{} of {} entries regressed (time ratio limit {:.2f}, error +{:g}, memory +{:g}%)\n",
+      regressions, base.size(), tol.time_ratio, tol.error, 100 * tol.memory);
   return regressions ? 1 : 0;
 }
 

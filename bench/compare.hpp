@@ -9,10 +9,10 @@
 namespace oit {
 
 struct CompareTolerances {
-  double time_ratio = 1.5;  // new / base GPU time allowed
+  double time_ratio = 1.5;   // new / base GPU time allowed
   double time_floor_ms = 0;  // and a rise of at most this many ms is never a regression
-  double error = 1e-6;      // allowed rise in rmse, max error and fraction over 2/255
-  double memory = 0;        // allowed relative rise in bytes
+  double error = 1e-6;       // allowed rise in rmse, max error and fraction over 2/255
+  double memory = 0;         // allowed relative rise in bytes
 };
 
 // Prints a table; returns 0 when nothing regressed, 1 otherwise. Throws std::runtime_error on

@@ -1,14 +1,14 @@
 #include "bench/results_file.hpp"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
-
-#include <fmt/format.h>
-#include <unistd.h>
 
 namespace oit {
 namespace {
@@ -30,7 +30,8 @@ bool is_complete_results(const std::filesystem::path& path) {
   if (!in) return false;
   try {
     const nlohmann::json j = nlohmann::json::parse(in);
-    return j.contains("benchmarks") && j.value("/context/oitbench_complete"_json_pointer, "") != "false";
+    return j.contains("benchmarks") &&
+           j.value("/context/oitbench_complete"_json_pointer, "") != "false";
   } catch (const nlohmann::json::exception&) {
     return false;  // cut off or not JSON: nothing worth keeping
   }
@@ -102,8 +103,12 @@ void write_atomically(const std::filesystem::path& path, const std::string& text
 ResultsReporter::ResultsReporter(benchmark::BenchmarkReporter* display,
                                  std::filesystem::path results, std::vector<std::string> order,
                                  Journal resumed)
-    : display_(display), results_(std::move(results)), journal_path_(Journal::path_for(results_)),
-      order_(std::move(order)), context_(resumed.context), runs_(std::move(resumed.entries)),
+    : display_(display),
+      results_(std::move(results)),
+      journal_path_(Journal::path_for(results_)),
+      order_(std::move(order)),
+      context_(resumed.context),
+      runs_(std::move(resumed.entries)),
       context_journaled_(!resumed.context.is_null()) {
   // context_ is the journal's until this run reports its own (it may run nothing new).
   // Rewritten from what was read, so a torn last line is gone before anything is appended.

@@ -9,18 +9,17 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace oit {
 
 // The journal: a first line {"context": {...}}, then one line per finished entry,
 // {"entry": NAME, "benchmarks": [its runs: repetitions and aggregates, as in the results]}.
 struct Journal {
-  nlohmann::json context;  // null when the journal was empty
+  nlohmann::json context;                                       // null when the journal was empty
   std::vector<std::pair<std::string, nlohmann::json>> entries;  // in the order they finished
   size_t torn_lines = 0;  // a last line cut off mid-write (the process killed): ignored
 

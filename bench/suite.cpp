@@ -1,14 +1,14 @@
 #include "bench/suite.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <fstream>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "scenes/catalog.hpp"
 
@@ -31,7 +31,8 @@ Extent parse_extent(const std::string& s) {
   return {w, h, samples};
 }
 
-std::vector<std::string> strings(const nlohmann::json& j, const char* key, const std::string& where) {
+std::vector<std::string> strings(const nlohmann::json& j, const char* key,
+                                 const std::string& where) {
   if (!j.contains(key) || !j[key].is_array() || j[key].empty())
     throw std::invalid_argument(fmt::format("{}: '{}' must be a non-empty list", where, key));
   std::vector<std::string> out;
@@ -63,8 +64,8 @@ Suite load_suite(const std::string& spec) {
     const auto& suites = embedded_suites();
     auto it = suites.find(spec);
     if (it == suites.end())
-      throw std::invalid_argument(fmt::format("unknown suite '{}' (known: {})", spec,
-                                              fmt::join(suite_names(), ", ")));
+      throw std::invalid_argument(
+          fmt::format("unknown suite '{}' (known: {})", spec, fmt::join(suite_names(), ", ")));
     text = it->second;
     where = "suites/" + spec + ".json";
   }
@@ -98,8 +99,8 @@ Suite load_suite(const std::string& spec) {
       // where it registers none).
       const bool sweep = g.contains("knobs") && g["knobs"].is_string();
       if (sweep && g["knobs"].get<std::string>() != "sweep")
-        throw std::invalid_argument(fmt::format("{}: \"knobs\" is a list of knob sets or \"sweep\"",
-                                                where));
+        throw std::invalid_argument(
+            fmt::format("{}: \"knobs\" is a list of knob sets or \"sweep\"", where));
       if (g.contains("knobs") && !sweep) {
         knob_sets.clear();
         for (const auto& k : g["knobs"]) {
@@ -110,8 +111,8 @@ Suite load_suite(const std::string& spec) {
           for (const auto& [name, v] : k.items()) {
             if (!v.is_number_integer() || v.get<int64_t>() < std::numeric_limits<int>::min() ||
                 v.get<int64_t>() > std::numeric_limits<int>::max())
-              throw std::invalid_argument(fmt::format("{}: knob {}={} is not an integer", where,
-                                                      name, v.dump()));
+              throw std::invalid_argument(
+                  fmt::format("{}: knob {}={} is not an integer", where, name, v.dump()));
             set[name] = v.get<int>();
           }
           knob_sets.push_back(set);

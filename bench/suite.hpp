@@ -20,7 +20,7 @@ struct BenchEntry {
 
 struct Suite {
   std::string name, description;
-  int frames = 5, warmup = 1;  // timed iterations and discarded frames per entry
+  int frames = 5, warmup = 1;       // timed iterations and discarded frames per entry
   std::vector<BenchEntry> entries;  // sorted by scene and extent, so scenes upload once
 };
 

@@ -22,20 +22,22 @@ std::vector<uint64_t> DepthComplexity::histogram() const {
 DepthComplexity measure_depth_complexity(const Gpu& gpu, const SceneGpu& scene,
                                          const FrameTargets& targets, const OpaquePass& opaque,
                                          Extent extent) {
-  Image counts = make_image(gpu, vk::Format::eR32Uint, extent.size(),
-                            vk::ImageUsageFlagBits::eStorage |
-                                vk::ImageUsageFlagBits::eTransferDst |
-                                vk::ImageUsageFlagBits::eTransferSrc,
-                            "depth complexity counts");
-  Buffer readback = make_buffer(gpu, extent.pixels() * sizeof(uint32_t),
-                                vk::BufferUsageFlagBits::eTransferDst, "depth complexity readback",
-                                MemoryUse::kReadback);
+  Image counts =
+      make_image(gpu, vk::Format::eR32Uint, extent.size(),
+                 vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst |
+                     vk::ImageUsageFlagBits::eTransferSrc,
+                 "depth complexity counts");
+  Buffer readback =
+      make_buffer(gpu, extent.pixels() * sizeof(uint32_t), vk::BufferUsageFlagBits::eTransferDst,
+                  "depth complexity readback", MemoryUse::kReadback);
   const bool multisampled = extent.samples > 1;
   const auto frag = vk::ShaderStageFlagBits::eFragment;
-  std::vector bindings{binding(OIT_BINDING_COMPLEXITY_COUNTS, vk::DescriptorType::eStorageImage, frag)};
+  std::vector bindings{
+      binding(OIT_BINDING_COMPLEXITY_COUNTS, vk::DescriptorType::eStorageImage, frag)};
   // Declared only where written: llvmpipe crashes binding a set with an unwritten sampler.
   if (multisampled)
-    bindings.push_back(binding(OIT_BINDING_COMPLEXITY_DEPTH, vk::DescriptorType::eCombinedImageSampler, frag));
+    bindings.push_back(
+        binding(OIT_BINDING_COMPLEXITY_DEPTH, vk::DescriptorType::eCombinedImageSampler, frag));
   DescriptorSet set(gpu, std::move(bindings));
   set.write(OIT_BINDING_COMPLEXITY_COUNTS, counts, vk::ImageLayout::eGeneral);
   if (multisampled) write_opaque_depth(set, OIT_BINDING_COMPLEXITY_DEPTH, targets);
@@ -59,10 +61,10 @@ DepthComplexity measure_depth_complexity(const Gpu& gpu, const SceneGpu& scene,
                   vk::PipelineStageFlagBits2::eFragmentShader,
                   vk::AccessFlagBits2::eShaderStorageWrite, vk::PipelineStageFlagBits2::eCopy,
                   vk::AccessFlagBits2::eTransferRead);
-    cmd.copyImageToBuffer(*counts, vk::ImageLayout::eTransferSrcOptimal, *readback,
-                          vk::BufferImageCopy{
-                              .imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
-                              .imageExtent = {extent.width, extent.height, 1}});
+    cmd.copyImageToBuffer(
+        *counts, vk::ImageLayout::eTransferSrcOptimal, *readback,
+        vk::BufferImageCopy{.imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
+                            .imageExtent = {extent.width, extent.height, 1}});
     memory_barrier(cmd, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,
                    vk::PipelineStageFlagBits2::eHost, vk::AccessFlagBits2::eHostRead);
   });

@@ -1,8 +1,8 @@
 #include "harness/frame.hpp"
 
-#include <cstring>
-
 #include <fmt/format.h>
+
+#include <cstring>
 
 #include "harness/sync.hpp"
 
@@ -18,11 +18,11 @@ namespace {
 // Uploads through a host-visible staging buffer into device-local memory.
 Buffer upload(const Gpu& gpu, const void* data, vk::DeviceSize size, vk::BufferUsageFlags usage,
               std::string purpose) {
-  Buffer staging = make_buffer(gpu, size, vk::BufferUsageFlagBits::eTransferSrc, "staging",
-                               MemoryUse::kUpload);
+  Buffer staging =
+      make_buffer(gpu, size, vk::BufferUsageFlagBits::eTransferSrc, "staging", MemoryUse::kUpload);
   if (size) std::memcpy(staging.mapped, data, size);
-  Buffer dst = make_buffer(gpu, size, usage | vk::BufferUsageFlagBits::eTransferDst,
-                           std::move(purpose));
+  Buffer dst =
+      make_buffer(gpu, size, usage | vk::BufferUsageFlagBits::eTransferDst, std::move(purpose));
   gpu.submit_and_wait([&](vk::CommandBuffer cmd) {
     cmd.copyBuffer(*staging, *dst, vk::BufferCopy{.size = std::max<vk::DeviceSize>(size, 16)});
     memory_barrier(cmd, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,
@@ -40,10 +40,10 @@ shaderio::mat4 to_shader(const Mat4& m) {
 }  // namespace
 
 SceneGpu::SceneGpu(const Gpu& gpu, const Scene& scene, Extent extent)
-    : frame_set_(gpu, {binding(OIT_BINDING_FRAME_DATA, vk::DescriptorType::eUniformBuffer,
-                               vk::ShaderStageFlagBits::eVertex |
-                                   vk::ShaderStageFlagBits::eFragment |
-                                   vk::ShaderStageFlagBits::eCompute)}) {
+    : frame_set_(gpu,
+                 {binding(OIT_BINDING_FRAME_DATA, vk::DescriptorType::eUniformBuffer,
+                          vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment |
+                              vk::ShaderStageFlagBits::eCompute)}) {
   std::vector<Vertex> vertices;
   std::vector<uint32_t> indices;
   // Opaque draws first, then transparent ones in scene order (the submission order).
@@ -74,8 +74,8 @@ SceneGpu::SceneGpu(const Gpu& gpu, const Scene& scene, Extent extent)
   data_.background = {scene.background.x, scene.background.y, scene.background.z,
                       scene.background.w};
   data_.extent = {extent.width, extent.height, extent.samples, uint32_t(extent.pixels())};
-  frame_ = upload(gpu, &data_, sizeof(data_), vk::BufferUsageFlagBits::eUniformBuffer,
-                  "frame data");
+  frame_ =
+      upload(gpu, &data_, sizeof(data_), vk::BufferUsageFlagBits::eUniformBuffer, "frame data");
   frame_set_.write(OIT_BINDING_FRAME_DATA, frame_);
 }
 
@@ -112,7 +112,8 @@ void check_samples(const Gpu& gpu, uint32_t samples) {
   const auto bit = vk::SampleCountFlagBits(samples);
   if (!(l.framebufferColorSampleCounts & bit) || !(l.framebufferDepthSampleCounts & bit) ||
       !(l.sampledImageDepthSampleCounts & bit) || !(l.framebufferNoAttachmentsSampleCounts & bit))
-    throw DeviceError(fmt::format("{} cannot render {} samples per pixel", gpu.info().name, samples));
+    throw DeviceError(
+        fmt::format("{} cannot render {} samples per pixel", gpu.info().name, samples));
   if (!l.standardSampleLocations)
     throw DeviceError(fmt::format("{} lacks the standard sample positions", gpu.info().name));
 }
@@ -125,13 +126,14 @@ FrameTargets::FrameTargets(const Gpu& gpu, Extent extent) : samples(extent.sampl
                      Usage::eColorAttachment | Usage::eTransferSrc | Usage::eSampled |
                          (samples == 1 ? Usage::eStorage : Usage{}),
                      samples == 1 ? "opaque color" : "multisampled color", 0, samples);
-  depth = make_image(gpu, kDepthFormat, extent.size(),
-                     Usage::eDepthStencilAttachment | Usage::eSampled,
-                     samples == 1 ? "opaque depth" : "multisampled depth", 0, samples);
+  depth =
+      make_image(gpu, kDepthFormat, extent.size(), Usage::eDepthStencilAttachment | Usage::eSampled,
+                 samples == 1 ? "opaque depth" : "multisampled depth", 0, samples);
   nearest = make_nearest_sampler(gpu);
   if (samples > 1)
-    resolved = make_image(gpu, kColorFormat, extent.size(),
-                          Usage::eTransferDst | Usage::eTransferSrc | Usage::eSampled, "resolved color");
+    resolved =
+        make_image(gpu, kColorFormat, extent.size(),
+                   Usage::eTransferDst | Usage::eTransferSrc | Usage::eSampled, "resolved color");
 }
 
 MemoryReport FrameTargets::memory() const {
@@ -172,12 +174,12 @@ void record_capture_pass(const FrameContext& ctx, const Pipeline& pipeline,
   // Multisampled: no depth attachment; the shader tests each sample against the opaque depth
   // itself (common/msaa.glsl), reading it as a texture.
   if (multisampled) opaque_depth_to_sampled(ctx.cmd, ctx.targets);
-  begin_rendering(ctx.cmd, ctx.extent.size(), {},
-                  multisampled ? std::nullopt
-                               : std::optional(DepthTarget{.image = &ctx.targets.depth}));
+  begin_rendering(
+      ctx.cmd, ctx.extent.size(), {},
+      multisampled ? std::nullopt : std::optional(DepthTarget{.image = &ctx.targets.depth}));
   ctx.cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline);
-  ctx.cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pipeline.layout,
-                             OIT_SET_TECHNIQUE, technique_set, nullptr);
+  ctx.cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pipeline.layout, OIT_SET_TECHNIQUE,
+                             technique_set, nullptr);
   ctx.scene.draw(ctx.cmd, *pipeline.layout, true);
   ctx.cmd.endRendering();
   if (multisampled) opaque_depth_to_attachment(ctx.cmd, ctx.targets);
@@ -233,22 +235,20 @@ void OpaquePass::record(const FrameContext& ctx, PassTimer& timer) const {
     ctx.scene.draw(cmd, *pipeline_.layout, false);
     cmd.endRendering();
   }
-  memory_barrier(cmd,
-                 vk::PipelineStageFlagBits2::eColorAttachmentOutput |
-                     vk::PipelineStageFlagBits2::eEarlyFragmentTests |
-                     vk::PipelineStageFlagBits2::eLateFragmentTests,
-                 vk::AccessFlagBits2::eColorAttachmentWrite |
-                     vk::AccessFlagBits2::eDepthStencilAttachmentWrite,
-                 vk::PipelineStageFlagBits2::eColorAttachmentOutput |
-                     vk::PipelineStageFlagBits2::eEarlyFragmentTests |
-                     vk::PipelineStageFlagBits2::eLateFragmentTests |
-                     vk::PipelineStageFlagBits2::eFragmentShader |
-                     vk::PipelineStageFlagBits2::eComputeShader,
-                 vk::AccessFlagBits2::eColorAttachmentRead |
-                     vk::AccessFlagBits2::eColorAttachmentWrite |
-                     vk::AccessFlagBits2::eDepthStencilAttachmentRead |
-                     vk::AccessFlagBits2::eShaderSampledRead |
-                     vk::AccessFlagBits2::eShaderStorageRead);
+  memory_barrier(
+      cmd,
+      vk::PipelineStageFlagBits2::eColorAttachmentOutput |
+          vk::PipelineStageFlagBits2::eEarlyFragmentTests |
+          vk::PipelineStageFlagBits2::eLateFragmentTests,
+      vk::AccessFlagBits2::eColorAttachmentWrite |
+          vk::AccessFlagBits2::eDepthStencilAttachmentWrite,
+      vk::PipelineStageFlagBits2::eColorAttachmentOutput |
+          vk::PipelineStageFlagBits2::eEarlyFragmentTests |
+          vk::PipelineStageFlagBits2::eLateFragmentTests |
+          vk::PipelineStageFlagBits2::eFragmentShader | vk::PipelineStageFlagBits2::eComputeShader,
+      vk::AccessFlagBits2::eColorAttachmentRead | vk::AccessFlagBits2::eColorAttachmentWrite |
+          vk::AccessFlagBits2::eDepthStencilAttachmentRead |
+          vk::AccessFlagBits2::eShaderSampledRead | vk::AccessFlagBits2::eShaderStorageRead);
 }
 
 }  // namespace oit

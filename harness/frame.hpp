@@ -13,7 +13,6 @@
 #include <functional>
 #include <string>
 #include <vector>
-
 #include <vulkan/vulkan_raii.hpp>
 
 #include "harness/gpu.hpp"
@@ -70,9 +69,9 @@ class SceneGpu {
 struct FrameTargets {
   FrameTargets(const Gpu& gpu, Extent extent);
   uint32_t samples = 1;
-  Image color;     // opaque color, then the composite
-  Image depth;     // opaque depth, read-only for transparent passes
-  Image resolved;  // samples > 1: the resolved color
+  Image color;                         // opaque color, then the composite
+  Image depth;                         // opaque depth, read-only for transparent passes
+  Image resolved;                      // samples > 1: the resolved color
   vk::raii::Sampler nearest{nullptr};  // for passes that read these targets texel by texel
   const Image& final_color() const { return samples > 1 ? resolved : color; }
   MemoryReport memory() const;

@@ -1,10 +1,10 @@
 #include "harness/gpu.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cctype>
 #include <iostream>
-
-#include <fmt/format.h>
 
 namespace oit {
 namespace {
@@ -15,11 +15,9 @@ VKAPI_ATTR VkBool32 VKAPI_CALL on_validation_message(
     VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT,
     const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
   auto* log = static_cast<ValidationLog*>(user);
-  std::string text = fmt::format("[{}] {}",
-                                 severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT
-                                     ? "error"
-                                     : "warning",
-                                 data->pMessage ? data->pMessage : "");
+  std::string text = fmt::format(
+      "[{}] {}", severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error" : "warning",
+      data->pMessage ? data->pMessage : "");
   log->count++;
   if (!log->quiet) std::cerr << "validation: " << text << "\n";
   std::lock_guard lock(log->mutex);
@@ -34,21 +32,31 @@ std::string lower(std::string s) {
 
 int type_rank(vk::PhysicalDeviceType t) {
   switch (t) {
-    case vk::PhysicalDeviceType::eDiscreteGpu: return 0;
-    case vk::PhysicalDeviceType::eIntegratedGpu: return 1;
-    case vk::PhysicalDeviceType::eVirtualGpu: return 2;
-    case vk::PhysicalDeviceType::eCpu: return 3;
-    default: return 4;
+    case vk::PhysicalDeviceType::eDiscreteGpu:
+      return 0;
+    case vk::PhysicalDeviceType::eIntegratedGpu:
+      return 1;
+    case vk::PhysicalDeviceType::eVirtualGpu:
+      return 2;
+    case vk::PhysicalDeviceType::eCpu:
+      return 3;
+    default:
+      return 4;
   }
 }
 
 std::string type_name(vk::PhysicalDeviceType t) {
   switch (t) {
-    case vk::PhysicalDeviceType::eDiscreteGpu: return "discrete";
-    case vk::PhysicalDeviceType::eIntegratedGpu: return "integrated";
-    case vk::PhysicalDeviceType::eVirtualGpu: return "virtual";
-    case vk::PhysicalDeviceType::eCpu: return "cpu";
-    default: return "other";
+    case vk::PhysicalDeviceType::eDiscreteGpu:
+      return "discrete";
+    case vk::PhysicalDeviceType::eIntegratedGpu:
+      return "integrated";
+    case vk::PhysicalDeviceType::eVirtualGpu:
+      return "virtual";
+    case vk::PhysicalDeviceType::eCpu:
+      return "cpu";
+    default:
+      return "other";
   }
 }
 
@@ -99,15 +107,14 @@ Gpu::Gpu(const GpuOptions& options) {
     log_->quiet = options.quiet;
     layers.push_back(kValidationLayer);
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
-    messenger_info = {
-        .pNext = &features,
-        .messageSeverity = vk::DebugUtilsMessageSeverityFlagBitsEXT::eWarning |
-                           vk::DebugUtilsMessageSeverityFlagBitsEXT::eError,
-        .messageType = vk::DebugUtilsMessageTypeFlagBitsEXT::eGeneral |
-                       vk::DebugUtilsMessageTypeFlagBitsEXT::eValidation |
-                       vk::DebugUtilsMessageTypeFlagBitsEXT::ePerformance,
-        .pfnUserCallback = on_validation_message,
-        .pUserData = log_.get()};
+    messenger_info = {.pNext = &features,
+                      .messageSeverity = vk::DebugUtilsMessageSeverityFlagBitsEXT::eWarning |
+                                         vk::DebugUtilsMessageSeverityFlagBitsEXT::eError,
+                      .messageType = vk::DebugUtilsMessageTypeFlagBitsEXT::eGeneral |
+                                     vk::DebugUtilsMessageTypeFlagBitsEXT::eValidation |
+                                     vk::DebugUtilsMessageTypeFlagBitsEXT::ePerformance,
+                      .pfnUserCallback = on_validation_message,
+                      .pUserData = log_.get()};
   }
   for (const std::string& e : options.instance_extensions) extensions.push_back(e.c_str());
   instance_ = vk::raii::Instance(
@@ -157,9 +164,9 @@ Gpu::Gpu(const GpuOptions& options) {
   }
   physical_ = std::move(devices[*chosen]);
 
-  auto props = physical_.getProperties2<vk::PhysicalDeviceProperties2,
-                                        vk::PhysicalDeviceSubgroupProperties,
-                                        vk::PhysicalDeviceDriverProperties>();
+  auto props =
+      physical_.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceSubgroupProperties,
+                               vk::PhysicalDeviceDriverProperties>();
   properties_ = props.get<vk::PhysicalDeviceProperties2>().properties;
   subgroup_ = props.get<vk::PhysicalDeviceSubgroupProperties>();
   const auto& driver = props.get<vk::PhysicalDeviceDriverProperties>();
@@ -173,15 +180,16 @@ Gpu::Gpu(const GpuOptions& options) {
 
   const auto families = physical_.getQueueFamilyProperties();
   const auto wanted = vk::QueueFlagBits::eGraphics | vk::QueueFlagBits::eCompute;
-  auto family = std::find_if(families.begin(), families.end(), [&](const vk::QueueFamilyProperties& q) {
-    return (q.queueFlags & wanted) == wanted && q.timestampValidBits > 0;
-  });
+  auto family =
+      std::find_if(families.begin(), families.end(), [&](const vk::QueueFamilyProperties& q) {
+        return (q.queueFlags & wanted) == wanted && q.timestampValidBits > 0;
+      });
   if (family == families.end())
     throw DeviceError(fmt::format("{} has no graphics+compute queue with timestamps", info_.name));
   queue_family_ = uint32_t(family - families.begin());
   if (*surface_ && !physical_.getSurfaceSupportKHR(queue_family_, *surface_))
-    throw DeviceError(fmt::format("{} cannot present to this window from its graphics queue",
-                                  info_.name));
+    throw DeviceError(
+        fmt::format("{} cannot present to this window from its graphics queue", info_.name));
   timestamp_valid_bits_ = family->timestampValidBits;
 
   // Enable what every pass needs, plus optional features that later techniques check for.
@@ -212,16 +220,16 @@ Gpu::Gpu(const GpuOptions& options) {
   const vk::DeviceQueueCreateInfo queue_info{
       .queueFamilyIndex = queue_family_, .queueCount = 1, .pQueuePriorities = &priority};
   const char* swapchain = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
-  device_ = vk::raii::Device(physical_,
-                             vk::DeviceCreateInfo{.pNext = &enable.get<vk::PhysicalDeviceFeatures2>(),
-                                                  .queueCreateInfoCount = 1,
-                                                  .pQueueCreateInfos = &queue_info,
-                                                  .enabledExtensionCount = *surface_ ? 1u : 0u,
-                                                  .ppEnabledExtensionNames = &swapchain});
+  device_ = vk::raii::Device(
+      physical_, vk::DeviceCreateInfo{.pNext = &enable.get<vk::PhysicalDeviceFeatures2>(),
+                                      .queueCreateInfoCount = 1,
+                                      .pQueueCreateInfos = &queue_info,
+                                      .enabledExtensionCount = *surface_ ? 1u : 0u,
+                                      .ppEnabledExtensionNames = &swapchain});
   queue_ = device_.getQueue(queue_family_, 0);
-  pool_ = vk::raii::CommandPool(
-      device_, {.flags = vk::CommandPoolCreateFlagBits::eResetCommandBuffer,
-                .queueFamilyIndex = queue_family_});
+  pool_ =
+      vk::raii::CommandPool(device_, {.flags = vk::CommandPoolCreateFlagBits::eResetCommandBuffer,
+                                      .queueFamilyIndex = queue_family_});
   fence_ = vk::raii::Fence(device_, vk::FenceCreateInfo{});
 }
 
@@ -239,13 +247,14 @@ uint32_t Gpu::memory_type(uint32_t allowed, vk::MemoryPropertyFlags wanted) cons
   for (uint32_t i = 0; i < memory_.memoryTypeCount; ++i)
     if ((allowed & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & wanted) == wanted)
       return i;
-  throw DeviceError(fmt::format("{} has no memory type with {}", info_.name, vk::to_string(wanted)));
+  throw DeviceError(
+      fmt::format("{} has no memory type with {}", info_.name, vk::to_string(wanted)));
 }
 
 vk::raii::CommandBuffer Gpu::allocate_command_buffer() const {
   auto buffers = vk::raii::CommandBuffers(
-      device_, {.commandPool = *pool_, .level = vk::CommandBufferLevel::ePrimary,
-                .commandBufferCount = 1});
+      device_,
+      {.commandPool = *pool_, .level = vk::CommandBufferLevel::ePrimary, .commandBufferCount = 1});
   return std::move(buffers.front());
 }
 

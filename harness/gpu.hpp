@@ -10,15 +10,14 @@
 #include <optional>
 #include <string>
 #include <vector>
-
 #include <vulkan/vulkan_raii.hpp>
 
 namespace oit {
 
 struct GpuOptions {
-  std::string device;        // substring of the device name; empty: discrete GPU, else any
-  bool validation = false;   // VK_LAYER_KHRONOS_validation with synchronization validation
-  bool quiet = false;        // do not print validation messages to stderr
+  std::string device;       // substring of the device name; empty: discrete GPU, else any
+  bool validation = false;  // VK_LAYER_KHRONOS_validation with synchronization validation
+  bool quiet = false;       // do not print validation messages to stderr
   // Presentation (the viewer): more instance extensions (the window system's), and a function
   // that makes a surface on the new instance. The device picked must present to it, and gets
   // VK_KHR_swapchain.

@@ -1,14 +1,14 @@
 #include "harness/image.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <stdexcept>
-
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
 
 namespace oit {
 namespace {
@@ -17,8 +17,8 @@ void write_buffer(const OIIO::ImageBuf& buf, const std::string& path) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   // Keep the extension last so OpenImageIO picks the format from the temporary name too.
-  const fs::path tmp = target.parent_path() /
-                       (".tmp-" + target.stem().string() + target.extension().string());
+  const fs::path tmp =
+      target.parent_path() / (".tmp-" + target.stem().string() + target.extension().string());
   if (!buf.write(tmp.string()))
     throw std::runtime_error(fmt::format("cannot write {}: {}", path, buf.geterror()));
   std::error_code ec;
@@ -74,8 +74,7 @@ ImageRGBA8 read_image(const std::string& path) {
   return img;
 }
 
-ImageError compare_images(const ImageRGBA8& image, const ImageRGBA8& reference,
-                          double threshold) {
+ImageError compare_images(const ImageRGBA8& image, const ImageRGBA8& reference, double threshold) {
   if (image.width != reference.width || image.height != reference.height)
     throw std::invalid_argument(fmt::format("image {}x{} compared with reference {}x{}",
                                             image.width, image.height, reference.width,
@@ -100,7 +99,8 @@ ImageRGBA8 difference_heatmap(const ImageRGBA8& image, const ImageRGBA8& referen
   ImageRGBA8 out{image.width, image.height, std::vector<uint8_t>(image.pixels.size())};
   for (size_t p = 0; p + 3 < image.pixels.size(); p += 4) {
     int d = 0;
-    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(image.pixels[p + c]) - reference.pixels[p + c]));
+    for (int c = 0; c < 3; ++c)
+      d = std::max(d, std::abs(int(image.pixels[p + c]) - reference.pixels[p + c]));
     // Black: exact; through red to yellow as the error grows (8 levels saturate at 32/255).
     const int v = std::min(255, d * 8);
     out.pixels[p] = uint8_t(v);

@@ -1,8 +1,8 @@
 #include "harness/memory.hpp"
 
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 
 namespace oit {
 namespace {
@@ -25,13 +25,13 @@ vk::raii::DeviceMemory allocate(const Gpu& gpu, const vk::MemoryRequirements& re
   check_allocation_size(gpu, req.size, purpose);
   try {
     const vk::MemoryAllocateFlagsInfo flags{.flags = vk::MemoryAllocateFlagBits::eDeviceAddress};
-    return vk::raii::DeviceMemory(
-        gpu.device(), {.pNext = device_address ? &flags : nullptr,
-                       .allocationSize = req.size,
-                       .memoryTypeIndex = gpu.memory_type(req.memoryTypeBits, props)});
+    return vk::raii::DeviceMemory(gpu.device(),
+                                  {.pNext = device_address ? &flags : nullptr,
+                                   .allocationSize = req.size,
+                                   .memoryTypeIndex = gpu.memory_type(req.memoryTypeBits, props)});
   } catch (const vk::OutOfDeviceMemoryError&) {
-    throw DeviceError(fmt::format("out of device memory allocating {} for {}",
-                                  format_bytes(req.size), purpose));
+    throw DeviceError(
+        fmt::format("out of device memory allocating {} for {}", format_bytes(req.size), purpose));
   }
 }
 
@@ -77,8 +77,8 @@ Buffer make_buffer(const Gpu& gpu, vk::DeviceSize size, vk::BufferUsageFlags usa
           : vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent;
   const bool device_address = bool(usage & vk::BufferUsageFlagBits::eShaderDeviceAddress);
   if (device_address && !gpu.buffer_device_address())
-    throw DeviceError(fmt::format("{} needs bufferDeviceAddress, which {} lacks", b.purpose,
-                                  gpu.info().name));
+    throw DeviceError(
+        fmt::format("{} needs bufferDeviceAddress, which {} lacks", b.purpose, gpu.info().name));
   b.memory = allocate(gpu, req, props, b.purpose, device_address);
   b.buffer.bindMemory(*b.memory, 0);
   if (device_address) b.address = gpu.device().getBufferAddress({.buffer = *b.buffer});
@@ -120,10 +120,11 @@ Image make_image(const Gpu& gpu, vk::Format format, vk::Extent2D extent, vk::Ima
   img.memory = allocate(gpu, req, vk::MemoryPropertyFlagBits::eDeviceLocal, img.purpose);
   img.image.bindMemory(*img.memory, 0);
   img.view = vk::raii::ImageView(
-      gpu.device(), {.image = *img.image,
-                     .viewType = array_layers ? vk::ImageViewType::e2DArray : vk::ImageViewType::e2D,
-                     .format = format,
-                     .subresourceRange = {img.aspect, 0, 1, 0, layers}});
+      gpu.device(),
+      {.image = *img.image,
+       .viewType = array_layers ? vk::ImageViewType::e2DArray : vk::ImageViewType::e2D,
+       .format = format,
+       .subresourceRange = {img.aspect, 0, 1, 0, layers}});
   return img;
 }
 

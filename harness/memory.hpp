@@ -7,7 +7,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-
 #include <vulkan/vulkan_raii.hpp>
 
 #include "harness/gpu.hpp"
@@ -18,7 +17,9 @@ struct MemoryReport {
   std::vector<std::pair<std::string, vk::DeviceSize>> items;  // purpose, bytes allocated
   vk::DeviceSize total() const;
   template <class Resource>
-  void add(const Resource& r) { items.emplace_back(r.purpose, r.bytes); }
+  void add(const Resource& r) {
+    items.emplace_back(r.purpose, r.bytes);
+  }
 };
 
 struct Buffer {
@@ -27,7 +28,7 @@ struct Buffer {
   vk::DeviceSize size = 0;   // bytes asked for
   vk::DeviceSize bytes = 0;  // bytes allocated (the memory requirement)
   std::string purpose;
-  void* mapped = nullptr;    // host-visible buffers stay mapped
+  void* mapped = nullptr;         // host-visible buffers stay mapped
   vk::DeviceAddress address = 0;  // for buffers made with eShaderDeviceAddress
   vk::Buffer operator*() const { return *buffer; }
 };

@@ -1,8 +1,8 @@
 #include "harness/pass_timer.hpp"
 
-#include <stdexcept>
-
 #include <fmt/format.h>
+
+#include <stdexcept>
 
 namespace oit {
 namespace {
@@ -22,11 +22,10 @@ void stamp(vk::CommandBuffer cmd, vk::QueryPool pool, uint32_t query) {
 
 }  // namespace
 
-PassTimer::PassTimer(const Gpu& gpu, uint32_t max_scopes)
-    : gpu_(gpu), capacity_(max_scopes) {
+PassTimer::PassTimer(const Gpu& gpu, uint32_t max_scopes) : gpu_(gpu), capacity_(max_scopes) {
   // Two stamps per scope, then the frame clock's two.
-  pool_ = vk::raii::QueryPool(gpu.device(), {.queryType = vk::QueryType::eTimestamp,
-                                             .queryCount = 2 * max_scopes + 2});
+  pool_ = vk::raii::QueryPool(
+      gpu.device(), {.queryType = vk::QueryType::eTimestamp, .queryCount = 2 * max_scopes + 2});
   const uint32_t bits = gpu.timestamp_valid_bits();
   mask_ = bits >= 64 ? ~0ull : (1ull << bits) - 1;
   ns_per_tick_ = gpu.limits().timestampPeriod;
@@ -38,14 +37,12 @@ void PassTimer::reset(vk::CommandBuffer cmd) {
   stamp(cmd, *pool_, 2 * capacity_);
 }
 
-void PassTimer::end_frame(vk::CommandBuffer cmd) {
-  stamp(cmd, *pool_, 2 * capacity_ + 1);
-}
+void PassTimer::end_frame(vk::CommandBuffer cmd) { stamp(cmd, *pool_, 2 * capacity_ + 1); }
 
 double PassTimer::frame_ms() const {
-  const auto [r, ticks] = pool_.getResults<uint64_t>(
-      2 * capacity_, 2, 2 * sizeof(uint64_t), sizeof(uint64_t),
-      vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
+  const auto [r, ticks] =
+      pool_.getResults<uint64_t>(2 * capacity_, 2, 2 * sizeof(uint64_t), sizeof(uint64_t),
+                                 vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
   if (r != vk::Result::eSuccess)
     throw DeviceError(fmt::format("reading the frame clock failed: {}", vk::to_string(r)));
   return double((ticks[1] - ticks[0]) & mask_) * ns_per_tick_ * 1e-6;
@@ -62,9 +59,7 @@ uint32_t PassTimer::open(vk::CommandBuffer cmd, std::string name) {
   return index;
 }
 
-void PassTimer::close(vk::CommandBuffer cmd, uint32_t index) {
-  stamp(cmd, *pool_, 2 * index + 1);
-}
+void PassTimer::close(vk::CommandBuffer cmd, uint32_t index) { stamp(cmd, *pool_, 2 * index + 1); }
 
 PassTimer::Scope::Scope(PassTimer& timer, vk::CommandBuffer cmd, std::string name)
     : timer_(timer), cmd_(cmd), index_(timer.open(cmd, std::move(name))) {}
@@ -75,9 +70,9 @@ std::vector<PassTime> PassTimer::read() const {
   std::vector<PassTime> out;
   if (names_.empty()) return out;
   const uint32_t n = uint32_t(2 * names_.size());
-  const auto [r, ticks] = pool_.getResults<uint64_t>(
-      0, n, n * sizeof(uint64_t), sizeof(uint64_t),
-      vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
+  const auto [r, ticks] =
+      pool_.getResults<uint64_t>(0, n, n * sizeof(uint64_t), sizeof(uint64_t),
+                                 vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
   if (r != vk::Result::eSuccess)
     throw DeviceError(fmt::format("reading timestamps failed: {}", vk::to_string(r)));
   for (size_t i = 0; i < names_.size(); ++i) {

@@ -7,7 +7,6 @@
 
 #include <string>
 #include <vector>
-
 #include <vulkan/vulkan_raii.hpp>
 
 #include "harness/gpu.hpp"

@@ -1,9 +1,9 @@
 #include "harness/pipeline.hpp"
 
+#include <fmt/format.h>
+
 #include <map>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "scenes/scene.hpp"
 #include "shaders/common/interface.h"
@@ -66,7 +66,8 @@ vk::PipelineColorBlendAttachmentState blend_none() {
                             vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA};
 }
 
-vk::PipelineColorBlendAttachmentState blend_op(vk::BlendOp op, vk::BlendFactor src, vk::BlendFactor dst) {
+vk::PipelineColorBlendAttachmentState blend_op(vk::BlendOp op, vk::BlendFactor src,
+                                               vk::BlendFactor dst) {
   vk::PipelineColorBlendAttachmentState b = blend_over();
   b.colorBlendOp = b.alphaBlendOp = op;
   b.srcColorBlendFactor = b.srcAlphaBlendFactor = src;
@@ -81,11 +82,11 @@ Pipeline make_graphics_pipeline(const Gpu& gpu, const GraphicsPipelineDesc& d) {
   const vk::PushConstantRange push{.stageFlags = vk::ShaderStageFlagBits::eFragment,
                                    .offset = 0,
                                    .size = sizeof(shaderio::DrawPush)};
-  p.layout = vk::raii::PipelineLayout(
-      gpu.device(), {.setLayoutCount = uint32_t(d.set_layouts.size()),
-                     .pSetLayouts = d.set_layouts.data(),
-                     .pushConstantRangeCount = 1,
-                     .pPushConstantRanges = &push});
+  p.layout =
+      vk::raii::PipelineLayout(gpu.device(), {.setLayoutCount = uint32_t(d.set_layouts.size()),
+                                              .pSetLayouts = d.set_layouts.data(),
+                                              .pushConstantRangeCount = 1,
+                                              .pPushConstantRanges = &push});
 
   const auto vs = make_module(gpu, d.vertex);
   const auto fs = make_module(gpu, d.fragment);
@@ -100,28 +101,31 @@ Pipeline make_graphics_pipeline(const Gpu& gpu, const GraphicsPipelineDesc& d) {
   const bool scene_geometry = d.vertex == "common/scene.vert";
   const vk::VertexInputBindingDescription vertex_binding{
       .binding = 0, .stride = sizeof(Vertex), .inputRate = vk::VertexInputRate::eVertex};
-  const vk::VertexInputAttributeDescription attributes[] = {
-      {.location = 0, .binding = 0, .format = vk::Format::eR32G32B32Sfloat,
-       .offset = offsetof(Vertex, position)},
-      {.location = 1, .binding = 0, .format = vk::Format::eR32G32B32Sfloat,
-       .offset = offsetof(Vertex, normal)}};
+  const vk::VertexInputAttributeDescription attributes[] = {{.location = 0,
+                                                             .binding = 0,
+                                                             .format = vk::Format::eR32G32B32Sfloat,
+                                                             .offset = offsetof(Vertex, position)},
+                                                            {.location = 1,
+                                                             .binding = 0,
+                                                             .format = vk::Format::eR32G32B32Sfloat,
+                                                             .offset = offsetof(Vertex, normal)}};
   const vk::PipelineVertexInputStateCreateInfo vertex_input =
-      scene_geometry ? vk::PipelineVertexInputStateCreateInfo{.vertexBindingDescriptionCount = 1,
-                                                              .pVertexBindingDescriptions =
-                                                                  &vertex_binding,
-                                                              .vertexAttributeDescriptionCount = 2,
-                                                              .pVertexAttributeDescriptions =
-                                                                  attributes}
-                     : vk::PipelineVertexInputStateCreateInfo{};
-  const vk::PipelineInputAssemblyStateCreateInfo assembly{
-      .topology = vk::PrimitiveTopology::eTriangleList};
+      scene_geometry
+          ? vk::PipelineVertexInputStateCreateInfo{.vertexBindingDescriptionCount = 1,
+                                                   .pVertexBindingDescriptions = &vertex_binding,
+                                                   .vertexAttributeDescriptionCount = 2,
+                                                   .pVertexAttributeDescriptions = attributes}
+          : vk::PipelineVertexInputStateCreateInfo{};
+  const vk::PipelineInputAssemblyStateCreateInfo assembly{.topology =
+                                                              vk::PrimitiveTopology::eTriangleList};
   const vk::PipelineViewportStateCreateInfo viewport{.viewportCount = 1, .scissorCount = 1};
-  const vk::PipelineRasterizationStateCreateInfo raster{.polygonMode = vk::PolygonMode::eFill,
-                                                        .cullMode = vk::CullModeFlagBits::eNone,
-                                                        .frontFace = vk::FrontFace::eCounterClockwise,
-                                                        .lineWidth = 1.0f};
-  const vk::PipelineMultisampleStateCreateInfo multisample{
-      .rasterizationSamples = vk::SampleCountFlagBits(d.samples)};
+  const vk::PipelineRasterizationStateCreateInfo raster{
+      .polygonMode = vk::PolygonMode::eFill,
+      .cullMode = vk::CullModeFlagBits::eNone,
+      .frontFace = vk::FrontFace::eCounterClockwise,
+      .lineWidth = 1.0f};
+  const vk::PipelineMultisampleStateCreateInfo multisample{.rasterizationSamples =
+                                                               vk::SampleCountFlagBits(d.samples)};
   const vk::PipelineDepthStencilStateCreateInfo depth{.depthTestEnable = d.depth_test,
                                                       .depthWriteEnable = d.depth_write,
                                                       .depthCompareOp = d.depth_compare};
@@ -160,11 +164,10 @@ Pipeline make_compute_pipeline(const Gpu& gpu, const std::string& shader,
   Pipeline p;
   const vk::PushConstantRange push{
       .stageFlags = vk::ShaderStageFlagBits::eCompute, .offset = 0, .size = push_bytes};
-  p.layout = vk::raii::PipelineLayout(
-      gpu.device(), {.setLayoutCount = uint32_t(set_layouts.size()),
-                     .pSetLayouts = set_layouts.data(),
-                     .pushConstantRangeCount = push_bytes ? 1u : 0u,
-                     .pPushConstantRanges = &push});
+  p.layout = vk::raii::PipelineLayout(gpu.device(), {.setLayoutCount = uint32_t(set_layouts.size()),
+                                                     .pSetLayouts = set_layouts.data(),
+                                                     .pushConstantRangeCount = push_bytes ? 1u : 0u,
+                                                     .pPushConstantRanges = &push});
   const auto module = make_module(gpu, shader);
   const Specialization spec(constants);
   p.pipeline = vk::raii::Pipeline(
@@ -179,11 +182,11 @@ Pipeline make_compute_pipeline(const Gpu& gpu, const std::string& shader,
 }
 
 vk::raii::Sampler make_nearest_sampler(const Gpu& gpu) {
-  return vk::raii::Sampler(gpu.device(),
-                           vk::SamplerCreateInfo{.magFilter = vk::Filter::eNearest,
-                                                 .minFilter = vk::Filter::eNearest,
-                                                 .addressModeU = vk::SamplerAddressMode::eClampToEdge,
-                                                 .addressModeV = vk::SamplerAddressMode::eClampToEdge});
+  return vk::raii::Sampler(
+      gpu.device(), vk::SamplerCreateInfo{.magFilter = vk::Filter::eNearest,
+                                          .minFilter = vk::Filter::eNearest,
+                                          .addressModeU = vk::SamplerAddressMode::eClampToEdge,
+                                          .addressModeV = vk::SamplerAddressMode::eClampToEdge});
 }
 
 vk::DescriptorSetLayoutBinding binding(uint32_t index, vk::DescriptorType type,
@@ -199,15 +202,16 @@ DescriptorSet::DescriptorSet(const Gpu& gpu, std::vector<vk::DescriptorSetLayout
   for (const auto& b : bindings_) counts[b.descriptorType] += b.descriptorCount;
   std::vector<vk::DescriptorPoolSize> sizes;
   for (const auto& [type, n] : counts) sizes.push_back({.type = type, .descriptorCount = n});
-  pool_ = vk::raii::DescriptorPool(gpu.device(), {.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
-                                                  .maxSets = 1,
-                                                  .poolSizeCount = uint32_t(sizes.size()),
-                                                  .pPoolSizes = sizes.data()});
+  pool_ = vk::raii::DescriptorPool(gpu.device(),
+                                   {.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
+                                    .maxSets = 1,
+                                    .poolSizeCount = uint32_t(sizes.size()),
+                                    .pPoolSizes = sizes.data()});
   const vk::DescriptorSetLayout layout = *layout_;
-  set_ = std::move(vk::raii::DescriptorSets(gpu.device(), {.descriptorPool = *pool_,
-                                                            .descriptorSetCount = 1,
-                                                            .pSetLayouts = &layout})
-                       .front());
+  set_ = std::move(
+      vk::raii::DescriptorSets(
+          gpu.device(), {.descriptorPool = *pool_, .descriptorSetCount = 1, .pSetLayouts = &layout})
+          .front());
 }
 
 vk::DescriptorType DescriptorSet::type_of(uint32_t index) const {
@@ -218,27 +222,25 @@ vk::DescriptorType DescriptorSet::type_of(uint32_t index) const {
 
 void DescriptorSet::write(uint32_t index, const Buffer& buffer) const {
   const vk::DescriptorBufferInfo info{.buffer = *buffer, .offset = 0, .range = VK_WHOLE_SIZE};
-  gpu_->device().updateDescriptorSets(
-      vk::WriteDescriptorSet{.dstSet = *set_,
-                             .dstBinding = index,
-                             .descriptorCount = 1,
-                             .descriptorType = type_of(index),
-                             .pBufferInfo = &info},
-      nullptr);
+  gpu_->device().updateDescriptorSets(vk::WriteDescriptorSet{.dstSet = *set_,
+                                                             .dstBinding = index,
+                                                             .descriptorCount = 1,
+                                                             .descriptorType = type_of(index),
+                                                             .pBufferInfo = &info},
+                                      nullptr);
 }
 
 void DescriptorSet::write(uint32_t index, const Image& image, vk::ImageLayout layout,
                           vk::Sampler sampler, uint32_t element) const {
   const vk::DescriptorImageInfo info{
       .sampler = sampler, .imageView = *image.view, .imageLayout = layout};
-  gpu_->device().updateDescriptorSets(
-      vk::WriteDescriptorSet{.dstSet = *set_,
-                             .dstBinding = index,
-                             .dstArrayElement = element,
-                             .descriptorCount = 1,
-                             .descriptorType = type_of(index),
-                             .pImageInfo = &info},
-      nullptr);
+  gpu_->device().updateDescriptorSets(vk::WriteDescriptorSet{.dstSet = *set_,
+                                                             .dstBinding = index,
+                                                             .dstArrayElement = element,
+                                                             .descriptorCount = 1,
+                                                             .descriptorType = type_of(index),
+                                                             .pImageInfo = &info},
+                                      nullptr);
 }
 
 void begin_rendering(vk::CommandBuffer cmd, vk::Extent2D extent,

@@ -8,7 +8,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-
 #include <vulkan/vulkan_raii.hpp>
 
 #include "harness/gpu.hpp"
@@ -25,10 +24,12 @@ using SpecConstants = std::vector<std::pair<uint32_t, uint32_t>>;  // constant_i
 vk::PipelineColorBlendAttachmentState blend_over();
 vk::PipelineColorBlendAttachmentState blend_none();
 // One operation and factor pair for color and alpha alike, e.g. MAX (ONE, ONE) for min-max depth.
-vk::PipelineColorBlendAttachmentState blend_op(vk::BlendOp op, vk::BlendFactor src, vk::BlendFactor dst);
+vk::PipelineColorBlendAttachmentState blend_op(vk::BlendOp op, vk::BlendFactor src,
+                                               vk::BlendFactor dst);
 
 struct GraphicsPipelineDesc {
-  std::string vertex = "common/scene.vert";  // scene geometry; "common/fullscreen.vert" for resolves
+  std::string vertex =
+      "common/scene.vert";  // scene geometry; "common/fullscreen.vert" for resolves
   std::string fragment;
   std::vector<vk::DescriptorSetLayout> set_layouts;  // set 0 is the harness's frame set
   std::vector<vk::Format> color_formats;

@@ -3,7 +3,7 @@
 namespace oit {
 
 nlohmann::json to_json(const DeviceInfo& d) {
-  return {{"name", d.name}, {"type", d.type}, {"driver", d.driver},
+  return {{"name", d.name},          {"type", d.type},           {"driver", d.driver},
           {"vulkan", d.api_version}, {"vendor_id", d.vendor_id}, {"device_id", d.device_id}};
 }
 
@@ -19,15 +19,19 @@ namespace {
 
 nlohmann::json to_json(const MemoryReport& m) {
   nlohmann::json by_purpose = nlohmann::json::object();
-  for (const auto& [purpose, bytes] : m.items) by_purpose[purpose] = by_purpose.value(purpose, 0ull) + bytes;
+  for (const auto& [purpose, bytes] : m.items)
+    by_purpose[purpose] = by_purpose.value(purpose, 0ull) + bytes;
   return {{"total", m.total()}, {"by_purpose", by_purpose}};
 }
 
 }  // namespace
 
 nlohmann::json to_json(const ImageError& e) {
-  return {{"reference", reference_technique().name}, {"rmse", e.rms},
-          {"psnr", e.psnr}, {"max", e.max}, {"mean", e.mean},
+  return {{"reference", reference_technique().name},
+          {"rmse", e.rms},
+          {"psnr", e.psnr},
+          {"max", e.max},
+          {"mean", e.mean},
           {"pixels_over", e.pixels_over},
           {"fraction_over", e.fraction_over},
           {"threshold", e.threshold}};
@@ -42,8 +46,8 @@ nlohmann::json to_json(const Result& r) {
       {"scene", r.scene},
       {"technique", r.technique},
       {"knobs", r.knobs},
-      {"extent", {{"width", r.extent.width}, {"height", r.extent.height},
-                  {"samples", r.extent.samples}}},
+      {"extent",
+       {{"width", r.extent.width}, {"height", r.extent.height}, {"samples", r.extent.samples}}},
       {"device", to_json(r.device)},
       {"frames", r.frames},
       {"gpu_ms", r.gpu_ms},
@@ -58,8 +62,11 @@ nlohmann::json to_json(const Result& r) {
       {"bytes_needed", r.needed_bytes()},
       {"needed_bytes_per_stored_fragment",
        r.stats.stored ? double(r.needed_bytes()) / double(r.stats.stored) : 0.0},
-      {"fragments", {{"seen", r.stats.fragments}, {"stored", r.stats.stored},
-                     {"dropped", r.stats.dropped}, {"unordered", r.stats.unordered}}},
+      {"fragments",
+       {{"seen", r.stats.fragments},
+        {"stored", r.stats.stored},
+        {"dropped", r.stats.dropped},
+        {"unordered", r.stats.unordered}}},
       {"passes_over_scene", r.stats.passes},
       {"counters", counters},
       {"scene_stats",
@@ -86,8 +93,12 @@ nlohmann::json to_json(const Result& r) {
 nlohmann::json to_json(const TechniqueInfo& t) {
   nlohmann::json knobs = nlohmann::json::array();
   for (const Knob& k : t.knobs)
-    knobs.push_back({{"name", k.name}, {"default", k.value}, {"min", k.min}, {"max", k.max},
-                     {"help", k.help}, {"sweep", k.sweep}});
+    knobs.push_back({{"name", k.name},
+                     {"default", k.value},
+                     {"min", k.min},
+                     {"max", k.max},
+                     {"help", k.help},
+                     {"sweep", k.sweep}});
   return {{"name", t.name},
           {"summary", t.summary},
           {"paper", t.paper},

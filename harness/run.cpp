@@ -1,12 +1,12 @@
 #include "harness/run.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <map>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "harness/sync.hpp"
 #include "scenes/catalog.hpp"
@@ -27,8 +27,15 @@ struct Runner::Prepared {
   DepthComplexity complexity;
 
   Prepared(const Gpu& g, const std::string& s, Extent e, bool r, std::optional<Camera> c, Scene sc)
-      : spec(s), extent(e), reverse(r), camera(std::move(c)), scene(std::move(sc)), gpu(g, scene, e), targets(g, e),
-        opaque(g, gpu), complexity(measure_depth_complexity(g, gpu, targets, opaque, e)) {}
+      : spec(s),
+        extent(e),
+        reverse(r),
+        camera(std::move(c)),
+        scene(std::move(sc)),
+        gpu(g, scene, e),
+        targets(g, e),
+        opaque(g, gpu),
+        complexity(measure_depth_complexity(g, gpu, targets, opaque, e)) {}
 };
 
 namespace {
@@ -87,8 +94,8 @@ const ImageRGBA8& Runner::reference(const std::string& spec, Extent extent,
                .camera = camera};
   Result res = run(r);
   if (res.stats.dropped != 0)
-    throw std::logic_error(fmt::format("the reference dropped {} fragments on {}",
-                                       res.stats.dropped, spec));
+    throw std::logic_error(
+        fmt::format("the reference dropped {} fragments on {}", res.stats.dropped, spec));
   // Bounded: a suite asks for a few, but the viewer makes one per camera it stops at.
   constexpr size_t kKept = 32;
   if (references_.size() >= kKept) references_.erase(references_.begin());
@@ -116,17 +123,28 @@ ImageError Runner::order_sensitivity(const std::string& spec, Extent extent,
 
 Runner::Session::Session(const Gpu& gpu, Prepared& p, const RunRequest& req,
                          const ImageRGBA8* reference)
-    : gpu_(gpu), prepared_(p), reference_(reference), memory_(gpu), timer_(gpu),
+    : gpu_(gpu),
+      prepared_(p),
+      reference_(reference),
+      memory_(gpu),
+      timer_(gpu),
       readback_(make_buffer(gpu, req.extent.pixels() * 4, vk::BufferUsageFlagBits::eTransferDst,
                             "image readback", MemoryUse::kReadback)),
       cmd_(gpu.allocate_command_buffer()) {
   const TechniqueInfo& info = find_technique(req.technique);
   const Knobs knobs = resolve_knobs(info, req.knobs);
-  result_ = {.scene = p.scene.name, .technique = info.name, .knobs = knobs, .extent = req.extent,
+  result_ = {.scene = p.scene.name,
+             .technique = info.name,
+             .knobs = knobs,
+             .extent = req.extent,
              .device = gpu.info()};
   technique_ = info.create();
-  technique_->allocate(gpu, {.extent = req.extent, .scene = p.gpu, .targets = p.targets,
-                             .opaque = p.opaque, .complexity = p.complexity, .knobs = knobs,
+  technique_->allocate(gpu, {.extent = req.extent,
+                             .scene = p.gpu,
+                             .targets = p.targets,
+                             .opaque = p.opaque,
+                             .complexity = p.complexity,
+                             .knobs = knobs,
                              .memory = memory_});
   result_.memory = memory_.report();
   result_.shared_memory = p.gpu.memory();
@@ -182,7 +200,8 @@ Runner::Frame Runner::Session::render(bool read_back) {
     const vk::ImageSubresourceLayers layer{vk::ImageAspectFlagBits::eColor, 0, 0, 1};
     cmd.resolveImage(*targets.color, vk::ImageLayout::eTransferSrcOptimal, *targets.resolved,
                      vk::ImageLayout::eTransferDstOptimal,
-                     vk::ImageResolve{.srcSubresource = layer, .dstSubresource = layer,
+                     vk::ImageResolve{.srcSubresource = layer,
+                                      .dstSubresource = layer,
                                       .extent = {extent.width, extent.height, 1}});
     // Back to the contract's layout for the next frame's opaque pass (which discards it).
     image_barrier(cmd, targets.color, vk::ImageLayout::eTransferSrcOptimal,
@@ -192,17 +211,17 @@ Runner::Frame Runner::Session::render(bool read_back) {
   timer_.end_frame(cmd);  // the readback below is the harness's, not the frame's
   if (read_back) {
     const bool resolved = targets.samples > 1;
-    image_barrier(cmd, targets.final_color(),
-                  resolved ? vk::ImageLayout::eTransferDstOptimal
-                           : vk::ImageLayout::eColorAttachmentOptimal,
-                  vk::ImageLayout::eTransferSrcOptimal,
-                  resolved ? Stage::eResolve : Stage::eColorAttachmentOutput,
-                  resolved ? Access::eTransferWrite : Access::eColorAttachmentWrite, Stage::eCopy,
-                  Access::eTransferRead);
-    cmd.copyImageToBuffer(*targets.final_color(), vk::ImageLayout::eTransferSrcOptimal, *readback_,
-                          vk::BufferImageCopy{
-                              .imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
-                              .imageExtent = {extent.width, extent.height, 1}});
+    image_barrier(
+        cmd, targets.final_color(),
+        resolved ? vk::ImageLayout::eTransferDstOptimal : vk::ImageLayout::eColorAttachmentOptimal,
+        vk::ImageLayout::eTransferSrcOptimal,
+        resolved ? Stage::eResolve : Stage::eColorAttachmentOutput,
+        resolved ? Access::eTransferWrite : Access::eColorAttachmentWrite, Stage::eCopy,
+        Access::eTransferRead);
+    cmd.copyImageToBuffer(
+        *targets.final_color(), vk::ImageLayout::eTransferSrcOptimal, *readback_,
+        vk::BufferImageCopy{.imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
+                            .imageExtent = {extent.width, extent.height, 1}});
     memory_barrier(cmd, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,
                    vk::PipelineStageFlagBits2::eHost, vk::AccessFlagBits2::eHostRead);
   }

@@ -26,12 +26,12 @@ struct RunRequest {
   std::string technique;  // registered name
   Knobs knobs;            // missing knobs take their defaults
   Extent extent;
-  int warmup = 1;         // frames rendered and discarded before timing
-  int frames = 3;         // timed frames; timings are their medians
+  int warmup = 1;  // frames rendered and discarded before timing
+  int frames = 3;  // timed frames; timings are their medians
   bool reverse_order = false;
-  bool compare = true;    // measure image error against the reference
+  bool compare = true;            // measure image error against the reference
   bool order_sensitivity = true;  // with compare: also the scene's (the baseline's error)
-  std::optional<Camera> camera;  // replaces the scene's own (the viewer's orbit)
+  std::optional<Camera> camera;   // replaces the scene's own (the viewer's orbit)
 };
 
 struct SceneStats {
@@ -40,7 +40,7 @@ struct SceneStats {
   uint32_t max_depth_complexity = 0;
   double mean_depth_complexity = 0;  // over covered pixels
   uint64_t covered_pixels = 0;
-  std::vector<uint64_t> depth_histogram;  // [i] = pixels with exactly i fragments
+  std::vector<uint64_t> depth_histogram;        // [i] = pixels with exactly i fragments
   std::optional<ImageError> order_sensitivity;  // the baseline technique against the reference
 };
 
@@ -55,12 +55,12 @@ struct Result {
   double technique_ms = 0;       // the technique's passes alone
   double cpu_ms = 0;             // median CPU time from submit to fence
   int frames = 0;
-  MemoryReport memory;           // the technique's own allocations
+  MemoryReport memory;  // the technique's own allocations
   // Of those, what the stored fragments and per-pixel state occupy.
   uint64_t needed_bytes() const {
     return memory.total() - std::min<uint64_t>(memory.total(), stats.unneeded_bytes);
   }
-  MemoryReport shared_memory;    // scene and opaque targets, the same for every technique
+  MemoryReport shared_memory;  // scene and opaque targets, the same for every technique
   TechniqueStats stats;
   SceneStats scene_stats;
   std::optional<ImageError> error;
@@ -79,7 +79,7 @@ class Runner {
     double frame_ms = 0;           // the frame clock: before its first command, after its last
     double cpu_ms = 0;             // submit to fence
     double gpu_ms() const { return frame_ms; }
-    double untimed_ms() const;     // frame_ms less every pass
+    double untimed_ms() const;  // frame_ms less every pass
   };
 
   // One technique allocated on one prepared scene, rendering frame by frame (the benchmark
@@ -130,7 +130,7 @@ class Runner {
                     const std::optional<Camera>& camera);
   const Gpu& gpu_;
   std::unique_ptr<Prepared> current_;  // the last scene uploaded; suites run scene by scene
-  std::unique_ptr<Scene> built_;  // the last scene built, so a new camera does not reload it
+  std::unique_ptr<Scene> built_;       // the last scene built, so a new camera does not reload it
   std::string built_spec_;
   struct ReferenceKey {
     std::string scene;
@@ -138,7 +138,7 @@ class Runner {
     std::optional<Camera> camera;
     bool operator==(const ReferenceKey&) const = default;
   };
-  std::vector<std::pair<ReferenceKey, ImageRGBA8>> references_;  // newest last, bounded
+  std::vector<std::pair<ReferenceKey, ImageRGBA8>> references_;     // newest last, bounded
   std::vector<std::pair<ReferenceKey, ImageError>> sensitivities_;  // likewise
 };
 

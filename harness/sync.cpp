@@ -59,18 +59,19 @@ void clear_counters(vk::CommandBuffer cmd, const Buffer& buffer, vk::PipelineSta
                  vk::AccessFlagBits2::eShaderStorageWrite, vk::PipelineStageFlagBits2::eTransfer,
                  vk::AccessFlagBits2::eTransferWrite);
   cmd.fillBuffer(*buffer, 0, VK_WHOLE_SIZE, 0);
-  memory_barrier(cmd, vk::PipelineStageFlagBits2::eTransfer, vk::AccessFlagBits2::eTransferWrite,
-                 users,
-                 vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite);
+  memory_barrier(
+      cmd, vk::PipelineStageFlagBits2::eTransfer, vk::AccessFlagBits2::eTransferWrite, users,
+      vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite);
 }
 
 void clear_storage_image(vk::CommandBuffer cmd, const Image& image, uint32_t value,
                          vk::PipelineStageFlags2 users) {
   image_barrier(cmd, image, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, users, {},
                 vk::PipelineStageFlagBits2::eTransfer, vk::AccessFlagBits2::eTransferWrite);
-  cmd.clearColorImage(*image, vk::ImageLayout::eGeneral,
-                      vk::ClearColorValue{std::array<uint32_t, 4>{value, 0, 0, 0}},
-                      vk::ImageSubresourceRange{vk::ImageAspectFlagBits::eColor, 0, 1, 0, image.layers});
+  cmd.clearColorImage(
+      *image, vk::ImageLayout::eGeneral,
+      vk::ClearColorValue{std::array<uint32_t, 4>{value, 0, 0, 0}},
+      vk::ImageSubresourceRange{vk::ImageAspectFlagBits::eColor, 0, 1, 0, image.layers});
   image_barrier(cmd, image, vk::ImageLayout::eGeneral, vk::ImageLayout::eGeneral,
                 vk::PipelineStageFlagBits2::eTransfer, vk::AccessFlagBits2::eTransferWrite, users,
                 vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite);

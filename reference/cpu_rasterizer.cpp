@@ -24,9 +24,7 @@ struct Fragment {
   }
 };
 
-uint8_t unorm8(float v) {
-  return uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
-}
+uint8_t unorm8(float v) { return uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
 uint32_t pack_unorm4x8(const float c[4]) {
   return uint32_t(unorm8(c[0])) | uint32_t(unorm8(c[1])) << 8 | uint32_t(unorm8(c[2])) << 16 |
          uint32_t(unorm8(c[3])) << 24;
@@ -88,13 +86,17 @@ constexpr int kMaxSamples = 8;
 // at the pixel center.
 std::vector<std::array<float, 2>> sample_positions(uint32_t samples) {
   switch (samples) {
-    case 1: return {{0.5f, 0.5f}};
-    case 2: return {{0.75f, 0.75f}, {0.25f, 0.25f}};
-    case 4: return {{0.375f, 0.125f}, {0.875f, 0.375f}, {0.125f, 0.625f}, {0.625f, 0.875f}};
+    case 1:
+      return {{0.5f, 0.5f}};
+    case 2:
+      return {{0.75f, 0.75f}, {0.25f, 0.25f}};
+    case 4:
+      return {{0.375f, 0.125f}, {0.875f, 0.375f}, {0.125f, 0.625f}, {0.625f, 0.875f}};
     case 8:
       return {{0.5625f, 0.3125f}, {0.4375f, 0.6875f}, {0.8125f, 0.5625f}, {0.3125f, 0.1875f},
               {0.1875f, 0.8125f}, {0.0625f, 0.4375f}, {0.6875f, 0.9375f}, {0.9375f, 0.0625f}};
-    default: throw std::invalid_argument("the CPU reference takes 1, 2, 4 or 8 samples");
+    default:
+      throw std::invalid_argument("the CPU reference takes 1, 2, 4 or 8 samples");
   }
 }
 
@@ -132,9 +134,11 @@ void rasterize(const ClipVertex v[3], uint32_t width, uint32_t height,
   for (int i = 0; i < 3; ++i) X[i] = fx[idx[i]], Y[i] = fy[idx[i]];
 
   const int64_t min_x = std::max<int64_t>(0, (*std::min_element(X, X + 3)) >> kSubpixelBits);
-  const int64_t max_x = std::min<int64_t>(width - 1, (*std::max_element(X, X + 3)) >> kSubpixelBits);
+  const int64_t max_x =
+      std::min<int64_t>(width - 1, (*std::max_element(X, X + 3)) >> kSubpixelBits);
   const int64_t min_y = std::max<int64_t>(0, (*std::min_element(Y, Y + 3)) >> kSubpixelBits);
-  const int64_t max_y = std::min<int64_t>(height - 1, (*std::max_element(Y, Y + 3)) >> kSubpixelBits);
+  const int64_t max_y =
+      std::min<int64_t>(height - 1, (*std::max_element(Y, Y + 3)) >> kSubpixelBits);
 
   // Edge functions at a point, and whether the point is inside by the top-left rule.
   auto edges = [&](int64_t cx, int64_t cy, int64_t w[3]) {
@@ -220,32 +224,35 @@ CpuFrame render_cpu_reference(const Scene& scene, uint32_t width, uint32_t heigh
   for (const Mesh& mesh : scene.meshes) {
     if (scene.is_transparent(mesh)) continue;
     const Material& m = scene.materials[mesh.material];
-    for_each_fragment(mesh, vp, width, height, positions, [&](uint32_t x, uint32_t y, const Coverage& c) {
-      const size_t p = size_t(y) * width + x;
-      float color[4];
-      shade(scene, m, c.normal, c.world, color);  // shaded once per pixel, at its center
-      for (uint32_t s = 0; s < samples; ++s) {
-        if (!(c.mask & (1u << s)) || !(c.sample_z[s] < depth[p * samples + s])) continue;
-        depth[p * samples + s] = c.sample_z[s];  // LESS, depth writes on
-        opaque[p * samples + s] = {color[0], color[1], color[2], color[3]};
-      }
-    });
+    for_each_fragment(
+        mesh, vp, width, height, positions, [&](uint32_t x, uint32_t y, const Coverage& c) {
+          const size_t p = size_t(y) * width + x;
+          float color[4];
+          shade(scene, m, c.normal, c.world, color);  // shaded once per pixel, at its center
+          for (uint32_t s = 0; s < samples; ++s) {
+            if (!(c.mask & (1u << s)) || !(c.sample_z[s] < depth[p * samples + s])) continue;
+            depth[p * samples + s] = c.sample_z[s];  // LESS, depth writes on
+            opaque[p * samples + s] = {color[0], color[1], color[2], color[3]};
+          }
+        });
   }
   for (const Mesh& mesh : scene.meshes) {
     if (!scene.is_transparent(mesh)) continue;
     const Material& m = scene.materials[mesh.material];
-    for_each_fragment(mesh, vp, width, height, positions, [&](uint32_t x, uint32_t y, const Coverage& c) {
-      const size_t p = size_t(y) * width + x;
-      uint32_t mask = 0;  // samples in front of the opaque depth, no writes
-      for (uint32_t s = 0; s < samples; ++s)
-        if ((c.mask & (1u << s)) && c.sample_z[s] < depth[p * samples + s]) mask |= 1u << s;
-      if (!mask) return;
-      float color[4];
-      shade(scene, m, c.normal, c.world, color);
-      uint32_t bits;
-      std::memcpy(&bits, &c.z, sizeof(bits));
-      lists[p].push_back({bits, pack_unorm4x8(color), mask});
-    });
+    for_each_fragment(mesh, vp, width, height, positions,
+                      [&](uint32_t x, uint32_t y, const Coverage& c) {
+                        const size_t p = size_t(y) * width + x;
+                        uint32_t mask = 0;  // samples in front of the opaque depth, no writes
+                        for (uint32_t s = 0; s < samples; ++s)
+                          if ((c.mask & (1u << s)) && c.sample_z[s] < depth[p * samples + s])
+                            mask |= 1u << s;
+                        if (!mask) return;
+                        float color[4];
+                        shade(scene, m, c.normal, c.world, color);
+                        uint32_t bits;
+                        std::memcpy(&bits, &c.z, sizeof(bits));
+                        lists[p].push_back({bits, pack_unorm4x8(color), mask});
+                      });
   }
 
   CpuFrame out;

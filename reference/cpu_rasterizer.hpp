@@ -1,8 +1,9 @@
 // An independent software rasterizer for small test scenes. It exists to prove the GPU
 // reference right, so it shares no code with the GPU path beyond the scene model: half-space
-// rasterization at pixel centers (or sample positions) with the top-left rule on 8-bit subpixel-snapped vertices,
-// perspective-correct attributes, screen-linear depth, the shading formula of
-// shaders/common/shading.glsl, an exact sort on (depth, color) and the front-to-back composite.
+// rasterization at pixel centers (or sample positions) with the top-left rule on 8-bit
+// subpixel-snapped vertices, perspective-correct attributes, screen-linear depth, the shading
+// formula of shaders/common/shading.glsl, an exact sort on (depth, color) and the front-to-back
+// composite.
 #pragma once
 
 #include <cstdint>

@@ -1,15 +1,15 @@
 #include "scenes/catalog.hpp"
 
-#include "scenes/loaders.hpp"
-#include "scenes/palette.hpp"
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
 
-#include <fmt/format.h>
-#include <fmt/ranges.h>
+#include "scenes/loaders.hpp"
+#include "scenes/palette.hpp"
 
 namespace oit {
 namespace {
@@ -22,14 +22,24 @@ std::vector<SceneInfo>& catalog() {
 std::string format_value(double v) { return fmt::format("{:g}", v); }
 
 // The parameters every built-in scene takes, applied to the built scene by make_scene.
-const SceneParam kPalette{"palette", double(Palette::kVaried), 0, 1,
+const SceneParam kPalette{"palette",
+                          double(Palette::kVaried),
+                          0,
+                          1,
                           "colors of the transparent surfaces: uniform (one, as in the talk) or "
                           "varied (changing through depth, so order shows)",
-                          false, {"uniform", "varied"}, false};
-const SceneParam kOrder{"order", double(Order::kShuffled), 0, 3,
+                          false,
+                          {"uniform", "varied"},
+                          false};
+const SceneParam kOrder{"order",
+                        double(Order::kShuffled),
+                        0,
+                        3,
                         "submission order of transparent draws and their triangles: shuffled "
                         "(seeded), near-to-far, far-to-near, or built (as the builder made them)",
-                        false, {"shuffled", "near-to-far", "far-to-near", "built"}, false};
+                        false,
+                        {"shuffled", "near-to-far", "far-to-near", "built"},
+                        false};
 
 double parse_value(const std::string& scene, const SceneParam& p, std::string_view text) {
   if (!p.names.empty()) {
@@ -46,9 +56,10 @@ double parse_value(const std::string& scene, const SceneParam& p, std::string_vi
                                             p.name, text, format_value(p.min),
                                             format_value(p.max)));
   if (p.integer && value != std::floor(value))
-    throw std::invalid_argument(fmt::format("scene parameter {}={} is not a whole number in "
-                                            "[{}, {}]",
-                                            p.name, text, format_value(p.min), format_value(p.max)));
+    throw std::invalid_argument(
+        fmt::format("scene parameter {}={} is not a whole number in "
+                    "[{}, {}]",
+                    p.name, text, format_value(p.min), format_value(p.max)));
   return value;
 }
 
@@ -98,7 +109,8 @@ Scene make_scene(std::string_view spec) {
     if (p == it->params.end())
       throw std::invalid_argument(fmt::format("scene '{}' has no parameter '{}'", name, key));
     if (eq == std::string_view::npos)
-      throw std::invalid_argument(fmt::format("scene parameter '{}' needs a value: {}=N", key, key));
+      throw std::invalid_argument(
+          fmt::format("scene parameter '{}' needs a value: {}=N", key, key));
     params[key] = parse_value(name, *p, item.substr(eq + 1));
   }
   Scene scene = it->build(params);

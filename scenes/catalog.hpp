@@ -49,5 +49,6 @@ Scene make_scene(std::string_view spec);
 
 #define OIT_SCENE_CONCAT2(a, b) a##b
 #define OIT_SCENE_CONCAT(a, b) OIT_SCENE_CONCAT2(a, b)
-#define OIT_REGISTER_SCENE(...) \
-  static const bool OIT_SCENE_CONCAT(oit_scene_registered_, __LINE__) = ::oit::register_scene(__VA_ARGS__)
+#define OIT_REGISTER_SCENE(...)                                         \
+  static const bool OIT_SCENE_CONCAT(oit_scene_registered_, __LINE__) = \
+      ::oit::register_scene(__VA_ARGS__)

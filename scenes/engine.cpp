@@ -19,7 +19,10 @@ Scene build_particles(const SceneParams& p) {
   const int count = int(p.at("count"));
   const float alpha = float(p.at("alpha")), size = float(p.at("size"));
   Scene s;
-  s.camera = {.eye = {0, 0.4f, 4.0f}, .target = {0, 0.2f, 0}, .fov_y = 0.8f, .z_near = 0.1f,
+  s.camera = {.eye = {0, 0.4f, 4.0f},
+              .target = {0, 0.2f, 0},
+              .fov_y = 0.8f,
+              .z_near = 0.1f,
               .z_far = 20.0f};
   const Vec3 forward = normalize(s.camera.target - s.camera.eye);
   const Vec3 right = normalize(cross(forward, s.camera.up)), up = cross(right, forward);
@@ -66,8 +69,8 @@ Scene build_foliage(const SceneParams& p) {
   for (int i = 0; i < count; ++i) {
     const float yaw = rng.uniform(0, 6.2832f), lean = rng.uniform(0.1f, 0.7f);
     const Vec3 base{rng.uniform(-0.4f, 0.4f), 0, rng.uniform(-0.4f, 0.4f)};
-    const Vec3 along = normalize({std::sin(lean) * std::cos(yaw), std::cos(lean),
-                                  std::sin(lean) * std::sin(yaw)});
+    const Vec3 along =
+        normalize({std::sin(lean) * std::cos(yaw), std::cos(lean), std::sin(lean) * std::sin(yaw)});
     const Vec3 across = normalize(cross(along, {std::cos(yaw + 1.3f), 0, std::sin(yaw + 1.3f)}));
     const float length = rng.uniform(0.8f, 1.6f), width = rng.uniform(0.03f, 0.08f);
     append_quad(groups[size_t(i % kGroups)], base + along * (0.5f * length), across * width,
@@ -89,8 +92,8 @@ Scene build_glass(const SceneParams& p) {
   Random rng(23);
   const uint32_t pane = add_material(
       s, {.name = "glass", .color = {0.75f, 0.88f, 0.95f}, .alpha = alpha, .transparent = true});
-  add_box(s, add_material(s, {.name = "stand", .color = {0.35f, 0.25f, 0.2f}}), {-1.1f, -0.1f, -0.7f},
-          {1.1f, 0.0f, 0.7f}, "stand");
+  add_box(s, add_material(s, {.name = "stand", .color = {0.35f, 0.25f, 0.2f}}),
+          {-1.1f, -0.1f, -0.7f}, {1.1f, 0.0f, 0.7f}, "stand");
   for (int i = 0; i < count; ++i) {
     const uint32_t m = add_material(s, {.name = "content" + std::to_string(i),
                                         .color = hue(float(i) / float(count)),

@@ -1,8 +1,8 @@
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cctype>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "scenes/geometry.hpp"
 #include "scenes/loaders.hpp"
@@ -30,8 +30,8 @@ Scene load_scene_file(const std::filesystem::path& path) {
   Scene s;
   if (e == ".ply") {
     Mesh mesh = read_ply_mesh(path);
-    mesh.material = add_material(s, {.name = "ply", .color = {0.35f, 0.75f, 0.95f}, .alpha = 0.5f,
-                                     .transparent = true});
+    mesh.material = add_material(
+        s, {.name = "ply", .color = {0.35f, 0.75f, 0.95f}, .alpha = 0.5f, .transparent = true});
     s.meshes.push_back(std::move(mesh));
     frame_camera(s, s.bounds());
   } else {

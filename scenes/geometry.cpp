@@ -6,7 +6,8 @@
 namespace oit {
 
 Vec3 hue(float h) {
-  const float r = std::fabs(h * 6 - 3) - 1, g = 2 - std::fabs(h * 6 - 2), b = 2 - std::fabs(h * 6 - 4);
+  const float r = std::fabs(h * 6 - 3) - 1, g = 2 - std::fabs(h * 6 - 2),
+              b = 2 - std::fabs(h * 6 - 4);
   auto c = [](float v) { return 0.15f + 0.8f * std::fmin(std::fmax(v, 0.0f), 1.0f); };
   return {c(r), c(g), c(b)};
 }
@@ -14,8 +15,8 @@ Vec3 hue(float h) {
 void append_quad(Mesh& mesh, Vec3 c, Vec3 u, Vec3 v) {
   const Vec3 n = normalize(cross(u, v));
   const uint32_t b = uint32_t(mesh.vertices.size());
-  mesh.vertices.insert(mesh.vertices.end(), {{c - u - v, n}, {c + u - v, n}, {c + u + v, n},
-                                             {c - u + v, n}});
+  mesh.vertices.insert(mesh.vertices.end(),
+                       {{c - u - v, n}, {c + u - v, n}, {c + u + v, n}, {c - u + v, n}});
   mesh.indices.insert(mesh.indices.end(), {b, b + 1, b + 2, b, b + 2, b + 3});
 }
 

@@ -1,12 +1,12 @@
 // glTF 2.0 scenes through tinygltf. Accessors are checked against their buffers before they are
 // read: tinygltf parses the JSON but leaves ranges to the caller.
+#include <fmt/format.h>
+#include <tiny_gltf.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
-
-#include <fmt/format.h>
-#include <tiny_gltf.h>
 
 #include "scenes/geometry.hpp"
 #include "scenes/loaders.hpp"
@@ -42,7 +42,8 @@ View accessor_view(const Context& c, int index, int type, std::initializer_list<
   if (std::find(components.begin(), components.end(), a.componentType) == components.end())
     c.fail(fmt::format("accessor {} has an unsupported component type {}", index, a.componentType));
   if (a.sparse.isSparse) c.fail(fmt::format("accessor {} is sparse (not supported)", index));
-  if (a.count > kMaxElements) c.fail(fmt::format("accessor {} has an absurd count {}", index, a.count));
+  if (a.count > kMaxElements)
+    c.fail(fmt::format("accessor {} has an absurd count {}", index, a.count));
   if (a.bufferView < 0 || size_t(a.bufferView) >= m.bufferViews.size())
     c.fail(fmt::format("accessor {} has no buffer view", index));
   const tinygltf::BufferView& v = m.bufferViews[a.bufferView];
@@ -54,9 +55,10 @@ View accessor_view(const Context& c, int index, int type, std::initializer_list<
   const size_t stride = v.byteStride ? v.byteStride : element;
   const uint64_t span = a.count ? uint64_t(a.byteOffset) + stride * (a.count - 1) + element : 0;
   if (stride < element || v.byteOffset + v.byteLength > b.data.size() || span > v.byteLength)
-    c.fail(fmt::format("accessor {} reaches past its buffer ({} bytes needed, {} in the view, {} "
-                       "in the buffer)",
-                       index, span, v.byteLength, b.data.size()));
+    c.fail(
+        fmt::format("accessor {} reaches past its buffer ({} bytes needed, {} in the view, {} "
+                    "in the buffer)",
+                    index, span, v.byteLength, b.data.size()));
   return {b.data.data() + v.byteOffset + a.byteOffset, stride, a.count};
 }
 
@@ -72,9 +74,12 @@ Mat4 node_matrix(const tinygltf::Node& n) {
   if (n.rotation.size() == 4) {
     const float x = float(n.rotation[0]), y = float(n.rotation[1]), z = float(n.rotation[2]),
                 w = float(n.rotation[3]);
-    r.at(0, 0) = 1 - 2 * (y * y + z * z), r.at(0, 1) = 2 * (x * y - z * w), r.at(0, 2) = 2 * (x * z + y * w);
-    r.at(1, 0) = 2 * (x * y + z * w), r.at(1, 1) = 1 - 2 * (x * x + z * z), r.at(1, 2) = 2 * (y * z - x * w);
-    r.at(2, 0) = 2 * (x * z - y * w), r.at(2, 1) = 2 * (y * z + x * w), r.at(2, 2) = 1 - 2 * (x * x + y * y);
+    r.at(0, 0) = 1 - 2 * (y * y + z * z), r.at(0, 1) = 2 * (x * y - z * w),
+            r.at(0, 2) = 2 * (x * z + y * w);
+    r.at(1, 0) = 2 * (x * y + z * w), r.at(1, 1) = 1 - 2 * (x * x + z * z),
+            r.at(1, 2) = 2 * (y * z - x * w);
+    r.at(2, 0) = 2 * (x * z - y * w), r.at(2, 1) = 2 * (y * z + x * w),
+            r.at(2, 2) = 1 - 2 * (x * x + y * y);
   }
   if (n.scale.size() == 3) s = scale({float(n.scale[0]), float(n.scale[1]), float(n.scale[2])});
   return t * r * s;
@@ -116,9 +121,10 @@ struct Loader {
     for (int r : roots) {
       total = std::min(total + claimed_triangles(r, 0), kTriangleBudget + 1);
       if (total > kTriangleBudget)
-        c.fail(fmt::format("node {} takes the scene past its budget of {} triangles (node "
-                           "instancing?)",
-                           r, kTriangleBudget));
+        c.fail(
+            fmt::format("node {} takes the scene past its budget of {} triangles (node "
+                        "instancing?)",
+                        r, kTriangleBudget));
     }
   }
 
@@ -128,7 +134,8 @@ struct Loader {
         default_material = int(add_material(scene, {.name = "default", .color = {1, 1, 1}}));
       return uint32_t(default_material);
     }
-    if (size_t(index) >= c.model.materials.size()) c.fail(fmt::format("material {} does not exist", index));
+    if (size_t(index) >= c.model.materials.size())
+      c.fail(fmt::format("material {} does not exist", index));
     if (material_of[index] >= 0) return uint32_t(material_of[index]);
     const tinygltf::Material& m = c.model.materials[index];
     const auto& f = m.pbrMetallicRoughness.baseColorFactor;
@@ -138,18 +145,20 @@ struct Loader {
       mat.transparent = true;
       mat.alpha = f.size() == 4 ? float(f[3]) : 1.0f;
     }
-    if (!(mat.alpha >= 0 && mat.alpha <= 1)) c.fail(fmt::format("material {} has alpha {}", index, mat.alpha));
+    if (!(mat.alpha >= 0 && mat.alpha <= 1))
+      c.fail(fmt::format("material {} has alpha {}", index, mat.alpha));
     material_of[index] = int(add_material(scene, mat));
     return uint32_t(material_of[index]);
   }
 
   void primitive(const tinygltf::Primitive& p, const Mat4& world, const std::string& name) {
     if (p.mode != TINYGLTF_MODE_TRIANGLES && p.mode != -1)
-      c.fail(fmt::format("mesh '{}' has primitive mode {}; only triangles are supported", name, p.mode));
+      c.fail(fmt::format("mesh '{}' has primitive mode {}; only triangles are supported", name,
+                         p.mode));
     const auto pos = p.attributes.find("POSITION");
     if (pos == p.attributes.end()) c.fail(fmt::format("mesh '{}' has no POSITION", name));
-    const View positions = accessor_view(c, pos->second, TINYGLTF_TYPE_VEC3,
-                                         {TINYGLTF_COMPONENT_TYPE_FLOAT});
+    const View positions =
+        accessor_view(c, pos->second, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT});
     Mesh mesh{.name = name, .material = material(p.material)};
     mesh.vertices.resize(positions.count);
     for (size_t i = 0; i < positions.count; ++i) {
@@ -160,40 +169,51 @@ struct Loader {
       mesh.vertices[i].position = {v[0], v[1], v[2]};
     }
     if (p.indices >= 0) {
-      const View idx = accessor_view(c, p.indices, TINYGLTF_TYPE_SCALAR,
-                                     {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT});
+      const View idx = accessor_view(
+          c, p.indices, TINYGLTF_TYPE_SCALAR,
+          {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+           TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT});
       const int type = c.model.accessors[p.indices].componentType;
       for (size_t i = 0; i < idx.count; ++i) {
         const unsigned char* e = idx.data + i * idx.stride;
         uint32_t v = 0;
-        if (type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) v = *e;
-        else if (type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) { uint16_t s; std::memcpy(&s, e, 2); v = s; }
-        else std::memcpy(&v, e, 4);
+        if (type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE)
+          v = *e;
+        else if (type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
+          uint16_t s;
+          std::memcpy(&s, e, 2);
+          v = s;
+        } else
+          std::memcpy(&v, e, 4);
         if (v >= positions.count)
-          c.fail(fmt::format("mesh '{}' has index {} past its {} vertices", name, v, positions.count));
+          c.fail(
+              fmt::format("mesh '{}' has index {} past its {} vertices", name, v, positions.count));
         mesh.indices.push_back(v);
       }
     } else {
       for (uint32_t i = 0; i < positions.count; ++i) mesh.indices.push_back(i);
     }
-    if (mesh.indices.size() % 3) c.fail(fmt::format("mesh '{}' has {} indices, not whole triangles", name, mesh.indices.size()));
+    if (mesh.indices.size() % 3)
+      c.fail(
+          fmt::format("mesh '{}' has {} indices, not whole triangles", name, mesh.indices.size()));
     compute_smooth_normals(mesh);  // flat-shaded imports would need NORMAL; smooth is enough here
     transform_mesh(mesh, world);
     scene.meshes.push_back(std::move(mesh));
   }
 
   void node(int index, const Mat4& parent) {
-    if (index < 0 || size_t(index) >= c.model.nodes.size()) c.fail(fmt::format("node {} does not exist", index));
+    if (index < 0 || size_t(index) >= c.model.nodes.size())
+      c.fail(fmt::format("node {} does not exist", index));
     if (++depth > 64) c.fail("node hierarchy deeper than 64 (a cycle?)");
     const tinygltf::Node& n = c.model.nodes[index];
     const Mat4 world = parent * node_matrix(n);
     if (n.mesh >= 0) {
-      if (size_t(n.mesh) >= c.model.meshes.size()) c.fail(fmt::format("node {} uses mesh {} that does not exist", index, n.mesh));
+      if (size_t(n.mesh) >= c.model.meshes.size())
+        c.fail(fmt::format("node {} uses mesh {} that does not exist", index, n.mesh));
       const tinygltf::Mesh& m = c.model.meshes[n.mesh];
       for (size_t p = 0; p < m.primitives.size(); ++p)
-        primitive(m.primitives[p], world, fmt::format("{}#{}", m.name.empty() ? fmt::format("mesh{}", n.mesh) : m.name, p));
+        primitive(m.primitives[p], world,
+                  fmt::format("{}#{}", m.name.empty() ? fmt::format("mesh{}", n.mesh) : m.name, p));
     }
     if (n.camera >= 0 && !have_camera && size_t(n.camera) < c.model.cameras.size() &&
         c.model.cameras[n.camera].type == "perspective") {

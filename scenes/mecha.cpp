@@ -66,10 +66,10 @@ Scene build_mecha(const SceneParams& params) {
 
 }  // namespace
 
-OIT_REGISTER_SCENE({.name = "mecha",
-                    .summary = "procedural robots at the talk's Mecha scale (602K tris, 254K transparent)",
-                    .params = {{"units", 32, 1, 256, "robots; 32 gives the talk's triangle counts",
-                                kInteger}},
-                    .build = build_mecha});
+OIT_REGISTER_SCENE(
+    {.name = "mecha",
+     .summary = "procedural robots at the talk's Mecha scale (602K tris, 254K transparent)",
+     .params = {{"units", 32, 1, 256, "robots; 32 gives the talk's triangle counts", kInteger}},
+     .build = build_mecha});
 
 }  // namespace oit

@@ -10,8 +10,7 @@
 
 namespace oit {
 
-void vary_material(Scene& scene, uint32_t material, float hue, float hue_turns,
-                   float alpha_swing) {
+void vary_material(Scene& scene, uint32_t material, float hue, float hue_turns, float alpha_swing) {
   Bounds b;
   for (const Mesh& m : scene.meshes) {
     if (m.material != material) continue;
@@ -95,7 +94,8 @@ void apply_order(Scene& scene, Order order, uint64_t seed) {
         for (int k = 0; k < 3; ++k) c = c + mesh.vertices[mesh.indices[3 * t + k]].position;
         key[t] = sign * distance_to(eye, c * (1.0f / 3.0f));
       }
-      std::stable_sort(tris.begin(), tris.end(), [&](size_t a, size_t b) { return key[a] < key[b]; });
+      std::stable_sort(tris.begin(), tris.end(),
+                       [&](size_t a, size_t b) { return key[a] < key[b]; });
     }
     permute_triangles(mesh, tris);
   }

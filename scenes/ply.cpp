@@ -1,17 +1,17 @@
 // A strict PLY reader: ASCII and binary (both byte orders); no PLY library is packaged for C++
 // in Debian. Counts are checked against the file size before anything is allocated.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <bit>
-#include <limits>
-#include <optional>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "scenes/geometry.hpp"
 #include "scenes/loaders.hpp"
@@ -69,7 +69,11 @@ class Reader {
     pos_ += size;
     if ((format_ == Format::kBig) != (std::endian::native == std::endian::big))
       std::reverse(b, b + size);
-    auto as = [&]<class T>(T) { T v; std::memcpy(&v, b, sizeof(T)); return double(v); };
+    auto as = [&]<class T>(T) {
+      T v;
+      std::memcpy(&v, b, sizeof(T));
+      return double(v);
+    };
     if (type == "char" || type == "int8") return as(int8_t{});
     if (type == "uchar" || type == "uint8") return as(uint8_t{});
     if (type == "short" || type == "int16") return as(int16_t{});
@@ -137,10 +141,14 @@ Mesh read_ply_mesh(const std::filesystem::path& path) {
     if (key == "format") {
       std::string f;
       words >> f;
-      if (f == "ascii") format = Format::kAscii;
-      else if (f == "binary_little_endian") format = Format::kLittle;
-      else if (f == "binary_big_endian") format = Format::kBig;
-      else fail(fmt::format("unknown format '{}'", f));
+      if (f == "ascii")
+        format = Format::kAscii;
+      else if (f == "binary_little_endian")
+        format = Format::kLittle;
+      else if (f == "binary_big_endian")
+        format = Format::kBig;
+      else
+        fail(fmt::format("unknown format '{}'", f));
     } else if (key == "element") {
       Element e;
       std::string count;
@@ -154,8 +162,10 @@ Mesh read_ply_mesh(const std::filesystem::path& path) {
       Property p;
       std::string type;
       words >> type;
-      if (type == "list") words >> p.count_type >> p.type >> p.name;
-      else p.type = type, words >> p.name;
+      if (type == "list")
+        words >> p.count_type >> p.type >> p.name;
+      else
+        p.type = type, words >> p.name;
       if (type_size(p.type) == 0 || (!p.count_type.empty() && type_size(p.count_type) == 0))
         fail(fmt::format("property '{}' has an unknown type", p.name));
       elements.back().properties.push_back(std::move(p));
@@ -167,7 +177,8 @@ Mesh read_ply_mesh(const std::filesystem::path& path) {
   // and a separator), so a count the file cannot hold is refused here, not by the allocator.
   const uint64_t bytes = data.size() - body;
   for (const Element& e : elements) {
-    const uint64_t min_item = std::max<uint64_t>(1, e.properties.size()) * (*format == Format::kAscii ? 2 : 1);
+    const uint64_t min_item =
+        std::max<uint64_t>(1, e.properties.size()) * (*format == Format::kAscii ? 2 : 1);
     if (e.count > bytes / min_item + 1)
       fail(fmt::format("element '{}' declares {} items but the data has only {} bytes", e.name,
                        e.count, bytes));

@@ -8,14 +8,24 @@ namespace {
 
 Scene build_quads(const SceneParams&) {
   Scene s;
-  s.camera = {.eye = {0.0f, 1.7f, 5.2f}, .target = {0.0f, 0.9f, 0.0f}, .fov_y = 0.9f,
-              .z_near = 0.5f, .z_far = 40.0f};
+  s.camera = {.eye = {0.0f, 1.7f, 5.2f},
+              .target = {0.0f, 0.9f, 0.0f},
+              .fov_y = 0.9f,
+              .z_near = 0.5f,
+              .z_far = 40.0f};
   const uint32_t ground = add_material(s, {.name = "ground", .color = {0.55f, 0.52f, 0.48f}});
   const uint32_t pillar = add_material(s, {.name = "pillar", .color = {0.35f, 0.40f, 0.55f}});
   add_quad(s, ground, {0, 0, 0}, {12, 0, 0}, {0, 0, -12}, "ground");
   add_box(s, pillar, {0.9f, 0.0f, 0.2f}, {1.5f, 2.2f, 0.8f}, "pillar");
 
-  struct Q { Vec3 color; float alpha; Vec3 center; Vec3 axis; float angle; float w, h; };
+  struct Q {
+    Vec3 color;
+    float alpha;
+    Vec3 center;
+    Vec3 axis;
+    float angle;
+    float w, h;
+  };
   // Listed far to near and back again, so draw order is not depth order.
   const Q quads[] = {
       {{0.95f, 0.20f, 0.15f}, 0.55f, {-0.6f, 1.0f, -1.2f}, {0, 1, 0}, 0.35f, 1.2f, 0.8f},
@@ -30,9 +40,10 @@ Scene build_quads(const SceneParams&) {
   };
   int i = 0;
   for (const Q& q : quads) {
-    const uint32_t m = add_material(
-        s, {.name = "glass" + std::to_string(i), .color = q.color, .alpha = q.alpha,
-            .transparent = true});
+    const uint32_t m = add_material(s, {.name = "glass" + std::to_string(i),
+                                        .color = q.color,
+                                        .alpha = q.alpha,
+                                        .transparent = true});
     const Mat4 r = rotate(q.axis, q.angle);
     add_quad(s, m, q.center, r.transform_vector({q.w, 0, 0}), r.transform_vector({0, q.h, 0}),
              "quad" + std::to_string(i));

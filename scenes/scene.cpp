@@ -1,10 +1,10 @@
 #include "scenes/scene.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 namespace oit {
 
@@ -49,8 +49,8 @@ void Scene::validate() const {
       throw std::runtime_error(
           fmt::format("mesh '{}' uses material {} of {}", m.name, m.material, materials.size()));
     if (m.indices.size() % 3 != 0)
-      throw std::runtime_error(fmt::format("mesh '{}' has {} indices, not a multiple of 3", m.name,
-                                           m.indices.size()));
+      throw std::runtime_error(
+          fmt::format("mesh '{}' has {} indices, not a multiple of 3", m.name, m.indices.size()));
     for (uint32_t i : m.indices)
       if (i >= m.vertices.size())
         throw std::runtime_error(fmt::format("mesh '{}' has index {} past its {} vertices", m.name,
@@ -63,8 +63,8 @@ void Scene::validate() const {
   }
   for (const Material& mat : materials)
     if (!(mat.alpha >= 0.0f && mat.alpha <= 1.0f))
-      throw std::runtime_error(fmt::format("material '{}' has alpha {} outside [0, 1]", mat.name,
-                                           mat.alpha));
+      throw std::runtime_error(
+          fmt::format("material '{}' has alpha {} outside [0, 1]", mat.name, mat.alpha));
 }
 
 uint32_t add_material(Scene& scene, Material material) {
@@ -91,10 +91,10 @@ size_t add_box(Scene& scene, uint32_t material, Vec3 lo, Vec3 hi, std::string na
       Vec3 fc = c + n;
       Vec3 nn = normalize(n);
       uint32_t base = static_cast<uint32_t>(mesh.vertices.size());
-      mesh.vertices.insert(mesh.vertices.end(),
-                           {{fc - u - v, nn}, {fc + u - v, nn}, {fc + u + v, nn}, {fc - u + v, nn}});
-      mesh.indices.insert(mesh.indices.end(),
-                          {base, base + 1, base + 2, base, base + 2, base + 3});
+      mesh.vertices.insert(
+          mesh.vertices.end(),
+          {{fc - u - v, nn}, {fc + u - v, nn}, {fc + u + v, nn}, {fc - u + v, nn}});
+      mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
     }
   scene.meshes.push_back(std::move(mesh));
   return scene.meshes.size() - 1;

@@ -91,7 +91,8 @@ Scene build_teapot(const SceneParams& params) {
 
 OIT_REGISTER_SCENE({.name = "teapot",
                     .summary = "the Utah teapot from Newell's Bezier patches, transparent",
-                    .params = {{"tess", 10, 1, 64, "grid per patch: 64 x tess^2 triangles", kInteger}},
+                    .params = {{"tess", 10, 1, 64, "grid per patch: 64 x tess^2 triangles",
+                                kInteger}},
                     .build = build_teapot});
 
 }  // namespace oit

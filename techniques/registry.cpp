@@ -1,11 +1,11 @@
-#include "techniques/technique.hpp"
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <charconv>
 #include <stdexcept>
 #include <string_view>
 
-#include <fmt/format.h>
+#include "techniques/technique.hpp"
 
 namespace oit {
 
@@ -38,14 +38,17 @@ std::string resolve_shader(const Gpu& gpu, const TechniqueSetup& setup, const st
   if (setup.extent.samples == 1) return folder + "/resolve.frag";
   if (setup.knobs.at("per_pixel_resolve") != 0) return folder + "/resolve_pixel.frag";
   if (!gpu.physical().getFeatures().sampleRateShading)
-    throw DeviceError(fmt::format("per-sample resolve needs sampleRateShading, which {} lacks "
-                                  "(per_pixel_resolve=1 does without)", gpu.info().name));
+    throw DeviceError(
+        fmt::format("per-sample resolve needs sampleRateShading, which {} lacks "
+                    "(per_pixel_resolve=1 does without)",
+                    gpu.info().name));
   return folder + "/resolve_sample.frag";
 }
 
 void require_single_sample(const TechniqueSetup& setup, const std::string& why) {
   if (setup.extent.samples > 1)
-    throw UnsupportedError(fmt::format("not supported at {} samples: {}", setup.extent.samples, why));
+    throw UnsupportedError(
+        fmt::format("not supported at {} samples: {}", setup.extent.samples, why));
 }
 namespace {
 
@@ -60,9 +63,12 @@ const std::vector<TechniqueInfo>& technique_registry() { return registry(); }
 
 std::string to_string(TechniqueKind kind) {
   switch (kind) {
-    case TechniqueKind::kExact: return "exact";
-    case TechniqueKind::kApproximate: return "approximate";
-    case TechniqueKind::kBaseline: return "baseline";
+    case TechniqueKind::kExact:
+      return "exact";
+    case TechniqueKind::kApproximate:
+      return "approximate";
+    case TechniqueKind::kBaseline:
+      return "baseline";
   }
   return "unknown";
 }
@@ -87,10 +93,10 @@ std::vector<std::string> select_techniques(const std::string& selector) {
   std::vector<std::string> out;
   const auto starts = [&](std::string_view p) { return selector.rfind(p, 0) == 0; };
   for (const TechniqueInfo& t : registry()) {
-    const bool chosen = selector == "*"                ? true
-                        : starts("tag:")   ? t.has_tag(selector.substr(4))
-                        : starts("kind:")  ? to_string(t.kind) == selector.substr(5)
-                                           : t.name == selector;
+    const bool chosen = selector == "*"   ? true
+                        : starts("tag:")  ? t.has_tag(selector.substr(4))
+                        : starts("kind:") ? to_string(t.kind) == selector.substr(5)
+                                          : t.name == selector;
     if (chosen) out.push_back(t.name);
   }
   if (out.empty()) {
@@ -107,8 +113,9 @@ bool register_technique(TechniqueInfo info) {
   for (const TechniqueInfo& t : r)
     if (t.name == info.name)
       throw std::logic_error(fmt::format("technique '{}' is registered twice", info.name));
-  auto at = std::lower_bound(r.begin(), r.end(), info.name,
-                             [](const TechniqueInfo& t, const std::string& n) { return t.name < n; });
+  auto at =
+      std::lower_bound(r.begin(), r.end(), info.name,
+                       [](const TechniqueInfo& t, const std::string& n) { return t.name < n; });
   r.insert(at, std::move(info));
   return true;
 }
@@ -143,7 +150,8 @@ Knobs resolve_knobs(const TechniqueInfo& info, const Knobs& given) {
 
 std::string knob_string(const Knobs& knobs) {
   std::string s;
-  for (const auto& [name, value] : knobs) s += fmt::format("{}{}:{}", s.empty() ? "" : "/", name, value);
+  for (const auto& [name, value] : knobs)
+    s += fmt::format("{}{}:{}", s.empty() ? "" : "/", name, value);
   return s;
 }
 

@@ -1,6 +1,7 @@
 // The interface every OIT technique implements, and the registry that names them. A technique
-// owns its GPU memory (made through the harness's ledger, which counts it), records its passes inside named timer scopes, and reports what it
-// stored and what it lost. Adding one touches its own folder and shaders, nothing else.
+// owns its GPU memory (made through the harness's ledger, which counts it), records its passes
+// inside named timer scopes, and reports what it stored and what it lost. Adding one touches its
+// own folder and shaders, nothing else.
 #pragma once
 
 #include <cstdint>
@@ -55,7 +56,7 @@ struct TechniqueStats {
   // Of the stored, those composited in an order the method cannot control (equal depths that
   // blend in arrival order): the image may differ from an ordered composite there.
   uint64_t unordered = 0;
-  uint32_t passes = 0;     // geometry passes over the transparent scene
+  uint32_t passes = 0;  // geometry passes over the transparent scene
   // Bytes allocated ahead for fragments that did not come (unused nodes, slots, array): the
   // allocation less this is what the stored fragments and the per-pixel state need.
   uint64_t unneeded_bytes = 0;
@@ -114,7 +115,7 @@ struct TechniqueInfo {
   bool has_tag(const std::string& tag) const;
 };
 
-const std::vector<TechniqueInfo>& technique_registry();  // sorted by name
+const std::vector<TechniqueInfo>& technique_registry();        // sorted by name
 const TechniqueInfo& find_technique(const std::string& name);  // throws std::invalid_argument
 // The technique tagged "reference" (exactly one), and its kind's baseline (the first registered
 // technique of kind baseline, which order sensitivity measures).
@@ -136,8 +137,8 @@ std::string knob_string(const Knobs& knobs);
 #define OIT_TECHNIQUE_CONCAT(a, b) OIT_TECHNIQUE_CONCAT2(a, b)
 // OIT_REGISTER_TECHNIQUE(LinkedList, {.name = "linked-list", .summary = "...", ...}): a
 // TechniqueInfo whose `create` (when not given) makes a Class.
-#define OIT_REGISTER_TECHNIQUE(Class, ...)                                                \
-  static const bool OIT_TECHNIQUE_CONCAT(oit_technique_registered_, __LINE__) =          \
+#define OIT_REGISTER_TECHNIQUE(Class, ...)                                      \
+  static const bool OIT_TECHNIQUE_CONCAT(oit_technique_registered_, __LINE__) = \
       ::oit::register_technique(::oit::with_factory<Class>(::oit::TechniqueInfo __VA_ARGS__))
 
 namespace oit {

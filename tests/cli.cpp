@@ -4,9 +4,8 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace {
 
@@ -35,8 +34,10 @@ TEST(CliTest, ListShowsTechniquesScenesAndKnobs) {
 
 TEST(CliTest, RenderWritesAnImageAndOneJsonLine) {
   const auto png = std::filesystem::temp_directory_path() / "oitbench_cli_q.png";
-  const Output o = run("render --scene quads --technique linked-list --width 160 --height 120 "
-                       "--validate --json --out " + png.string());
+  const Output o =
+      run("render --scene quads --technique linked-list --width 160 --height 120 "
+          "--validate --json --out " +
+          png.string());
   ASSERT_EQ(o.status, 0) << o.text;
   const auto j = nlohmann::json::parse(o.text);
   EXPECT_EQ(j["scene"], "quads");

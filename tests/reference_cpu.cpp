@@ -1,8 +1,7 @@
 // The GPU reference (linked-list, exact) against the independent CPU rasterizer.
-#include "reference/cpu_rasterizer.hpp"
-
 #include <cctype>
 
+#include "reference/cpu_rasterizer.hpp"
 #include "scenes/catalog.hpp"
 #include "tests/gpu_test.hpp"
 
@@ -66,8 +65,11 @@ INSTANTIATE_TEST_SUITE_P(TalkScenes, OrderSensitivityTest, ::testing::Values("te
 TEST_P(OrderSensitivityTest, UnsortedBlendingIsVisiblyWrongOnAFifthOfCoveredPixels) {
   const Extent extent{256, 192};
   const CpuFrame cpu = render_cpu_reference(make_scene(GetParam()), extent.width, extent.height);
-  const Result r = runner().run({.scene = GetParam(), .technique = "unsorted-blend",
-                                 .extent = extent, .warmup = 0, .frames = 1});
+  const Result r = runner().run({.scene = GetParam(),
+                                 .technique = "unsorted-blend",
+                                 .extent = extent,
+                                 .warmup = 0,
+                                 .frames = 1});
   const ImageError e = compare_images(r.image, cpu.image);
   const double covered = double(r.scene_stats.covered_pixels);
   std::cout << GetParam() << ": unsorted blending off on " << e.pixels_over << " of " << covered

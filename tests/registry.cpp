@@ -18,14 +18,18 @@ bool pass_matches(const std::string& declared, const std::string& name) {
 
 TEST_F(GpuTest, EveryTechniqueRecordsThePassesItRegisters) {
   for (const TechniqueInfo& t : technique_registry()) {
-    const Result r = runner().run({.scene = "quads", .technique = t.name,
-                                   .extent = {64, 48}, .warmup = 0, .frames = 1,
+    const Result r = runner().run({.scene = "quads",
+                                   .technique = t.name,
+                                   .extent = {64, 48},
+                                   .warmup = 0,
+                                   .frames = 1,
                                    .compare = false});
     ASSERT_FALSE(r.passes.empty()) << t.name;
     EXPECT_EQ(r.passes.front().name, "opaque") << t.name;  // the harness's
     for (size_t i = 1; i < r.passes.size(); ++i)
-      EXPECT_TRUE(std::any_of(t.passes.begin(), t.passes.end(),
-                              [&](const std::string& d) { return pass_matches(d, r.passes[i].name); }))
+      EXPECT_TRUE(
+          std::any_of(t.passes.begin(), t.passes.end(),
+                      [&](const std::string& d) { return pass_matches(d, r.passes[i].name); }))
           << t.name << " records '" << r.passes[i].name << "', which it does not register";
     for (const std::string& d : t.passes)
       EXPECT_TRUE(std::any_of(r.passes.begin(), r.passes.end(),
@@ -67,9 +71,9 @@ TEST(Registry, SuitesSelectByStarTagAndKind) {
   // The smoke suite runs every technique; the knobs suite sweeps every registered value.
   const Suite smoke = load_suite("smoke");
   for (const std::string& name : all)
-    EXPECT_TRUE(std::any_of(smoke.entries.begin(), smoke.entries.end(),
-                            [&](const BenchEntry& e) { return e.technique == name; }))
-        << name;
+    EXPECT_TRUE(std::any_of(smoke.entries.begin(), smoke.entries.end(), [&](const BenchEntry& e) {
+      return e.technique == name;
+    })) << name;
   const Suite knobs = load_suite("knobs");
   for (const TechniqueInfo& t : technique_registry())
     for (const Knob& k : t.knobs)

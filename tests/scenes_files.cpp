@@ -21,7 +21,8 @@ TEST(SceneFilesTest, EveryBadFileGivesAClearErrorNamingIt) {
       ADD_FAILURE() << path << " loaded without an error";
     } catch (const std::runtime_error& e) {
       const std::string message = e.what();
-      EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << "message does not start with the file: " << message;
+      EXPECT_EQ(message.rfind(path + ": ", 0), 0u)
+          << "message does not start with the file: " << message;
       EXPECT_GT(message.size(), path.size() + 8) << "no problem named: " << message;
       std::cout << message << "\n";
     }

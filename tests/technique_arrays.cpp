@@ -1,10 +1,9 @@
 // The array techniques and the aggregated counter against the linked-list reference.
-#include "tests/gpu_test.hpp"
-
 #include <cctype>
 
 #include "reference/cpu_rasterizer.hpp"
 #include "scenes/catalog.hpp"
+#include "tests/gpu_test.hpp"
 
 namespace oit::test {
 namespace {
@@ -12,17 +11,23 @@ namespace {
 const Extent kExtent{256, 192};
 
 // Every scene that exists, at a size validation layers keep quick.
-const char* const kScenes[] = {"quads",        "teapot",     "dragon:res=4",
-                               "mecha:units=4", "layers:n=24", "intersecting",
-                               "many-draws:count=800", "coplanar", "faint", "dense"};
+const char* const kScenes[] = {
+    "quads",       "teapot",       "dragon:res=4",         "mecha:units=4",
+    "layers:n=24", "intersecting", "many-draws:count=800", "coplanar",
+    "faint",       "dense"};
 
 class ArrayTechniqueTest : public GpuTest, public ::testing::WithParamInterface<const char*> {
  protected:
   std::string scene() const { return GetParam(); }
   Result run(Runner& runner, const std::string& technique, Knobs knobs = {},
              bool reverse = false) const {
-    return runner.run({.scene = scene(), .technique = technique, .knobs = std::move(knobs),
-                       .extent = kExtent, .warmup = 0, .frames = 1, .reverse_order = reverse});
+    return runner.run({.scene = scene(),
+                       .technique = technique,
+                       .knobs = std::move(knobs),
+                       .extent = kExtent,
+                       .warmup = 0,
+                       .frames = 1,
+                       .reverse_order = reverse});
   }
 };
 
@@ -117,8 +122,13 @@ class ResolveCapTest : public GpuTest {
     return excess;
   }
   Result run(const std::string& scene, const std::string& technique, Knobs knobs, Extent e) {
-    return runner().run({.scene = scene, .technique = technique, .knobs = std::move(knobs),
-                         .extent = e, .warmup = 0, .frames = 1, .compare = false});
+    return runner().run({.scene = scene,
+                         .technique = technique,
+                         .knobs = std::move(knobs),
+                         .extent = e,
+                         .warmup = 0,
+                         .frames = 1,
+                         .compare = false});
   }
   // llvmpipe (Mesa 22.3) composites fewer fragments than it should in precalc's pixels a few
   // hundred deep, and in any walk of a few thousand steps (README, notes on lavapipe). Its
@@ -164,8 +174,8 @@ TEST_F(ResolveCapTest, AListLongerThanTheWalkBoundCountsItsUnseenTailAsLost) {
 class PreCalcScanTest : public GpuTest {};
 TEST_F(PreCalcScanTest, ScanIsRightAcrossManyBlocks) {
   // 640x480 has 1200 scan blocks: the block-sum phase runs several chunks with a carry.
-  const Result r = runner().run({.scene = "quads", .technique = "precalc",
-                                 .extent = {640, 480}, .warmup = 0, .frames = 1});
+  const Result r = runner().run(
+      {.scene = "quads", .technique = "precalc", .extent = {640, 480}, .warmup = 0, .frames = 1});
   ASSERT_TRUE(r.error);
   EXPECT_LE(r.error->max, 1.0 / 255.0);
   EXPECT_EQ(r.stats.fragments, r.scene_stats.fragments);

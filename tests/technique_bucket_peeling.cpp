@@ -23,8 +23,13 @@ class BucketPeelingTest : public GpuTest {
  protected:
   Result run(const std::string& scene, const std::string& technique, Knobs knobs = {},
              bool reverse = false) {
-    return runner().run({.scene = scene, .technique = technique, .knobs = std::move(knobs),
-                         .extent = kExtent, .warmup = 0, .frames = 1, .reverse_order = reverse});
+    return runner().run({.scene = scene,
+                         .technique = technique,
+                         .knobs = std::move(knobs),
+                         .extent = kExtent,
+                         .warmup = 0,
+                         .frames = 1,
+                         .reverse_order = reverse});
   }
 };
 

@@ -21,13 +21,12 @@ const Extent kExtent{128, 96};
 // differs); a wrong order or a lost layer spreads over many pixels and fails 99.9% instead.
 constexpr double kMaxError = 0.1;
 
-
 class CpuExactTest : public GpuTest, public ::testing::WithParamInterface<const char*> {};
 
 INSTANTIATE_TEST_SUITE_P(Scenes, CpuExactTest,
                          ::testing::Values("quads", "teapot:tess=4", "layers:n=24", "clustered",
-                                           "intersecting", "many-draws:count=300", "faint",
-                                           "dense", "mecha:units=4", "particles:count=300",
+                                           "intersecting", "many-draws:count=300", "faint", "dense",
+                                           "mecha:units=4", "particles:count=300",
                                            "foliage:count=60", "glass"),
                          [](const auto& info) {
                            std::string n = info.param;
@@ -45,8 +44,12 @@ TEST_P(CpuExactTest, MatchesTheCpuRasterizerWhereNothingIsLost) {
     if (info.kind != TechniqueKind::kExact) continue;
     const std::string& technique = info.name;
     const Knobs knobs = info.lossless.value_or(Knobs{});
-    const Result r = runner().run({.scene = GetParam(), .technique = technique, .knobs = knobs,
-                                   .extent = kExtent, .warmup = 0, .frames = 1,
+    const Result r = runner().run({.scene = GetParam(),
+                                   .technique = technique,
+                                   .knobs = knobs,
+                                   .extent = kExtent,
+                                   .warmup = 0,
+                                   .frames = 1,
                                    .compare = false});
     const ImageError e = compare_images(r.image, cpu.image);
     std::cout << technique << ": " << e.pixels_over << " pixels over 2/255, max " << e.max
@@ -78,9 +81,13 @@ TEST_F(GpuTest, EqualDepthsAreCountedAsTheCpuFindsThem) {
   const uint64_t tied = sum(cpu.tied);
   ASSERT_EQ(tied, 6 * kExtent.pixels());  // three pairs at every pixel
   const auto run = [&](const char* technique) {
-    return runner().run({.scene = scene, .technique = technique,
-                         .knobs = {{"max_passes", 512}}, .extent = kExtent, .warmup = 0,
-                         .frames = 1, .compare = false});
+    return runner().run({.scene = scene,
+                         .technique = technique,
+                         .knobs = {{"max_passes", 512}},
+                         .extent = kExtent,
+                         .warmup = 0,
+                         .frames = 1,
+                         .compare = false});
   };
   const Result dual = run("dual-depth-peeling");
   EXPECT_EQ(dual.stats.unordered, tied);
@@ -89,8 +96,11 @@ TEST_F(GpuTest, EqualDepthsAreCountedAsTheCpuFindsThem) {
   EXPECT_EQ(single.stats.dropped, tied / 2);
   EXPECT_EQ(single.stats.unordered, 0u);
   // Where no depth is tied, nothing is unordered.
-  const Result distinct = runner().run({.scene = "layers:n=6", .technique = "dual-depth-peeling",
-                                        .extent = kExtent, .warmup = 0, .frames = 1,
+  const Result distinct = runner().run({.scene = "layers:n=6",
+                                        .technique = "dual-depth-peeling",
+                                        .extent = kExtent,
+                                        .warmup = 0,
+                                        .frames = 1,
                                         .compare = false});
   EXPECT_EQ(distinct.stats.unordered, 0u);
 }
@@ -101,9 +111,13 @@ TEST_F(GpuTest, EqualDepthsAreCountedAsTheCpuFindsThem) {
 // unordered, so the unordered count lies in (lost, 2 * lost].
 TEST_F(GpuTest, DualDepthPeelingCountsCoplanarTiesThatDepthPeelingLoses) {
   const auto run = [&](const char* technique) {
-    return runner().run({.scene = "coplanar", .technique = technique,
-                         .knobs = {{"max_passes", 512}}, .extent = kExtent, .warmup = 0,
-                         .frames = 1, .compare = false});
+    return runner().run({.scene = "coplanar",
+                         .technique = technique,
+                         .knobs = {{"max_passes", 512}},
+                         .extent = kExtent,
+                         .warmup = 0,
+                         .frames = 1,
+                         .compare = false});
   };
   const Result dual = run("dual-depth-peeling");
   const Result single = run("depth-peeling");

@@ -1,9 +1,8 @@
 // linked-list: order independence, exact drop counts, and refusal of sizes past device limits.
-#include "tests/gpu_test.hpp"
-
 #include "reference/cpu_rasterizer.hpp"
 #include "scenes/catalog.hpp"
 #include "shaders/common/interface.h"
+#include "tests/gpu_test.hpp"
 
 namespace oit::test {
 namespace {
@@ -13,8 +12,13 @@ class LinkedListTest : public GpuTest {};
 const Extent kExtent{256, 192};
 
 Result run_linked_list(Runner& runner, Knobs knobs, bool reverse = false) {
-  return runner.run({.scene = "quads", .technique = "linked-list", .knobs = std::move(knobs),
-                     .extent = kExtent, .warmup = 0, .frames = 1, .reverse_order = reverse});
+  return runner.run({.scene = "quads",
+                     .technique = "linked-list",
+                     .knobs = std::move(knobs),
+                     .extent = kExtent,
+                     .warmup = 0,
+                     .frames = 1,
+                     .reverse_order = reverse});
 }
 
 TEST_F(LinkedListTest, ReversedDrawOrderIsBitIdentical) {
@@ -69,31 +73,35 @@ TEST_F(LinkedListTest, NodeBufferPastTheAllocationLimitIsRefused) {
   // Nodes at 12 bytes past the device's largest single allocation, with indices that still
   // fit 32 bits: refused by the allocator, naming the limit, not by the driver's out-of-memory.
   vk::PhysicalDeviceMaintenance3Properties m3 =
-      gpu().physical()
+      gpu()
+          .physical()
           .getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceMaintenance3Properties>()
           .get<vk::PhysicalDeviceMaintenance3Properties>();
   const uint64_t nodes = m3.maxMemoryAllocationSize / sizeof(shaderio::ListNode) + 1024;
   if (nodes > (1u << 30)) GTEST_SKIP() << "the node_capacity knob stops short of this limit";
   try {
-    runner().run({.scene = "quads", .technique = "linked-list",
-                  .knobs = {{"node_capacity", int(nodes)}}, .extent = {64, 64}, .warmup = 0,
-                  .frames = 1, .compare = false});
+    runner().run({.scene = "quads",
+                  .technique = "linked-list",
+                  .knobs = {{"node_capacity", int(nodes)}},
+                  .extent = {64, 64},
+                  .warmup = 0,
+                  .frames = 1,
+                  .compare = false});
     FAIL() << nodes << " nodes were allocated past maxMemoryAllocationSize";
   } catch (const DeviceError& e) {
-    EXPECT_NE(std::string(e.what()).find("maxMemoryAllocationSize"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("maxMemoryAllocationSize"), std::string::npos) << e.what();
   }
 }
 
 TEST_F(LinkedListTest, TimesEveryPass) {
-  const Result r = runner().run({.scene = "quads", .technique = "linked-list", .extent = kExtent,
-                                 .warmup = 1, .frames = 3});
+  const Result r = runner().run(
+      {.scene = "quads", .technique = "linked-list", .extent = kExtent, .warmup = 1, .frames = 3});
   std::vector<std::string> names;
   for (const PassTime& p : r.passes) names.push_back(p.name);
   // One frame: the frame clock runs from before the first pass to after the last, the passes
   // are parts of it, and what they do not cover is its untimed rest.
-  const Result one = runner().run({.scene = "quads", .technique = "linked-list",
-                                   .extent = kExtent, .warmup = 1, .frames = 1});
+  const Result one = runner().run(
+      {.scene = "quads", .technique = "linked-list", .extent = kExtent, .warmup = 1, .frames = 1});
   double parts = 0;
   for (const PassTime& p : one.passes) parts += p.ms;
   EXPECT_GE(one.gpu_ms, parts);

@@ -23,8 +23,13 @@ std::string test_name(const ::testing::TestParamInfo<const char*>& info) {
 class MsaaTest : public GpuTest, public ::testing::WithParamInterface<const char*> {
  protected:
   Result run(const std::string& technique, Knobs knobs = {}, bool compare = true) {
-    return runner().run({.scene = GetParam(), .technique = technique, .knobs = std::move(knobs),
-                         .extent = kExtent, .warmup = 0, .frames = 1, .compare = compare});
+    return runner().run({.scene = GetParam(),
+                         .technique = technique,
+                         .knobs = std::move(knobs),
+                         .extent = kExtent,
+                         .warmup = 0,
+                         .frames = 1,
+                         .compare = compare});
   }
 };
 
@@ -34,12 +39,12 @@ INSTANTIATE_TEST_SUITE_P(Scenes, MsaaTest,
                          test_name);
 
 TEST_P(MsaaTest, PerSampleResolveMatchesTheCpuRasterizerAtFourSamples) {
-  const CpuFrame cpu = render_cpu_reference(make_scene(GetParam()), kExtent.width,
-                                            kExtent.height, kExtent.samples);
+  const CpuFrame cpu =
+      render_cpu_reference(make_scene(GetParam()), kExtent.width, kExtent.height, kExtent.samples);
   const ImageRGBA8& gpu_image = runner().reference(GetParam(), kExtent);
   const ImageError e = compare_images(gpu_image, cpu.image);
-  std::cout << GetParam() << " at 4 samples, GPU reference vs CPU: max " << e.max * 255
-            << "/255, " << 100 * e.fraction_over << "% pixels over 2/255\n";
+  std::cout << GetParam() << " at 4 samples, GPU reference vs CPU: max " << e.max * 255 << "/255, "
+            << 100 * e.fraction_over << "% pixels over 2/255\n";
   EXPECT_LE(e.fraction_over, 0.005) << "at least 99.5% of pixels within 2/255";
   // Anti-aliased: edges blend, so the image differs from the one-sample one along them.
   const ImageRGBA8& one = runner().reference(GetParam(), {kExtent.width, kExtent.height, 1});
@@ -51,8 +56,8 @@ TEST_P(MsaaTest, PerSampleResolveMatchesTheCpuRasterizerAtFourSamples) {
 }
 
 TEST_P(MsaaTest, DepthComplexityCountsFragmentsWithAVisibleSample) {
-  const CpuFrame cpu = render_cpu_reference(make_scene(GetParam()), kExtent.width,
-                                            kExtent.height, kExtent.samples);
+  const CpuFrame cpu =
+      render_cpu_reference(make_scene(GetParam()), kExtent.width, kExtent.height, kExtent.samples);
   const DepthComplexity dc = runner().complexity(GetParam(), kExtent);
   uint64_t cpu_total = 0, differing = 0;
   for (size_t i = 0; i < cpu.depth_complexity.size(); ++i) {
@@ -68,7 +73,9 @@ TEST_P(MsaaTest, PerPixelResolveIsWithinItsToleranceOfPerSample) {
   // per sample except where coverage and the opaque color both change inside a pixel (edges of
   // transparent surfaces over opaque edges): stated tolerance, 1% of pixels over 2/255.
   const std::pair<const char*, Knobs> runs[] = {
-      {"linked-list", {{"nodes_per_pixel", 0}, {"array_size", 0}}}, {"precalc", {}}, {"freepipe", {{"k", 64}}}};
+      {"linked-list", {{"nodes_per_pixel", 0}, {"array_size", 0}}},
+      {"precalc", {}},
+      {"freepipe", {{"k", 64}}}};
   for (auto [technique, knobs] : runs) {
     knobs["per_pixel_resolve"] = 1;
     const Result per_pixel = run(technique, knobs);
@@ -107,8 +114,11 @@ class MsaaLimitsTest : public GpuTest {};
 
 TEST_F(MsaaLimitsTest, CoverageCostsTheNodeIndexItsTopByte) {
   try {
-    runner().run({.scene = "quads", .technique = "linked-list",
-                  .knobs = {{"node_capacity", 1 << 24}}, .extent = kExtent, .frames = 1,
+    runner().run({.scene = "quads",
+                  .technique = "linked-list",
+                  .knobs = {{"node_capacity", 1 << 24}},
+                  .extent = kExtent,
+                  .frames = 1,
                   .compare = false});
     FAIL() << "a list past 24-bit node indices ran at 4 samples";
   } catch (const DeviceError& e) {
@@ -118,8 +128,11 @@ TEST_F(MsaaLimitsTest, CoverageCostsTheNodeIndexItsTopByte) {
 
 TEST_F(MsaaLimitsTest, UnavailableSampleCountsAreAClearError) {
   for (uint32_t samples : {3u, 16u}) {
-    EXPECT_THROW(runner().run({.scene = "quads", .technique = "unsorted-blend",
-                               .extent = {64, 48, samples}, .frames = 1, .compare = false}),
+    EXPECT_THROW(runner().run({.scene = "quads",
+                               .technique = "unsorted-blend",
+                               .extent = {64, 48, samples},
+                               .frames = 1,
+                               .compare = false}),
                  DeviceError);
   }
 }

@@ -18,8 +18,13 @@ std::string test_name(const ::testing::TestParamInfo<const char*>& info) {
 class PeelingTest : public GpuTest, public ::testing::WithParamInterface<const char*> {
  protected:
   Result run(const std::string& technique, Knobs knobs = {}, bool reverse = false) {
-    return runner().run({.scene = GetParam(), .technique = technique, .knobs = std::move(knobs),
-                         .extent = kExtent, .warmup = 0, .frames = 1, .reverse_order = reverse});
+    return runner().run({.scene = GetParam(),
+                         .technique = technique,
+                         .knobs = std::move(knobs),
+                         .extent = kExtent,
+                         .warmup = 0,
+                         .frames = 1,
+                         .reverse_order = reverse});
   }
 };
 
@@ -92,11 +97,14 @@ TEST_P(PeelingTest, DualDepthPeelingUnderACapCountsExactlyTheUnpeeled) {
 // count of the frame before without waiting, and draws the same image.
 TEST_P(PeelingTest, EveryFrameDecidesAfterEachPassUnlessToldToReuse) {
   for (const char* t : {"depth-peeling", "dual-depth-peeling"}) {
-    const Result decide = runner().run({.scene = GetParam(), .technique = t, .extent = kExtent,
-                                        .warmup = 1, .frames = 2});
-    const Result reuse = runner().run({.scene = GetParam(), .technique = t,
-                                       .knobs = {{"reuse_passes", 1}}, .extent = kExtent,
-                                       .warmup = 1, .frames = 2});
+    const Result decide = runner().run(
+        {.scene = GetParam(), .technique = t, .extent = kExtent, .warmup = 1, .frames = 2});
+    const Result reuse = runner().run({.scene = GetParam(),
+                                       .technique = t,
+                                       .knobs = {{"reuse_passes", 1}},
+                                       .extent = kExtent,
+                                       .warmup = 1,
+                                       .frames = 2});
     auto wait_ms = [](const Result& r) {
       for (const PassTime& p : r.passes)
         if (p.name == "readback wait") return p.ms;

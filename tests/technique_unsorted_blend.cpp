@@ -9,8 +9,11 @@ class UnsortedBlendTest : public GpuTest {};
 
 TEST_F(UnsortedBlendTest, DiffersFromTheReferenceWhereFragmentsOverlap) {
   const Extent extent{256, 192};
-  const Result r = runner().run({.scene = "quads", .technique = "unsorted-blend",
-                                 .extent = extent, .warmup = 0, .frames = 1});
+  const Result r = runner().run({.scene = "quads",
+                                 .technique = "unsorted-blend",
+                                 .extent = extent,
+                                 .warmup = 0,
+                                 .frames = 1});
   ASSERT_TRUE(r.error);
   EXPECT_GT(r.error->fraction_over, 0.02);
   // And only there: where at most one transparent fragment lands, blending order cannot matter.
@@ -26,11 +29,19 @@ TEST_F(UnsortedBlendTest, DiffersFromTheReferenceWhereFragmentsOverlap) {
 
 TEST_F(UnsortedBlendTest, ReversedOrderChangesTheImage) {
   const Extent extent{256, 192};
-  const Result a = runner().run({.scene = "quads", .technique = "unsorted-blend",
-                                 .extent = extent, .warmup = 0, .frames = 1, .compare = false});
-  const Result b = runner().run({.scene = "quads", .technique = "unsorted-blend",
-                                 .extent = extent, .warmup = 0, .frames = 1,
-                                 .reverse_order = true, .compare = false});
+  const Result a = runner().run({.scene = "quads",
+                                 .technique = "unsorted-blend",
+                                 .extent = extent,
+                                 .warmup = 0,
+                                 .frames = 1,
+                                 .compare = false});
+  const Result b = runner().run({.scene = "quads",
+                                 .technique = "unsorted-blend",
+                                 .extent = extent,
+                                 .warmup = 0,
+                                 .frames = 1,
+                                 .reverse_order = true,
+                                 .compare = false});
   EXPECT_FALSE(a.image == b.image);
 }
 

@@ -6,8 +6,9 @@ namespace oit::test {
 
 const Gpu& gpu() {
   // Validation is part of every test run; OITBENCH_DEVICE picks another device for local runs.
-  static const Gpu instance({.device = std::getenv("OITBENCH_DEVICE") ? std::getenv("OITBENCH_DEVICE") : "",
-                             .validation = true});
+  static const Gpu instance(
+      {.device = std::getenv("OITBENCH_DEVICE") ? std::getenv("OITBENCH_DEVICE") : "",
+       .validation = true});
   return instance;
 }
 

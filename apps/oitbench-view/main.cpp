@@ -4,16 +4,15 @@
 // GPU ms per pass, memory, drops and error in the window title twice a second.
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
+#include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
 #include <memory>
 #include <optional>
-
-#include <CLI/CLI.hpp>
-#include <fmt/format.h>
 
 #include "apps/oitbench-view/swapchain.hpp"
 #include "harness/run.hpp"
@@ -63,7 +62,9 @@ struct Orbit {
   }
   Camera camera() const {
     Camera c = base;
-    c.eye = target + Vec3{std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw)} * distance;
+    c.eye = target + Vec3{std::cos(pitch) * std::sin(yaw), std::sin(pitch),
+                          std::cos(pitch) * std::cos(yaw)} *
+                         distance;
     return c;
   }
 };
@@ -88,7 +89,8 @@ class Viewer {
         resolve_knobs(find_technique(techniques_[technique_]), parse_knobs(o.knobs));
     glfwSetWindowUserPointer(window, this);
     glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int mods) {
-      if (action != GLFW_RELEASE) static_cast<Viewer*>(glfwGetWindowUserPointer(w))->on_key(key, mods);
+      if (action != GLFW_RELEASE)
+        static_cast<Viewer*>(glfwGetWindowUserPointer(w))->on_key(key, mods);
     });
     glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) {
       auto* v = static_cast<Viewer*>(glfwGetWindowUserPointer(w));
@@ -148,14 +150,16 @@ class Viewer {
     session_.reset();
     swapchain_.reset();
     if (gpu_.validation_messages()) {
-      std::cerr << fmt::format("oitbench-view: error: {} validation messages\n", gpu_.validation_messages());
+      std::cerr << fmt::format("oitbench-view: error: {} validation messages\n",
+                               gpu_.validation_messages());
       return 1;
     }
     return 0;
   }
 
  private:
-  static int index_of(const std::vector<std::string>& names, const std::string& name, const char* what) {
+  static int index_of(const std::vector<std::string>& names, const std::string& name,
+                      const char* what) {
     const auto it = std::find(names.begin(), names.end(), name);
     if (it == names.end()) throw std::invalid_argument(fmt::format("unknown {} '{}'", what, name));
     return int(it - names.begin());
@@ -175,13 +179,16 @@ class Viewer {
     error_.clear();
     const vk::Extent2D e = swapchain_->extent();
     try {
-      session_ = runner_.open({.scene = scene_, .technique = techniques_[technique_],
-                               .knobs = knobs(), .extent = {e.width, e.height, o_.samples},
+      session_ = runner_.open({.scene = scene_,
+                               .technique = techniques_[technique_],
+                               .knobs = knobs(),
+                               .extent = {e.width, e.height, o_.samples},
                                .camera = orbit_ ? std::optional(orbit_->camera()) : std::nullopt});
     } catch (const std::exception& ex) {
       // A scene that cannot load or a technique the device cannot run: said, not fatal.
       error_ = ex.what();
-      std::cerr << "oitbench-view: " << scene_ << " / " << techniques_[technique_] << ": " << error_ << "\n";
+      std::cerr << "oitbench-view: " << scene_ << " / " << techniques_[technique_] << ": " << error_
+                << "\n";
     }
   }
 
@@ -200,7 +207,8 @@ class Viewer {
     }
     if (view_ == View::kComplexity) {
       // The session's depth complexity does not change from frame to frame.
-      if (complexity_image_.pixels.empty()) complexity_image_ = complexity_heatmap(session_->complexity());
+      if (complexity_image_.pixels.empty())
+        complexity_image_ = complexity_heatmap(session_->complexity());
       return complexity_image_;
     }
     return session_->image();
@@ -213,7 +221,8 @@ class Viewer {
       std::vector<std::string> parts;
       int i = 0;
       for (const auto& [name, value] : k)
-        parts.push_back(fmt::format("{}{}={}", i++ == knob_ % int(k.size()) ? "*" : "", name, value));
+        parts.push_back(
+            fmt::format("{}{}={}", i++ == knob_ % int(k.size()) ? "*" : "", name, value));
       title += " [" + fmt::format("{}", fmt::join(parts, " ")) + "]";
     }
     if (!error_.empty()) {
@@ -226,7 +235,9 @@ class Viewer {
                            format_bytes(r.memory.total()), r.stats.dropped);
       if (r.error)
         title += fmt::format(" | rmse {:.4f} max {:.0f}/255", r.error->rms, r.error->max * 255);
-      title += view_ == View::kDifference ? " | difference" : view_ == View::kComplexity ? " | complexity" : "";
+      title += view_ == View::kDifference   ? " | difference"
+               : view_ == View::kComplexity ? " | complexity"
+                                            : "";
       frames_.clear();
     }
     glfwSetWindowTitle(window_, title.c_str());
@@ -242,25 +253,42 @@ class Viewer {
   void on_key(int key, int mods) {
     const bool shift = mods & GLFW_MOD_SHIFT;
     switch (key) {
-      case GLFW_KEY_T: select_technique(technique_ + (shift ? -1 : 1)); break;
+      case GLFW_KEY_T:
+        select_technique(technique_ + (shift ? -1 : 1));
+        break;
       case GLFW_KEY_S: {
         int i = 0;
-        const auto it = std::find(scenes_.begin(), scenes_.end(), scene_.substr(0, scene_.find(':')));
+        const auto it =
+            std::find(scenes_.begin(), scenes_.end(), scene_.substr(0, scene_.find(':')));
         if (it != scenes_.end()) i = int(it - scenes_.begin());
         scene_ = scenes_[(i + (shift ? -1 : 1) + scenes_.size()) % scenes_.size()];
         orbit_.reset();
         dirty_ = true;
         break;
       }
-      case GLFW_KEY_K: ++knob_; break;
+      case GLFW_KEY_K:
+        ++knob_;
+        break;
       case GLFW_KEY_UP:
-      case GLFW_KEY_DOWN: turn_knob(key == GLFW_KEY_UP); break;
-      case GLFW_KEY_D: view_ = view_ == View::kDifference ? View::kImage : View::kDifference; break;
-      case GLFW_KEY_C: view_ = view_ == View::kComplexity ? View::kImage : View::kComplexity; break;
-      case GLFW_KEY_R: orbit_.reset(); dirty_ = true; break;
+      case GLFW_KEY_DOWN:
+        turn_knob(key == GLFW_KEY_UP);
+        break;
+      case GLFW_KEY_D:
+        view_ = view_ == View::kDifference ? View::kImage : View::kDifference;
+        break;
+      case GLFW_KEY_C:
+        view_ = view_ == View::kComplexity ? View::kImage : View::kComplexity;
+        break;
+      case GLFW_KEY_R:
+        orbit_.reset();
+        dirty_ = true;
+        break;
       case GLFW_KEY_Q:
-      case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window_, GLFW_TRUE); break;
-      default: break;
+      case GLFW_KEY_ESCAPE:
+        glfwSetWindowShouldClose(window_, GLFW_TRUE);
+        break;
+      default:
+        break;
     }
     update_title();
   }
@@ -314,13 +342,15 @@ class Viewer {
 int run(const Options& o) {
   glfwSetErrorCallback([](int, const char* message) { glfw_error = message; });
   if (!glfwInit())
-    throw DeviceError(fmt::format("cannot open a window: {} (no display? run under xvfb-run)", glfw_error));
+    throw DeviceError(
+        fmt::format("cannot open a window: {} (no display? run under xvfb-run)", glfw_error));
   struct Terminate {
     ~Terminate() { glfwTerminate(); }
   } terminate;
   if (!glfwVulkanSupported()) throw DeviceError("GLFW finds no Vulkan loader for windows");
   glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
-  GLFWwindow* window = glfwCreateWindow(int(o.width), int(o.height), "oitbench-view", nullptr, nullptr);
+  GLFWwindow* window =
+      glfwCreateWindow(int(o.width), int(o.height), "oitbench-view", nullptr, nullptr);
   if (!window) throw DeviceError(fmt::format("cannot create a window: {}", glfw_error));
   struct Destroy {
     GLFWwindow* w;
@@ -332,7 +362,8 @@ int run(const Options& o) {
   for (uint32_t i = 0; i < count; ++i) g.instance_extensions.emplace_back(names[i]);
   g.make_surface = [window](VkInstance instance) {
     VkSurfaceKHR surface = VK_NULL_HANDLE;
-    if (const VkResult r = glfwCreateWindowSurface(instance, window, nullptr, &surface); r != VK_SUCCESS)
+    if (const VkResult r = glfwCreateWindowSurface(instance, window, nullptr, &surface);
+        r != VK_SUCCESS)
       throw DeviceError(fmt::format("cannot make a Vulkan surface for the window: {} ({})",
                                     vk::to_string(vk::Result(r)), glfw_error));
     return surface;
@@ -356,13 +387,19 @@ int main(int argc, char** argv) {
   app.add_option("--scene", o.scene, "scene spec (see 'oitbench list')")->capture_default_str();
   app.add_option("--technique", o.technique, "technique name")->capture_default_str();
   app.add_option("--knob", o.knobs, "technique knob as name=value; repeatable");
-  app.add_option("--width", o.width, "window width")->capture_default_str()->check(CLI::Range(16u, 16384u));
-  app.add_option("--height", o.height, "window height")->capture_default_str()->check(CLI::Range(16u, 16384u));
+  app.add_option("--width", o.width, "window width")
+      ->capture_default_str()
+      ->check(CLI::Range(16u, 16384u));
+  app.add_option("--height", o.height, "window height")
+      ->capture_default_str()
+      ->check(CLI::Range(16u, 16384u));
   app.add_option("--samples", o.samples, "samples per pixel (MSAA)")
       ->capture_default_str()
       ->check(CLI::IsMember({1u, 2u, 4u, 8u}));
-  app.add_option("--screenshot", o.screenshot, "after --frames frames, write the last presented image");
-  app.add_option("--frames", o.frames, "frames to render, then exit (0: until closed); with --cycle, per technique")
+  app.add_option("--screenshot", o.screenshot,
+                 "after --frames frames, write the last presented image");
+  app.add_option("--frames", o.frames,
+                 "frames to render, then exit (0: until closed); with --cycle, per technique")
       ->check(CLI::Range(0, 100000));
   app.add_flag("--cycle", o.cycle, "render every technique in turn (from the first), then exit");
   app.add_option("--device", o.device, "Vulkan device whose name contains this");

@@ -1,9 +1,9 @@
 #include "apps/oitbench-view/swapchain.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstring>
-
-#include <fmt/format.h>
 
 #include "harness/sync.hpp"
 
@@ -17,7 +17,8 @@ Swapchain::Swapchain(const Gpu& gpu, vk::Extent2D size) : gpu_(gpu) {
   const auto caps = gpu.physical().getSurfaceCapabilitiesKHR(*surface);
   const auto usage = vk::ImageUsageFlagBits::eTransferDst | vk::ImageUsageFlagBits::eTransferSrc;
   if ((caps.supportedUsageFlags & usage) != usage)
-    throw DeviceError(fmt::format("{} cannot copy to and from this window's images", gpu.info().name));
+    throw DeviceError(
+        fmt::format("{} cannot copy to and from this window's images", gpu.info().name));
   for (const auto& f : gpu.physical().getSurfaceFormatsKHR(*surface))
     if (f.format == vk::Format::eB8G8R8A8Unorm || f.format == vk::Format::eR8G8B8A8Unorm) {
       format_ = f.format;
@@ -26,27 +27,30 @@ Swapchain::Swapchain(const Gpu& gpu, vk::Extent2D size) : gpu_(gpu) {
     }
   if (format_ == vk::Format::eUndefined)
     throw DeviceError("the window offers no 8-bit UNORM format (B8G8R8A8 or R8G8B8A8)");
-  extent_ = caps.currentExtent.width != 0xFFFFFFFFu
-                ? caps.currentExtent
-                : vk::Extent2D{std::clamp(size.width, caps.minImageExtent.width, caps.maxImageExtent.width),
-                               std::clamp(size.height, caps.minImageExtent.height, caps.maxImageExtent.height)};
+  extent_ =
+      caps.currentExtent.width != 0xFFFFFFFFu
+          ? caps.currentExtent
+          : vk::Extent2D{
+                std::clamp(size.width, caps.minImageExtent.width, caps.maxImageExtent.width),
+                std::clamp(size.height, caps.minImageExtent.height, caps.maxImageExtent.height)};
   uint32_t count = caps.minImageCount + 1;
   if (caps.maxImageCount) count = std::min(count, caps.maxImageCount);
-  swapchain_ = vk::raii::SwapchainKHR(
-      gpu.device(), {.surface = *surface,
-                     .minImageCount = count,
-                     .imageFormat = format_,
-                     .imageColorSpace = vk::ColorSpaceKHR::eSrgbNonlinear,
-                     .imageExtent = extent_,
-                     .imageArrayLayers = 1,
-                     .imageUsage = usage,
-                     .imageSharingMode = vk::SharingMode::eExclusive,
-                     .preTransform = caps.currentTransform,
-                     .compositeAlpha = vk::CompositeAlphaFlagBitsKHR::eOpaque,
-                     .presentMode = vk::PresentModeKHR::eFifo,  // always there
-                     .clipped = VK_TRUE});
+  swapchain_ = vk::raii::SwapchainKHR(gpu.device(),
+                                      {.surface = *surface,
+                                       .minImageCount = count,
+                                       .imageFormat = format_,
+                                       .imageColorSpace = vk::ColorSpaceKHR::eSrgbNonlinear,
+                                       .imageExtent = extent_,
+                                       .imageArrayLayers = 1,
+                                       .imageUsage = usage,
+                                       .imageSharingMode = vk::SharingMode::eExclusive,
+                                       .preTransform = caps.currentTransform,
+                                       .compositeAlpha = vk::CompositeAlphaFlagBitsKHR::eOpaque,
+                                       .presentMode = vk::PresentModeKHR::eFifo,  // always there
+                                       .clipped = VK_TRUE});
   images_ = swapchain_.getImages();
-  for (size_t i = 0; i < images_.size(); ++i) rendered_.emplace_back(gpu.device(), vk::SemaphoreCreateInfo{});
+  for (size_t i = 0; i < images_.size(); ++i)
+    rendered_.emplace_back(gpu.device(), vk::SemaphoreCreateInfo{});
   acquired_ = vk::raii::Semaphore(gpu.device(), vk::SemaphoreCreateInfo{});
   done_ = vk::raii::Fence(gpu.device(), vk::FenceCreateInfo{});
   cmd_ = gpu.allocate_command_buffer();
@@ -83,18 +87,24 @@ bool Swapchain::present(const ImageRGBA8& image, ImageRGBA8* presented) {
   } catch (const vk::OutOfDateKHRError&) {
     return false;
   }
-  swizzle_copy(static_cast<uint8_t*>(upload_.mapped), image.pixels.data(), image.pixels.size(), bgra_);
+  swizzle_copy(static_cast<uint8_t*>(upload_.mapped), image.pixels.data(), image.pixels.size(),
+               bgra_);
 
   const vk::Image target = images_[index];
   auto barrier = [&](vk::ImageLayout from, vk::ImageLayout to, vk::PipelineStageFlags2 src_stage,
-                     vk::AccessFlags2 src, vk::PipelineStageFlags2 dst_stage, vk::AccessFlags2 dst) {
-    const vk::ImageMemoryBarrier2 b{.srcStageMask = src_stage, .srcAccessMask = src,
-                                    .dstStageMask = dst_stage, .dstAccessMask = dst,
-                                    .oldLayout = from, .newLayout = to,
-                                    .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                    .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                    .image = target,
-                                    .subresourceRange = {vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1}};
+                     vk::AccessFlags2 src, vk::PipelineStageFlags2 dst_stage,
+                     vk::AccessFlags2 dst) {
+    const vk::ImageMemoryBarrier2 b{
+        .srcStageMask = src_stage,
+        .srcAccessMask = src,
+        .dstStageMask = dst_stage,
+        .dstAccessMask = dst,
+        .oldLayout = from,
+        .newLayout = to,
+        .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+        .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+        .image = target,
+        .subresourceRange = {vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1}};
     cmd_.pipelineBarrier2({.imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &b});
   };
   const vk::BufferImageCopy region{.imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
@@ -119,8 +129,10 @@ bool Swapchain::present(const ImageRGBA8& image, ImageRGBA8* presented) {
   const vk::SemaphoreSubmitInfo wait{.semaphore = *acquired_, .stageMask = Stage::eCopy};
   const vk::SemaphoreSubmitInfo signal{.semaphore = *rendered_[index], .stageMask = Stage::eCopy};
   const vk::CommandBufferSubmitInfo cb{.commandBuffer = *cmd_};
-  gpu_.queue().submit2(vk::SubmitInfo2{.waitSemaphoreInfoCount = 1, .pWaitSemaphoreInfos = &wait,
-                                       .commandBufferInfoCount = 1, .pCommandBufferInfos = &cb,
+  gpu_.queue().submit2(vk::SubmitInfo2{.waitSemaphoreInfoCount = 1,
+                                       .pWaitSemaphoreInfos = &wait,
+                                       .commandBufferInfoCount = 1,
+                                       .pCommandBufferInfos = &cb,
                                        .signalSemaphoreInfoCount = 1,
                                        .pSignalSemaphoreInfos = &signal},
                        *done_);
@@ -138,8 +150,10 @@ bool Swapchain::present(const ImageRGBA8& image, ImageRGBA8* presented) {
   const vk::Semaphore ready = *rendered_[index];
   // Out of date or suboptimal: vulkan.hpp throws on the first, returns the second.
   try {
-    const vk::Result r = gpu_.queue().presentKHR({.waitSemaphoreCount = 1, .pWaitSemaphores = &ready,
-                                                  .swapchainCount = 1, .pSwapchains = &chain,
+    const vk::Result r = gpu_.queue().presentKHR({.waitSemaphoreCount = 1,
+                                                  .pWaitSemaphores = &ready,
+                                                  .swapchainCount = 1,
+                                                  .pSwapchains = &chain,
                                                   .pImageIndices = &index});
     return r == vk::Result::eSuccess;
   } catch (const vk::OutOfDateKHRError&) {

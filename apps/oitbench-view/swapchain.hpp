@@ -3,7 +3,6 @@
 #pragma once
 
 #include <vector>
-
 #include <vulkan/vulkan_raii.hpp>
 
 #include "harness/gpu.hpp"

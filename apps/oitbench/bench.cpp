@@ -1,7 +1,7 @@
+#include <fmt/format.h>
+
 #include <iostream>
 #include <memory>
-
-#include <fmt/format.h>
 
 #include "apps/oitbench/options.hpp"
 #include "bench/benchmarks.hpp"
@@ -28,8 +28,9 @@ void setup_bench(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand(
       "bench", "run a suite on Google Benchmark; --benchmark_* flags pass through");
-  cmd->add_option("--suite", o->suite,
-                  fmt::format("suite name ({}) or path to a suite .json", fmt::join(suite_names(), ", ")))
+  cmd->add_option(
+         "--suite", o->suite,
+         fmt::format("suite name ({}) or path to a suite .json", fmt::join(suite_names(), ", ")))
       ->capture_default_str();
   cmd->add_flag("--list-entries", o->list, "print the suite's entries and exit");
   cmd->add_option("--artifacts", o->artifacts,
@@ -40,11 +41,12 @@ void setup_bench(CLI::App& app, int& exit_code) {
                 "(RESULTS.partial.jsonl): entries it holds are kept, the rest run");
   add_device_options(*cmd, o->device);
   cmd->allow_extras();  // Google Benchmark's flags
-  cmd->footer("Google Benchmark flags: --benchmark_filter=REGEX --benchmark_repetitions=N "
-              "--benchmark_format=json --benchmark_out=FILE --benchmark_out_format=json ...\n"
-              "The results file is journaled entry by entry (FILE without .json + "
-              ".partial.jsonl) and written when the run ends; Ctrl-C stops after the entry in "
-              "flight and writes what finished, marked incomplete; --resume continues.");
+  cmd->footer(
+      "Google Benchmark flags: --benchmark_filter=REGEX --benchmark_repetitions=N "
+      "--benchmark_format=json --benchmark_out=FILE --benchmark_out_format=json ...\n"
+      "The results file is journaled entry by entry (FILE without .json + "
+      ".partial.jsonl) and written when the run ends; Ctrl-C stops after the entry in "
+      "flight and writes what finished, marked incomplete; --resume continues.");
   cmd->callback([o, cmd, &exit_code] {
     const Suite suite = load_suite(o->suite);
     if (o->list) {
@@ -79,7 +81,8 @@ void setup_bench(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmp->add_option("--memory-tolerance", c->tol.memory, "allowed relative rise in bytes")
       ->capture_default_str();
-  cmp->callback([c, &exit_code] { exit_code = compare_results(c->base, c->now, c->tol, std::cout); });
+  cmp->callback(
+      [c, &exit_code] { exit_code = compare_results(c->base, c->now, c->tol, std::cout); });
 }
 
 }  // namespace oit::cli

@@ -1,7 +1,7 @@
+#include <fmt/format.h>
+
 #include <iostream>
 #include <memory>
-
-#include <fmt/format.h>
 
 #include "apps/oitbench/options.hpp"
 #include "harness/image.hpp"
@@ -26,21 +26,19 @@ void info(const InfoOptions& o) {
   const DepthComplexity c = runner.complexity(o.scene, o.extent.extent());
   const ImageError order = runner.order_sensitivity(o.scene, o.extent.extent());
   // Over the covered pixels, where the order can matter at all.
-  const double order_covered =
-      c.covered ? double(order.pixels_over) / double(c.covered) : 0.0;
+  const double order_covered = c.covered ? double(order.pixels_over) / double(c.covered) : 0.0;
   if (!o.out.empty()) write_counts(c.counts, c.extent.width, c.extent.height, o.out);
   const Bounds b = scene.bounds();
   if (o.json) {
-    nlohmann::json j = {{"scene", scene.name},
-                        {"extent", c.extent.str()},
-                        {"device", to_json(gpu.info())},
-                        {"triangles", {{"opaque", scene.triangles(false)},
-                                       {"transparent", scene.triangles(true)}}},
-                        {"draws", {{"opaque", scene.draws(false)},
-                                   {"transparent", scene.draws(true)}}},
-                        {"bounds", {{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}}},
-                        {"depth_complexity", to_json(c)},
-                        {"order_sensitivity", to_json(order)}};
+    nlohmann::json j = {
+        {"scene", scene.name},
+        {"extent", c.extent.str()},
+        {"device", to_json(gpu.info())},
+        {"triangles", {{"opaque", scene.triangles(false)}, {"transparent", scene.triangles(true)}}},
+        {"draws", {{"opaque", scene.draws(false)}, {"transparent", scene.draws(true)}}},
+        {"bounds", {{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}}},
+        {"depth_complexity", to_json(c)},
+        {"order_sensitivity", to_json(order)}};
     j["order_sensitivity"]["technique"] = baseline_technique().name;
     j["order_sensitivity"]["fraction_over_covered"] = order_covered;
     std::cout << j.dump() << "\n";

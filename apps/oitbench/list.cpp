@@ -1,7 +1,7 @@
-#include <iostream>
-
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "apps/oitbench/options.hpp"
@@ -18,7 +18,9 @@ void print_json() {
     for (const SceneParam& p : s.params) {
       nlohmann::json param{{"name", p.name}, {"help", p.help}};
       if (p.names.empty()) {
-        param.update({{"default", p.value}, {"min", p.min}, {"max", p.max},
+        param.update({{"default", p.value},
+                      {"min", p.min},
+                      {"max", p.max},
                       {"type", p.integer ? "integer" : "number"}});
       } else {
         param.update({{"default", p.text(p.value)}, {"values", p.names}, {"type", "name"}});
@@ -31,7 +33,8 @@ void print_json() {
 }
 
 void setup_list(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("list", "list techniques (with knobs) and scenes (with parameters)");
+  CLI::App* cmd =
+      app.add_subcommand("list", "list techniques (with knobs) and scenes (with parameters)");
   static bool json = false;
   cmd->add_flag("--json", json, "print the catalog as JSON");
   cmd->callback([] {

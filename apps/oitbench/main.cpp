@@ -1,8 +1,7 @@
 // oitbench: a benchmark suite of order-independent transparency techniques on Vulkan.
+#include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 
 #include "apps/oitbench/options.hpp"
 #include "bench/revision.hpp"

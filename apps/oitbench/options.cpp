@@ -1,8 +1,8 @@
 #include "apps/oitbench/options.hpp"
 
-#include <stdexcept>
-
 #include <fmt/format.h>
+
+#include <stdexcept>
 
 namespace oit::cli {
 

@@ -1,10 +1,9 @@
 // Command-line options shared by the oitbench subcommands.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "harness/frame.hpp"
 #include "harness/gpu.hpp"
@@ -24,7 +23,6 @@ struct ExtentOptions {
   Extent extent() const { return {width, height, samples}; }
 };
 void add_extent_options(CLI::App& app, ExtentOptions& options);
-
 
 void setup_list(CLI::App& app);
 void setup_render(CLI::App& app);

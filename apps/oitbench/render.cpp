@@ -1,7 +1,7 @@
+#include <fmt/format.h>
+
 #include <iostream>
 #include <memory>
-
-#include <fmt/format.h>
 
 #include "apps/oitbench/options.hpp"
 #include "harness/results.hpp"
@@ -54,7 +54,8 @@ void render(const RenderOptions& o) {
 void setup_render(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", "render one frame of a scene with a technique");
-  cmd->add_option("--scene", o->scene, "scene spec, e.g. quads or layers:n=64")->capture_default_str();
+  cmd->add_option("--scene", o->scene, "scene spec, e.g. quads or layers:n=64")
+      ->capture_default_str();
   cmd->add_option("--technique", o->technique, "technique name (see 'oitbench list')")
       ->capture_default_str();
   cmd->add_option("--knob", o->knobs, "technique knob as name=value; repeatable");

@@ -1,5 +1,6 @@
 // oitbench report: hands the results to the Python report (reports/report.py, matplotlib and
 // jinja2 from Debian's python3), which writes report.md, report.html and the charts.
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -7,8 +8,6 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
-
-#include <fmt/format.h>
 
 #include "apps/oitbench/options.hpp"
 
@@ -32,7 +31,8 @@ void setup_report(CLI::App& app) {
   auto o = std::make_shared<ReportOptions>();
   CLI::App* cmd = app.add_subcommand(
       "report", "write report.md, report.html and charts (PNG, SVG) from bench results");
-  cmd->add_option("results", o->results, "results JSON from 'oitbench bench --benchmark_out'; "
+  cmd->add_option("results", o->results,
+                  "results JSON from 'oitbench bench --benchmark_out'; "
                   "several go side by side, labelled by device")
       ->required()
       ->check(CLI::ExistingFile);
@@ -40,9 +40,11 @@ void setup_report(CLI::App& app) {
   cmd->callback([o] {
     const std::string script = report_script();
     if (!std::filesystem::exists(script))
-      throw std::runtime_error(fmt::format("report script {} not found (set OITBENCH_REPORT_SCRIPT)", script));
+      throw std::runtime_error(
+          fmt::format("report script {} not found (set OITBENCH_REPORT_SCRIPT)", script));
     // Debian's interpreter, where python3-matplotlib and python3-jinja2 are installed.
-    const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    const std::string python =
+        std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
     std::vector<std::string> args{python, script};
     args.insert(args.end(), o->results.begin(), o->results.end());
     args.insert(args.end(), {"--out", o->out});

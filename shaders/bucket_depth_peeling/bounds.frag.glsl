@@ -5,7 +5,7 @@
 #include "bucket_depth_peeling/bucket.glsl"
 
 layout(location = 0) in vec3 in_normal;  // unused; matches the scene vertex shader
-layout(location = 1) in vec3 in_world;  // unused; matches the scene vertex shader
+layout(location = 1) in vec3 in_world;   // unused; matches the scene vertex shader
 layout(location = 0) out vec2 out_bounds;
 
 void main() {

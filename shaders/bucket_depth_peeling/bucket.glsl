@@ -8,11 +8,15 @@
 layout(constant_id = OIT_BUCKET_CONSTANT_BUCKETS) const uint kBuckets = kMaxBuckets;
 layout(constant_id = OIT_BUCKET_CONSTANT_HISTOGRAM) const uint kHistogramTargets = 0u;
 
-layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_BUCKET_OPAQUE_DEPTH) uniform sampler2D opaque_depth;
+layout(set = OIT_SET_TECHNIQUE,
+       binding = OIT_BINDING_BUCKET_OPAQUE_DEPTH) uniform sampler2D opaque_depth;
 layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_BUCKET_BOUNDS) uniform sampler2D bounds;
-layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_BUCKET_HISTOGRAM) uniform usampler2D histogram[kMaxBucketTargets];
-layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_BUCKET_DEPTHS) uniform sampler2D bucket_depths[kMaxBucketTargets];
-layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_BUCKET_COLORS, r32ui) uniform uimage2DArray bucket_colors;
+layout(set = OIT_SET_TECHNIQUE,
+       binding = OIT_BINDING_BUCKET_HISTOGRAM) uniform usampler2D histogram[kMaxBucketTargets];
+layout(set = OIT_SET_TECHNIQUE,
+       binding = OIT_BINDING_BUCKET_DEPTHS) uniform sampler2D bucket_depths[kMaxBucketTargets];
+layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_BUCKET_COLORS,
+       r32ui) uniform uimage2DArray bucket_colors;
 layout(std430, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_BUCKET_COUNTERS) buffer CounterBlock {
   BucketCounters counters;
 };

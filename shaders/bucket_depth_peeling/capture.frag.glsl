@@ -6,7 +6,7 @@
 #include "bucket_depth_peeling/bucket.glsl"
 
 layout(location = 0) in vec3 in_normal;  // unused; matches the scene vertex shader
-layout(location = 1) in vec3 in_world;  // unused; matches the scene vertex shader
+layout(location = 1) in vec3 in_world;   // unused; matches the scene vertex shader
 layout(location = 0) out vec4 out_depths0;
 layout(location = 1) out vec4 out_depths1;
 layout(location = 2) out vec4 out_depths2;
@@ -24,6 +24,12 @@ void main() {
   [[unroll]] for (uint t = 0u; t < kMaxBucketTargets; ++t) depths[t] = vec4(0.0);
   const uint bucket = bucket_of(z, p);
   if (bucket < kBuckets) depths[bucket / 4u][bucket % 4u] = z;
-  out_depths0 = depths[0]; out_depths1 = depths[1]; out_depths2 = depths[2]; out_depths3 = depths[3];
-  out_depths4 = depths[4]; out_depths5 = depths[5]; out_depths6 = depths[6]; out_depths7 = depths[7];
+  out_depths0 = depths[0];
+  out_depths1 = depths[1];
+  out_depths2 = depths[2];
+  out_depths3 = depths[3];
+  out_depths4 = depths[4];
+  out_depths5 = depths[5];
+  out_depths6 = depths[6];
+  out_depths7 = depths[7];
 }

@@ -3,8 +3,8 @@
 // Bucket depth peeling, color pass: the fragment whose depth its bucket kept stores its color
 // there. Fragments that lost their bucket store nothing (the resolve counts what was kept);
 // fragments tied at the kept depth keep the largest packed color, whatever the draw order.
-#include "common/shading.glsl"
 #include "bucket_depth_peeling/bucket.glsl"
+#include "common/shading.glsl"
 
 layout(location = 0) in vec3 in_normal;
 layout(location = 1) in vec3 in_world;
@@ -19,8 +19,8 @@ void main() {
     return;
   }
   float kept = 0.0;
-  [[unroll]] for (uint t = 0u; t < kMaxBucketTargets; ++t)
-    if (t == bucket / 4u) kept = texelFetch(bucket_depths[t], p, 0)[bucket % 4u];
+  [[unroll]] for (uint t = 0u; t < kMaxBucketTargets; ++t) if (t == bucket / 4u) kept =
+      texelFetch(bucket_depths[t], p, 0)[bucket % 4u];
   if (kept != z) return;
   imageAtomicMax(bucket_colors, ivec3(p, bucket), packUnorm4x8(shade(in_normal, in_world)));
 }

@@ -5,7 +5,7 @@
 #include "bucket_depth_peeling/bucket.glsl"
 
 layout(location = 0) in vec3 in_normal;  // unused; matches the scene vertex shader
-layout(location = 1) in vec3 in_world;  // unused; matches the scene vertex shader
+layout(location = 1) in vec3 in_world;   // unused; matches the scene vertex shader
 layout(location = 0) out uvec4 out_bins0;
 layout(location = 1) out uvec4 out_bins1;
 layout(location = 2) out uvec4 out_bins2;
@@ -23,6 +23,12 @@ void main() {
   uvec4 bins[kMaxBucketTargets];
   [[unroll]] for (uint t = 0u; t < kMaxBucketTargets; ++t) bins[t] = uvec4(0u);
   bins[bin / kBinsPerTarget][(bin % kBinsPerTarget) / 32u] = 1u << (bin % 32u);
-  out_bins0 = bins[0]; out_bins1 = bins[1]; out_bins2 = bins[2]; out_bins3 = bins[3];
-  out_bins4 = bins[4]; out_bins5 = bins[5]; out_bins6 = bins[6]; out_bins7 = bins[7];
+  out_bins0 = bins[0];
+  out_bins1 = bins[1];
+  out_bins2 = bins[2];
+  out_bins3 = bins[3];
+  out_bins4 = bins[4];
+  out_bins5 = bins[5];
+  out_bins6 = bins[6];
+  out_bins7 = bins[7];
 }

@@ -4,8 +4,8 @@
 // front to back as they are, no sort; the result is laid over the opaque color (blend: ONE,
 // ONE_MINUS_SRC_ALPHA). Counts the occupied buckets: the fragments that were kept.
 #extension GL_EXT_control_flow_attributes : require
-#include "common/oit.glsl"
 #include "bucket_depth_peeling/bucket.glsl"
+#include "common/oit.glsl"
 
 layout(location = 0) out vec4 out_color;
 

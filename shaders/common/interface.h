@@ -7,10 +7,18 @@
 #include <cstdint>
 namespace oit::shaderio {
 using uint = uint32_t;
-struct vec4 { float x, y, z, w; };
-struct uvec2 { uint x, y; };
-struct uvec4 { uint x, y, z, w; };
-struct mat4 { float m[16]; };  // column-major, as GLSL reads it
+struct vec4 {
+  float x, y, z, w;
+};
+struct uvec2 {
+  uint x, y;
+};
+struct uvec4 {
+  uint x, y, z, w;
+};
+struct mat4 {
+  float m[16];
+};  // column-major, as GLSL reads it
 #define OIT_CONST inline constexpr uint
 #else
 #define OIT_CONST const uint
@@ -99,25 +107,25 @@ struct ArrayCounters {
   uint composited;  // fragments the resolve composited: the stored count
   uint pad0;
 };
-#define OIT_BINDING_ARRAY_COUNTS 0    // r32ui: fragments that arrived at each pixel
-#define OIT_BINDING_ARRAY_SLOTS 1     // FragmentSlot[pixels * k], pixel-major
+#define OIT_BINDING_ARRAY_COUNTS 0  // r32ui: fragments that arrived at each pixel
+#define OIT_BINDING_ARRAY_SLOTS 1   // FragmentSlot[pixels * k], pixel-major
 #define OIT_BINDING_ARRAY_COUNTERS 2
-#define OIT_SPEC_ARRAY_K 1            // slots per pixel
+#define OIT_SPEC_ARRAY_K 1  // slots per pixel
 // At samples > 1: each slot's coverage mask, in a parallel array (the 8-byte slot has no room:
 // 4 more bytes per slot), and the opaque depth for the build's per-sample test.
-#define OIT_BINDING_ARRAY_COVERAGE 3     // uint[pixels * k]
+#define OIT_BINDING_ARRAY_COVERAGE 3      // uint[pixels * k]
 #define OIT_BINDING_ARRAY_OPAQUE_DEPTH 4  // sampler2DMS
 
 // ---- Prefix-sum arrays (PreCalc) ------------------------------------------------------------
 // Set 1 of precalc. Binding 0 is the per-pixel count image, as in the harness's counting pass,
 // whose shader precalc's count pass reuses.
-#define OIT_BINDING_PRECALC_COUNTS 0     // r32ui: fragments per pixel (count pass)
-#define OIT_BINDING_PRECALC_OFFSETS 1    // uint per pixel: exclusive prefix sum of the counts
-#define OIT_BINDING_PRECALC_BLOCKS 2     // uint per scan block: its sum, then its offset
-#define OIT_BINDING_PRECALC_FRAGMENTS 3  // FragmentSlot[total], pixel after pixel
-#define OIT_BINDING_PRECALC_FILL 4       // r32ui: per-pixel slot counter of the fill pass
-#define OIT_BINDING_PRECALC_COUNTERS 5   // PrecalcCounters
-#define OIT_BINDING_PRECALC_COVERAGE 6   // samples > 1: uint[total], each fragment's coverage
+#define OIT_BINDING_PRECALC_COUNTS 0        // r32ui: fragments per pixel (count pass)
+#define OIT_BINDING_PRECALC_OFFSETS 1       // uint per pixel: exclusive prefix sum of the counts
+#define OIT_BINDING_PRECALC_BLOCKS 2        // uint per scan block: its sum, then its offset
+#define OIT_BINDING_PRECALC_FRAGMENTS 3     // FragmentSlot[total], pixel after pixel
+#define OIT_BINDING_PRECALC_FILL 4          // r32ui: per-pixel slot counter of the fill pass
+#define OIT_BINDING_PRECALC_COUNTERS 5      // PrecalcCounters
+#define OIT_BINDING_PRECALC_COVERAGE 6      // samples > 1: uint[total], each fragment's coverage
 #define OIT_BINDING_PRECALC_OPAQUE_DEPTH 7  // samples > 1: sampler2DMS
 struct PrecalcCounters {
   uint total;       // fragments counted in the frame (the scan's total)
@@ -145,15 +153,15 @@ struct PeelCounters {
   uint peeled[kMaxPeelPasses];  // fragments composited by each peel pass
 };
 
-
 // ---- Depth peeling ---------------------------------------------------------------------------
 #define OIT_BINDING_PEEL_OPAQUE_DEPTH 0  // sampler2D: the opaque depth
 #define OIT_BINDING_PEEL_PREVIOUS 1      // sampler2D: depth of the layer peeled last
 #define OIT_BINDING_PEEL_LAYER_COLOR 2   // sampler2D: the layer just peeled
 #define OIT_BINDING_PEEL_LAYER_DEPTH 3   // sampler2D: its depth (1 where nothing was peeled)
-#define OIT_BINDING_PEEL_ACCUMULATION 4  // sampler2D: front-to-back accumulation, for the final blend
-#define OIT_BINDING_PEEL_PARAMS 5        // PeelParams
-#define OIT_BINDING_PEEL_COUNTERS 6      // PeelCounters
+#define OIT_BINDING_PEEL_ACCUMULATION \
+  4                                  // sampler2D: front-to-back accumulation, for the final blend
+#define OIT_BINDING_PEEL_PARAMS 5    // PeelParams
+#define OIT_BINDING_PEEL_COUNTERS 6  // PeelCounters
 
 // ---- Dual depth peeling -----------------------------------------------------------------------
 #define OIT_BINDING_DUAL_OPAQUE_DEPTH 0  // sampler2D: the opaque depth
@@ -166,9 +174,10 @@ struct PeelCounters {
 // A tie entry: the pass (+ 1) in the bits above kDualTieBits, its fragments so far below.
 OIT_CONST kDualTieBits = 20u;
 
-// ---- Bucket depth peeling (uniform and adaptive) -------------------------------------------------
-// Buckets are the channels of up to kMaxBucketTargets RGBA32F color attachments (MAX blending of
-// depth); the adaptive histogram is as many RGBA32UI attachments, 128 one-bit bins each (OR).
+// ---- Bucket depth peeling (uniform and adaptive)
+// ------------------------------------------------- Buckets are the channels of up to
+// kMaxBucketTargets RGBA32F color attachments (MAX blending of depth); the adaptive histogram is as
+// many RGBA32UI attachments, 128 one-bit bins each (OR).
 OIT_CONST kMaxBucketTargets = 8u;
 OIT_CONST kMaxBuckets = 4u * kMaxBucketTargets;
 OIT_CONST kBinsPerTarget = 128u;
@@ -181,11 +190,11 @@ struct BucketCounters {
 #define OIT_BINDING_BUCKET_OPAQUE_DEPTH 0  // sampler2D: the opaque depth
 #define OIT_BINDING_BUCKET_BOUNDS 1        // sampler2D: (-nearest, farthest) transparent depth
 #define OIT_BINDING_BUCKET_HISTOGRAM 2     // usampler2D[kMaxBucketTargets]: occupied depth bins
-#define OIT_BINDING_BUCKET_DEPTHS 3        // sampler2D[kMaxBucketTargets]: a depth per bucket, 0: empty
-#define OIT_BINDING_BUCKET_COLORS 4        // r32ui image array, a layer per bucket: packed color
-#define OIT_BINDING_BUCKET_COUNTERS 5      // BucketCounters
-#define OIT_BUCKET_CONSTANT_BUCKETS 0      // specialization: buckets in use
-#define OIT_BUCKET_CONSTANT_HISTOGRAM 1    // specialization: histogram targets, 0 for uniform
+#define OIT_BINDING_BUCKET_DEPTHS 3    // sampler2D[kMaxBucketTargets]: a depth per bucket, 0: empty
+#define OIT_BINDING_BUCKET_COLORS 4    // r32ui image array, a layer per bucket: packed color
+#define OIT_BINDING_BUCKET_COUNTERS 5  // BucketCounters
+#define OIT_BUCKET_CONSTANT_BUCKETS 0  // specialization: buckets in use
+#define OIT_BUCKET_CONSTANT_HISTOGRAM 1  // specialization: histogram targets, 0 for uniform
 
 // ---- Depth complexity (harness) -----------------------------------------------------------------
 #define OIT_BINDING_COMPLEXITY_COUNTS 0

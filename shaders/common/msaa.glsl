@@ -10,8 +10,8 @@
 // The standard sample positions of Vulkan (standardSampleLocations), in pixel units.
 vec2 standard_sample_position(uint samples, uint s) {
   const vec2 two[2] = vec2[](vec2(0.75, 0.75), vec2(0.25, 0.25));
-  const vec2 four[4] = vec2[](vec2(0.375, 0.125), vec2(0.875, 0.375), vec2(0.125, 0.625),
-                              vec2(0.625, 0.875));
+  const vec2 four[4] =
+      vec2[](vec2(0.375, 0.125), vec2(0.875, 0.375), vec2(0.125, 0.625), vec2(0.625, 0.875));
   const vec2 eight[8] = vec2[](vec2(0.5625, 0.3125), vec2(0.4375, 0.6875), vec2(0.8125, 0.5625),
                                vec2(0.3125, 0.1875), vec2(0.1875, 0.8125), vec2(0.0625, 0.4375),
                                vec2(0.6875, 0.9375), vec2(0.9375, 0.0625));

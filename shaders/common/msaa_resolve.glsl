@@ -17,8 +17,8 @@ layout(constant_id = OIT_SPEC_SAMPLES) const uint kSamples = 4u;
 #ifdef OIT_PER_SAMPLE
 #define OIT_ACC_TYPE vec4
 #define OIT_ACC_ZERO vec4(0.0)
-#define OIT_COMPOSITE(ACC, KEY)                                                         \
-  if ((((KEY).z >> 24u) & (1u << uint(gl_SampleID))) != 0u)                         \
+#define OIT_COMPOSITE(ACC, KEY)                             \
+  if ((((KEY).z >> 24u) & (1u << uint(gl_SampleID))) != 0u) \
   ACC = composite_front_to_back(ACC, unpackUnorm4x8((KEY).y))
 #else
 #define OIT_ACC_TYPE SampleAccumulations
@@ -40,12 +40,11 @@ SampleAccumulations no_samples() {
 SampleAccumulations composite_samples(SampleAccumulations a, uvec3 key) {
   const vec4 c = unpackUnorm4x8(key.y);
   const uint coverage = key.z >> 24u;
-  [[unroll]] for (uint i = 0u; i < 8u; ++i)
-    if ((coverage & (1u << i)) != 0u) a.s[i] = composite_front_to_back(a.s[i], c);
+  [[unroll]] for (uint i = 0u; i < 8u; ++i) if ((coverage & (1u << i)) != 0u) a.s[i] =
+      composite_front_to_back(a.s[i], c);
   return a;
 }
 #endif
-
 
 // Whether this invocation tallies the pixel's counters: per sample, every sample runs the
 // shader; per pixel, a pixel may still get two invocations with complementary sample masks where
@@ -67,8 +66,7 @@ vec4 oit_output(vec4 acc) { return acc; }
 #else
 vec4 oit_output(SampleAccumulations acc) {
   vec4 sum = vec4(0.0);
-  [[unroll]] for (uint i = 0u; i < 8u; ++i)
-    if (i < kSamples) sum += acc.s[i];
+  [[unroll]] for (uint i = 0u; i < 8u; ++i) if (i < kSamples) sum += acc.s[i];
   return sum / float(kSamples);
 }
 #endif

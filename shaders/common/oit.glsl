@@ -12,13 +12,13 @@
 // are never the lane that adds (on NVIDIA they take part in subgroup operations, and their
 // atomics have no effect). A shader using it asks for SPIR-V 1.5 ("// oit-spirv: 1.5"):
 // llvmpipe (Mesa 22.3) cannot compile 1.6's volatile gl_HelperInvocation.
-#define OIT_TALLY(COUNTER, N)                                                             \
-  {                                                                                       \
-    const bool real_ = !gl_HelperInvocation;                                              \
-    const uint sum_ = subgroupAdd(real_ ? (N) : 0u);                                      \
-    const uvec4 voters_ = subgroupBallot(real_);                                          \
-    if (real_ && gl_SubgroupInvocationID == subgroupBallotFindLSB(voters_) && sum_ > 0u)  \
-      atomicAdd(COUNTER, sum_);                                                           \
+#define OIT_TALLY(COUNTER, N)                                                            \
+  {                                                                                      \
+    const bool real_ = !gl_HelperInvocation;                                             \
+    const uint sum_ = subgroupAdd(real_ ? (N) : 0u);                                     \
+    const uvec4 voters_ = subgroupBallot(real_);                                         \
+    if (real_ && gl_SubgroupInvocationID == subgroupBallotFindLSB(voters_) && sum_ > 0u) \
+      atomicAdd(COUNTER, sum_);                                                          \
   }
 
 // A fragment as resolves order it: x = depth bits, y = packed premultiplied RGBA8, z = a unique
@@ -67,50 +67,50 @@ vec4 oit_output(vec4 acc) { return acc; }
 bool oit_tallies() { return true; }
 #endif
 
-#define OIT_RESOLVE(CURSOR, FIRST, VALID, KEY, NEXT, LIMIT, ACC, DROPPED, COMPOSITED)  \
-  {                                                                                    \
-    const uint limit_ = (LIMIT) == 0u ? kMaxResolveArray : min(LIMIT, kMaxResolveArray); \
-    uvec3 chunk_[kResolveChunk];                                                       \
-    [[unroll]] for (uint i_ = 0u; i_ < kResolveChunk; ++i_) chunk_[i_] = kKeyMax;      \
-    uvec3 after_ = uvec3(0u);                                                          \
-    bool started_ = false;                                                             \
-    uint seen_ = 0u, done_ = 0u, count_ = 0u, steps_ = 0u;                             \
-    OIT_ACC_TYPE acc_ = OIT_ACC_ZERO;                                                  \
-    uint CURSOR = (FIRST);                                                             \
-    for (;;) {                                                                         \
-      if ((VALID) && steps_ < kMaxResolveWalk) {                                       \
-        ++steps_;                                                                      \
-        const uvec3 key_ = (KEY);                                                      \
-        seen_ += started_ ? 0u : 1u;                                                   \
-        if (!started_ || key_less(after_, key_)) {                                     \
-          ++count_;                                                                    \
-          [[unroll]] for (uint i_ = kResolveChunk - 1u; i_ > 0u; --i_) {               \
-            const uvec3 lo_ = chunk_[i_ - 1u], hi_ = chunk_[i_];                       \
-            chunk_[i_] = key_less(key_, lo_) ? lo_ : (key_less(key_, hi_) ? key_ : hi_); \
-          }                                                                            \
-          if (key_less(key_, chunk_[0])) chunk_[0] = key_;                             \
-        }                                                                              \
-        CURSOR = (NEXT);                                                               \
-      } else {                                                                         \
-        const uint take_ = min(min(count_, kResolveChunk), limit_ - done_);            \
-        [[unroll]] for (uint i_ = 0u; i_ < kResolveChunk; ++i_) {                      \
-          if (i_ < take_) {                                                            \
-            OIT_COMPOSITE(acc_, chunk_[i_]);                                           \
-            after_ = chunk_[i_];                                                       \
-          }                                                                            \
-        }                                                                              \
-        started_ = true;                                                               \
-        done_ += take_;                                                                \
-        /* Fragments behind this chunk were offered past its capacity: walk again. */  \
+#define OIT_RESOLVE(CURSOR, FIRST, VALID, KEY, NEXT, LIMIT, ACC, DROPPED, COMPOSITED)       \
+  {                                                                                         \
+    const uint limit_ = (LIMIT) == 0u ? kMaxResolveArray : min(LIMIT, kMaxResolveArray);    \
+    uvec3 chunk_[kResolveChunk];                                                            \
+    [[unroll]] for (uint i_ = 0u; i_ < kResolveChunk; ++i_) chunk_[i_] = kKeyMax;           \
+    uvec3 after_ = uvec3(0u);                                                               \
+    bool started_ = false;                                                                  \
+    uint seen_ = 0u, done_ = 0u, count_ = 0u, steps_ = 0u;                                  \
+    OIT_ACC_TYPE acc_ = OIT_ACC_ZERO;                                                       \
+    uint CURSOR = (FIRST);                                                                  \
+    for (;;) {                                                                              \
+      if ((VALID) && steps_ < kMaxResolveWalk) {                                            \
+        ++steps_;                                                                           \
+        const uvec3 key_ = (KEY);                                                           \
+        seen_ += started_ ? 0u : 1u;                                                        \
+        if (!started_ || key_less(after_, key_)) {                                          \
+          ++count_;                                                                         \
+          [[unroll]] for (uint i_ = kResolveChunk - 1u; i_ > 0u; --i_) {                    \
+            const uvec3 lo_ = chunk_[i_ - 1u], hi_ = chunk_[i_];                            \
+            chunk_[i_] = key_less(key_, lo_) ? lo_ : (key_less(key_, hi_) ? key_ : hi_);    \
+          }                                                                                 \
+          if (key_less(key_, chunk_[0])) chunk_[0] = key_;                                  \
+        }                                                                                   \
+        CURSOR = (NEXT);                                                                    \
+      } else {                                                                              \
+        const uint take_ = min(min(count_, kResolveChunk), limit_ - done_);                 \
+        [[unroll]] for (uint i_ = 0u; i_ < kResolveChunk; ++i_) {                           \
+          if (i_ < take_) {                                                                 \
+            OIT_COMPOSITE(acc_, chunk_[i_]);                                                \
+            after_ = chunk_[i_];                                                            \
+          }                                                                                 \
+        }                                                                                   \
+        started_ = true;                                                                    \
+        done_ += take_;                                                                     \
+        /* Fragments behind this chunk were offered past its capacity: walk again. */       \
         if (count_ <= kResolveChunk || done_ >= limit_ || steps_ >= kMaxResolveWalk) break; \
-        count_ = 0u;                                                                   \
-        steps_ = 0u;                                                                   \
-        [[unroll]] for (uint i_ = 0u; i_ < kResolveChunk; ++i_) chunk_[i_] = kKeyMax;  \
-        CURSOR = (FIRST);                                                              \
-      }                                                                                \
-    }                                                                                  \
-    ACC = acc_;                                                                        \
-    DROPPED = seen_ - done_;                                                           \
-    COMPOSITED = done_;                                                                \
+        count_ = 0u;                                                                        \
+        steps_ = 0u;                                                                        \
+        [[unroll]] for (uint i_ = 0u; i_ < kResolveChunk; ++i_) chunk_[i_] = kKeyMax;       \
+        CURSOR = (FIRST);                                                                   \
+      }                                                                                     \
+    }                                                                                       \
+    ACC = acc_;                                                                             \
+    DROPPED = seen_ - done_;                                                                \
+    COMPOSITED = done_;                                                                     \
   }
 #endif

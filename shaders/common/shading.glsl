@@ -5,9 +5,7 @@
 #define OIT_SHADING_GLSL
 #include "common/frame.glsl"
 
-layout(push_constant) uniform DrawBlock {
-  DrawPush draw;
-};
+layout(push_constant) uniform DrawBlock { DrawPush draw; };
 
 // The material's straight color at a world position. palette=varied (scenes/palette.cpp) turns
 // the hue and swings the alpha through the object's space, so its front and back layers differ

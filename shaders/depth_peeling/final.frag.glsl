@@ -5,6 +5,4 @@
 
 layout(location = 0) out vec4 out_color;
 
-void main() {
-  out_color = texelFetch(accumulation, ivec2(gl_FragCoord.xy), 0);
-}
+void main() { out_color = texelFetch(accumulation, ivec2(gl_FragCoord.xy), 0); }

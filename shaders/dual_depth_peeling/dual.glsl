@@ -3,7 +3,8 @@
 #define OIT_DUAL_GLSL
 #include "common/interface.h"
 
-layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_DUAL_OPAQUE_DEPTH) uniform sampler2D opaque_depth;
+layout(set = OIT_SET_TECHNIQUE,
+       binding = OIT_BINDING_DUAL_OPAQUE_DEPTH) uniform sampler2D opaque_depth;
 layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_DUAL_MINMAX) uniform sampler2D minmax;
 layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_DUAL_FRONT) uniform sampler2D front;
 layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_DUAL_BACK) uniform sampler2D back;

@@ -30,9 +30,9 @@ void main() {
   if (z >= texelFetch(opaque_depth, p, 0).r) discard;
   const vec2 range = texelFetch(minmax, p, 0).rg;
   const float near = -range.x, far = range.y;
-  out_minmax = vec2(-1.0);  // neutral under MAX
-  out_front = vec4(0.0);    // neutral under "under"
-  out_back = vec4(0.0);     // neutral under "over"
+  out_minmax = vec2(-1.0);          // neutral under MAX
+  out_front = vec4(0.0);            // neutral under "under"
+  out_back = vec4(0.0);             // neutral under "over"
   if (z < near || z > far) return;  // peeled by an earlier pass
   if (z > near && z < far) {
     out_minmax = vec2(-z, z);  // still to peel
@@ -40,8 +40,10 @@ void main() {
   }
   // Quantized to 8 bits like every technique's fragment color, so all composite the same values.
   const vec4 color = unpackUnorm4x8(packUnorm4x8(shade(in_normal, in_world)));
-  if (z == near) out_front = color;  // near == far (the last layer) goes to the front
-  else out_back = color;
+  if (z == near)
+    out_front = color;  // near == far (the last layer) goes to the front
+  else
+    out_back = color;
   atomicAdd(counters.peeled[params.pass], 1u);
   count_tie(2u * (uint(p.y) * frame.extent.x + uint(p.x)) + (z == near ? 0u : 1u));
 }

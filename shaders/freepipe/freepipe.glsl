@@ -17,7 +17,8 @@ layout(std430, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_ARRAY_COUNTERS) bu
 layout(std430, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_ARRAY_COVERAGE) buffer CoverageBlock {
   uint coverage[];
 };
-layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_ARRAY_OPAQUE_DEPTH) uniform sampler2DMS opaque_depth;
+layout(set = OIT_SET_TECHNIQUE,
+       binding = OIT_BINDING_ARRAY_OPAQUE_DEPTH) uniform sampler2DMS opaque_depth;
 #endif
 
 uint first_slot(ivec2 pixel) { return (uint(pixel.y) * frame.extent.x + uint(pixel.x)) * kSlots; }

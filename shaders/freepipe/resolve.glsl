@@ -18,13 +18,12 @@ void main() {
   OIT_ACC_TYPE acc;
   uint left_out, composited;
 #ifdef OIT_MSAA
-#define OIT_SLOT_ID(i) key_id(coverage[i], (i) - base)
+#define OIT_SLOT_ID(i) key_id(coverage[i], (i)-base)
 #else
 #define OIT_SLOT_ID(i) (i)
 #endif
-  OIT_RESOLVE(i, base, i < base + stored,
-              make_key(slots[i].depth, slots[i].color, OIT_SLOT_ID(i)), i + 1u, 0u, acc, left_out,
-              composited)
+  OIT_RESOLVE(i, base, i < base + stored, make_key(slots[i].depth, slots[i].color, OIT_SLOT_ID(i)),
+              i + 1u, 0u, acc, left_out, composited)
   OIT_TALLY(counters.arrived, oit_tallies() ? arrived : 0u)
   OIT_TALLY(counters.dropped, oit_tallies() ? arrived - stored : 0u)
   OIT_TALLY(counters.composited, oit_tallies() ? composited : 0u)

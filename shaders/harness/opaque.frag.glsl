@@ -7,6 +7,4 @@ layout(location = 0) in vec3 in_normal;
 layout(location = 1) in vec3 in_world;
 layout(location = 0) out vec4 out_color;
 
-void main() {
-  out_color = shade(in_normal, in_world);
-}
+void main() { out_color = shade(in_normal, in_world); }

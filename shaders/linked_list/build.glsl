@@ -14,7 +14,8 @@ layout(location = 1) in vec3 in_world;
 #ifdef OIT_MSAA
 #include "common/msaa.glsl"
 layout(constant_id = OIT_SPEC_SAMPLES) const uint kSamples = 4u;
-layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_LIST_OPAQUE_DEPTH) uniform sampler2DMS opaque_depth;
+layout(set = OIT_SET_TECHNIQUE,
+       binding = OIT_BINDING_LIST_OPAQUE_DEPTH) uniform sampler2DMS opaque_depth;
 #endif
 
 #ifdef OIT_AGGREGATED_COUNTER
@@ -36,9 +37,7 @@ uint take_node() {
 }
 #else
 // One atomic per fragment on the global counter, as in the talk.
-uint take_node() {
-  return atomicAdd(counters.allocated, 1u);
-}
+uint take_node() { return atomicAdd(counters.allocated, 1u); }
 #endif
 
 void main() {

@@ -5,9 +5,7 @@
 #extension GL_EXT_buffer_reference_uvec2 : require
 #include "common/interface.h"
 
-layout(buffer_reference, std430, buffer_reference_align = 4) buffer NodeArray {
-  ListNode v[];
-};
+layout(buffer_reference, std430, buffer_reference_align = 4) buffer NodeArray { ListNode v[]; };
 
 layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_LIST_HEADS, r32ui) uniform uimage2D heads;
 layout(std140, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_LIST_PARAMS) uniform ParamBlock {

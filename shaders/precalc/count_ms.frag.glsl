@@ -7,7 +7,7 @@
 #include "precalc/precalc.glsl"
 
 layout(location = 0) in vec3 in_normal;  // unused; declared to match the scene vertex shader
-layout(location = 1) in vec3 in_world;  // unused; declared to match the scene vertex shader
+layout(location = 1) in vec3 in_world;   // unused; declared to match the scene vertex shader
 
 void main() {
   if (msaa_coverage(opaque_depth, frame.extent.z) != 0u)

@@ -23,7 +23,8 @@ void main() {
     atomicAdd(counters.dropped, 1u);
     return;
   }
-  fragments[index] = FragmentSlot(packUnorm4x8(shade(in_normal, in_world)), floatBitsToUint(gl_FragCoord.z));
+  fragments[index] =
+      FragmentSlot(packUnorm4x8(shade(in_normal, in_world)), floatBitsToUint(gl_FragCoord.z));
 #ifdef OIT_MSAA
   coverage[index] = mask;
 #endif

@@ -17,13 +17,13 @@ void main() {
   OIT_ACC_TYPE acc;
   uint left_out, composited;  // past kMaxResolveArray or the walk's bound: lost, and counted
 #ifdef OIT_MSAA
-#define OIT_FRAGMENT_ID(i) key_id(coverage[i], (i) - first)
+#define OIT_FRAGMENT_ID(i) key_id(coverage[i], (i)-first)
 #else
 #define OIT_FRAGMENT_ID(i) (i)
 #endif
   OIT_RESOLVE(i, first, i < last,
-              make_key(fragments[i].depth, fragments[i].color, OIT_FRAGMENT_ID(i)), i + 1u, 0u,
-              acc, left_out, composited)
+              make_key(fragments[i].depth, fragments[i].color, OIT_FRAGMENT_ID(i)), i + 1u, 0u, acc,
+              left_out, composited)
   OIT_TALLY(counters.composited, oit_tallies() ? composited : 0u)
   out_color = oit_output(acc);
 }

@@ -7,9 +7,7 @@
 #include "precalc/precalc.glsl"
 
 layout(local_size_x = 256) in;
-layout(push_constant) uniform ScanBlock {
-  ScanPush scan;
-};
+layout(push_constant) uniform ScanBlock { ScanPush scan; };
 
 shared uint partial[kScanBlock + 1u];
 

@@ -28,21 +28,26 @@ void require_format(const Gpu& gpu, vk::Format format, vk::FormatFeatureFlags ne
 }  // namespace
 
 std::vector<Knob> bucket_knobs() {
-  return {{"buckets", int(shaderio::kMaxBuckets), 1, int(shaderio::kMaxBuckets),
-           "buckets per pixel, 4 per RGBA32F attachment; fewer collide more", {2, 4, 8, 16, 32}}};
+  return {{"buckets",
+           int(shaderio::kMaxBuckets),
+           1,
+           int(shaderio::kMaxBuckets),
+           "buckets per pixel, 4 per RGBA32F attachment; fewer collide more",
+           {2, 4, 8, 16, 32}}};
 }
 
 void BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
-  require_single_sample(s, "its buckets are single-sampled render targets; per-sample buckets "
-                           "would need 4x the attachments the device has");
+  require_single_sample(s,
+                        "its buckets are single-sampled render targets; per-sample buckets "
+                        "would need 4x the attachments the device has");
   const uint32_t max_targets = gpu.limits().maxColorAttachments;
   buckets_ = uint32_t(s.knobs.at("buckets"));
   depth_targets_ = (buckets_ + 3) / 4;
   if (depth_targets_ > max_targets)
-    throw DeviceError(fmt::format("{} buckets need {} color attachments; {} has {} (at most {} "
-                                  "buckets)",
-                                  buckets_, depth_targets_, gpu.info().name, max_targets,
-                                  4 * max_targets));
+    throw DeviceError(
+        fmt::format("{} buckets need {} color attachments; {} has {} (at most {} "
+                    "buckets)",
+                    buckets_, depth_targets_, gpu.info().name, max_targets, 4 * max_targets));
   using Feature = vk::FormatFeatureFlagBits;
   require_format(gpu, kBoundsFormat, Feature::eColorAttachmentBlend | Feature::eSampledImage);
   require_format(gpu, kDepthsFormat, Feature::eColorAttachmentBlend | Feature::eSampledImage);
@@ -60,44 +65,46 @@ void BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   bounds_ = s.memory.image(kBoundsFormat, s.extent.size(), target, "depth bounds");
   depths_.clear();
   for (uint32_t t = 0; t < depth_targets_; ++t)
-    depths_.push_back(s.memory.image(kDepthsFormat, s.extent.size(), target,
-                                 fmt::format("bucket depths {}", t)));
+    depths_.push_back(
+        s.memory.image(kDepthsFormat, s.extent.size(), target, fmt::format("bucket depths {}", t)));
   histogram_.clear();
   for (uint32_t t = 0; t < histogram_targets_; ++t)
     histogram_.push_back(s.memory.image(kHistogramFormat, s.extent.size(), target,
-                                    fmt::format("depth histogram {}", t)));
+                                        fmt::format("depth histogram {}", t)));
   // The shaders declare the histogram either way; the uniform variant binds a texel there.
   if (!adaptive_)
     unused_histogram_ = s.memory.image(kHistogramFormat, {1, 1}, vk::ImageUsageFlagBits::eSampled,
-                                   "unused histogram");
+                                       "unused histogram");
   colors_ = s.memory.image(vk::Format::eR32Uint, s.extent.size(),
-                       vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
-                       "bucket colors", buckets_);
+                           vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
+                           "bucket colors", buckets_);
   using Usage = vk::BufferUsageFlagBits;
   counters_ = s.memory.buffer(sizeof(shaderio::BucketCounters),
-                          Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
-                          "counters");
+                              Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
+                              "counters");
   readback_ = s.memory.buffer(sizeof(shaderio::BucketCounters), Usage::eTransferDst,
-                          "counter readback", MemoryUse::kReadback);
+                              "counter readback", MemoryUse::kReadback);
   sampler_ = make_nearest_sampler(gpu);
 
   const auto frag = vk::ShaderStageFlagBits::eFragment;
   const auto sampler = vk::DescriptorType::eCombinedImageSampler;
   constexpr uint32_t slots = shaderio::kMaxBucketTargets;
   set_ = std::make_unique<DescriptorSet>(
-      gpu, std::vector{binding(OIT_BINDING_BUCKET_OPAQUE_DEPTH, sampler, frag),
-                       binding(OIT_BINDING_BUCKET_BOUNDS, sampler, frag),
-                       binding(OIT_BINDING_BUCKET_HISTOGRAM, sampler, frag, slots),
-                       binding(OIT_BINDING_BUCKET_DEPTHS, sampler, frag, slots),
-                       binding(OIT_BINDING_BUCKET_COLORS, vk::DescriptorType::eStorageImage, frag),
-                       binding(OIT_BINDING_BUCKET_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)});
+      gpu,
+      std::vector{binding(OIT_BINDING_BUCKET_OPAQUE_DEPTH, sampler, frag),
+                  binding(OIT_BINDING_BUCKET_BOUNDS, sampler, frag),
+                  binding(OIT_BINDING_BUCKET_HISTOGRAM, sampler, frag, slots),
+                  binding(OIT_BINDING_BUCKET_DEPTHS, sampler, frag, slots),
+                  binding(OIT_BINDING_BUCKET_COLORS, vk::DescriptorType::eStorageImage, frag),
+                  binding(OIT_BINDING_BUCKET_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)});
   write_opaque_depth(*set_, OIT_BINDING_BUCKET_OPAQUE_DEPTH, s.targets);
   set_->write(OIT_BINDING_BUCKET_BOUNDS, bounds_, kSampled, *sampler_);
   // Slots past the targets in use repeat the first; the shaders never read them.
   for (uint32_t i = 0; i < slots; ++i) {
     set_->write(OIT_BINDING_BUCKET_DEPTHS, depths_[std::min(i, depth_targets_ - 1)], kSampled,
                 *sampler_, i);
-    const Image& h = adaptive_ ? histogram_[std::min(i, histogram_targets_ - 1)] : unused_histogram_;
+    const Image& h =
+        adaptive_ ? histogram_[std::min(i, histogram_targets_ - 1)] : unused_histogram_;
     set_->write(OIT_BINDING_BUCKET_HISTOGRAM, h, kSampled, *sampler_, i);
   }
   set_->write(OIT_BINDING_BUCKET_COLORS, colors_, vk::ImageLayout::eGeneral);
@@ -108,8 +115,8 @@ void BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
                                 {OIT_BUCKET_CONSTANT_HISTOGRAM, histogram_targets_}};
   auto pipeline = [&](std::string shader, vk::Format format, uint32_t targets,
                       vk::PipelineColorBlendAttachmentState blend) {
-    GraphicsPipelineDesc d{.fragment = std::move(shader), .set_layouts = layouts,
-                           .fragment_constants = constants};
+    GraphicsPipelineDesc d{
+        .fragment = std::move(shader), .set_layouts = layouts, .fragment_constants = constants};
     d.color_formats.assign(targets, format);
     d.blends.assign(targets, blend);
     return d;
@@ -122,8 +129,8 @@ void BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
     d.logic_op = vk::LogicOp::eOr;
     histogram_pass_ = make_graphics_pipeline(gpu, d);
   }
-  capture_pass_ = make_graphics_pipeline(
-      gpu, pipeline("bucket_depth_peeling/capture.frag", kDepthsFormat, depth_targets_, blend_max()));
+  capture_pass_ = make_graphics_pipeline(gpu, pipeline("bucket_depth_peeling/capture.frag",
+                                                       kDepthsFormat, depth_targets_, blend_max()));
   color_pass_ = make_graphics_pipeline(
       gpu, pipeline("bucket_depth_peeling/color.frag", kDepthsFormat, 0, blend_none()));
   auto resolve = pipeline("bucket_depth_peeling/resolve.frag", kColorFormat, 1, blend_over());
@@ -136,7 +143,6 @@ void BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
       image_barrier(cmd, unused_histogram_, vk::ImageLayout::eUndefined, kSampled, Stage::eNone, {},
                     Stage::eFragmentShader, Access::eShaderSampledRead);
     });
-
 }
 
 void BucketDepthPeeling::to_attachment(vk::CommandBuffer cmd, const Image& image) const {
@@ -172,19 +178,22 @@ void BucketDepthPeeling::record(const FrameContext& ctx, PassTimer& timer) {
     auto scope = timer.scope(cmd, "bounds");
     opaque_depth_to_sampled(cmd, ctx.targets);
     clear_counters(cmd, counters_, Stage::eFragmentShader);
-    const ColorTarget bounds = cleared(bounds_, vk::ClearColorValue{std::array{-1.0f, -1.0f, 0.0f, 0.0f}});
+    const ColorTarget bounds =
+        cleared(bounds_, vk::ClearColorValue{std::array{-1.0f, -1.0f, 0.0f, 0.0f}});
     record_geometry_pass(ctx, bounds_pass_, {&bounds, 1});
   }
   if (adaptive_) {
     auto scope = timer.scope(cmd, "histogram");
     std::vector<ColorTarget> bins;
-    for (const Image& h : histogram_) bins.push_back(cleared(h, vk::ClearColorValue{std::array{0u, 0u, 0u, 0u}}));
+    for (const Image& h : histogram_)
+      bins.push_back(cleared(h, vk::ClearColorValue{std::array{0u, 0u, 0u, 0u}}));
     record_geometry_pass(ctx, histogram_pass_, bins);
   }
   {
     auto scope = timer.scope(cmd, "buckets");
     std::vector<ColorTarget> buckets;
-    for (const Image& d : depths_) buckets.push_back(cleared(d, vk::ClearColorValue{std::array{0.0f, 0.0f, 0.0f, 0.0f}}));
+    for (const Image& d : depths_)
+      buckets.push_back(cleared(d, vk::ClearColorValue{std::array{0.0f, 0.0f, 0.0f, 0.0f}}));
     record_geometry_pass(ctx, capture_pass_, buckets);
   }
   {
@@ -213,21 +222,23 @@ TechniqueStats BucketDepthPeeling::collect(const Gpu&) {
   return s;
 }
 
-OIT_REGISTER_TECHNIQUE(BucketDepthPeeling,
-                       {.name = "bucket-depth-peeling",
-                        .summary = "sorts fragments into depth buckets held in MRT, one geometry pass",
-                        .paper = "Liu et al. 2009, Efficient Depth Peeling via Bucket Sort",
-                        .tags = {"talk", "peeling"},
-                        .knobs = bucket_knobs(),
-                        .passes = {"bounds", "buckets", "colors", "resolve"},
-                        .create = [] { return std::make_unique<BucketDepthPeeling>(false); }});
-OIT_REGISTER_TECHNIQUE(BucketDepthPeeling,
-                       {.name = "bucket-depth-peeling-adaptive",
-                        .summary = "bucket depth peeling with buckets equalized by a depth histogram pass",
-                        .paper = "Liu et al. 2009, Efficient Depth Peeling via Bucket Sort (adaptive)",
-                        .tags = {"extra", "peeling"},
-                        .knobs = bucket_knobs(),
-                        .passes = {"bounds", "histogram", "buckets", "colors", "resolve"},
-                        .create = [] { return std::make_unique<BucketDepthPeeling>(true); }});
+OIT_REGISTER_TECHNIQUE(
+    BucketDepthPeeling,
+    {.name = "bucket-depth-peeling",
+     .summary = "sorts fragments into depth buckets held in MRT, one geometry pass",
+     .paper = "Liu et al. 2009, Efficient Depth Peeling via Bucket Sort",
+     .tags = {"talk", "peeling"},
+     .knobs = bucket_knobs(),
+     .passes = {"bounds", "buckets", "colors", "resolve"},
+     .create = [] { return std::make_unique<BucketDepthPeeling>(false); }});
+OIT_REGISTER_TECHNIQUE(
+    BucketDepthPeeling,
+    {.name = "bucket-depth-peeling-adaptive",
+     .summary = "bucket depth peeling with buckets equalized by a depth histogram pass",
+     .paper = "Liu et al. 2009, Efficient Depth Peeling via Bucket Sort (adaptive)",
+     .tags = {"extra", "peeling"},
+     .knobs = bucket_knobs(),
+     .passes = {"bounds", "histogram", "buckets", "colors", "resolve"},
+     .create = [] { return std::make_unique<BucketDepthPeeling>(true); }});
 
 }  // namespace oit

@@ -34,7 +34,6 @@ class BucketDepthPeeling : public Technique {
   void record(const FrameContext& ctx, PassTimer& timer) override;
   TechniqueStats collect(const Gpu& gpu) override;
 
-
  private:
   const bool adaptive_;
   void record_geometry_pass(const FrameContext& ctx, const Pipeline& pipeline,

@@ -11,9 +11,9 @@
 // The scene's fragments are counted once, at allocation, by an occlusion query over a
 // depth-tested pass, as in the paper. The layers are blended under a 32-bit float accumulation
 // (the paper used the framebuffer).
-#include <cstring>
-
 #include <fmt/format.h>
+
+#include <cstring>
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
@@ -33,40 +33,43 @@ class DepthPeeling : public Technique {
     max_passes_ = uint32_t(s.knobs.at("max_passes"));
     reuse_ = s.knobs.at("reuse_passes") != 0;
     const auto depth_usage = vk::ImageUsageFlagBits::eDepthStencilAttachment |
-                             vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst;
+                             vk::ImageUsageFlagBits::eSampled |
+                             vk::ImageUsageFlagBits::eTransferDst;
     for (int i = 0; i < 2; ++i)
       depth_[i] = s.memory.image(kDepthFormat, s.extent.size(), depth_usage,
-                             fmt::format("peel depth {}", i));
-    const auto color_usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
+                                 fmt::format("peel depth {}", i));
+    const auto color_usage =
+        vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
     layer_ = s.memory.image(kColorFormat, s.extent.size(), color_usage, "peeled layer");
     accumulation_format_ = blendable(gpu, vk::Format::eR32G32B32A32Sfloat)
                                ? vk::Format::eR32G32B32A32Sfloat
                                : vk::Format::eR16G16B16A16Sfloat;
-    accumulation_ = s.memory.image(accumulation_format_, s.extent.size(), color_usage,
-                               "accumulation");
+    accumulation_ =
+        s.memory.image(accumulation_format_, s.extent.size(), color_usage, "accumulation");
     sampler_ = make_nearest_sampler(gpu);
-    queries_ = vk::raii::QueryPool(gpu.device(), {.queryType = vk::QueryType::eOcclusion,
-                                                  .queryCount = 1});
+    queries_ = vk::raii::QueryPool(gpu.device(),
+                                   {.queryType = vk::QueryType::eOcclusion, .queryCount = 1});
     using Usage = vk::BufferUsageFlagBits;
     params_ = s.memory.buffer(sizeof(shaderio::PeelParams),
-                          Usage::eUniformBuffer | Usage::eTransferDst, "pass index");
+                              Usage::eUniformBuffer | Usage::eTransferDst, "pass index");
     counters_ = s.memory.buffer(sizeof(shaderio::PeelCounters),
-                            Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
-                            "counters");
+                                Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
+                                "counters");
     readback_ = s.memory.buffer(sizeof(shaderio::PeelCounters), Usage::eTransferDst,
-                            "counter readback", MemoryUse::kReadback);
+                                "counter readback", MemoryUse::kReadback);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
     const auto sampler = vk::DescriptorType::eCombinedImageSampler;
     for (int i = 0; i < 2; ++i) {
       // Pass parity i writes depth_[i] and reads the other as the previous layer.
       sets_[i] = std::make_unique<DescriptorSet>(
-          gpu, std::vector{binding(OIT_BINDING_PEEL_OPAQUE_DEPTH, sampler, frag),
-                           binding(OIT_BINDING_PEEL_PREVIOUS, sampler, frag),
-                           binding(OIT_BINDING_PEEL_LAYER_COLOR, sampler, frag),
-                           binding(OIT_BINDING_PEEL_LAYER_DEPTH, sampler, frag),
-                           binding(OIT_BINDING_PEEL_ACCUMULATION, sampler, frag),
-                           binding(OIT_BINDING_PEEL_PARAMS, vk::DescriptorType::eUniformBuffer, frag),
-                           binding(OIT_BINDING_PEEL_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)});
+          gpu, std::vector{
+                   binding(OIT_BINDING_PEEL_OPAQUE_DEPTH, sampler, frag),
+                   binding(OIT_BINDING_PEEL_PREVIOUS, sampler, frag),
+                   binding(OIT_BINDING_PEEL_LAYER_COLOR, sampler, frag),
+                   binding(OIT_BINDING_PEEL_LAYER_DEPTH, sampler, frag),
+                   binding(OIT_BINDING_PEEL_ACCUMULATION, sampler, frag),
+                   binding(OIT_BINDING_PEEL_PARAMS, vk::DescriptorType::eUniformBuffer, frag),
+                   binding(OIT_BINDING_PEEL_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)});
       write_opaque_depth(*sets_[i], OIT_BINDING_PEEL_OPAQUE_DEPTH, s.targets);
       sets_[i]->write(OIT_BINDING_PEEL_PREVIOUS, depth_[1 - i], kSampledDepthLayout, *sampler_);
       sets_[i]->write(OIT_BINDING_PEEL_LAYER_COLOR, layer_, kSampled, *sampler_);
@@ -84,7 +87,8 @@ class DepthPeeling : public Technique {
                                          .depth_test = true,
                                          .depth_write = true});
     // Under: dst + (1 - dst.a) * src.
-    const auto under = blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eOneMinusDstAlpha, vk::BlendFactor::eOne);
+    const auto under =
+        blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eOneMinusDstAlpha, vk::BlendFactor::eOne);
     under_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
                                           .fragment = "depth_peeling/under.frag",
                                           .set_layouts = layouts,
@@ -130,9 +134,9 @@ class DepthPeeling : public Technique {
     image_barrier(cmd, depth_[1], vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
                   Stage::eFragmentShader | Stage::eLateFragmentTests, {}, Stage::eTransfer,
                   Access::eTransferWrite);
-    cmd.clearDepthStencilImage(*depth_[1], vk::ImageLayout::eTransferDstOptimal,
-                               vk::ClearDepthStencilValue{0.0f, 0},
-                               vk::ImageSubresourceRange{vk::ImageAspectFlagBits::eDepth, 0, 1, 0, 1});
+    cmd.clearDepthStencilImage(
+        *depth_[1], vk::ImageLayout::eTransferDstOptimal, vk::ClearDepthStencilValue{0.0f, 0},
+        vk::ImageSubresourceRange{vk::ImageAspectFlagBits::eDepth, 0, 1, 0, 1});
     image_barrier(cmd, depth_[1], vk::ImageLayout::eTransferDstOptimal, kSampledDepthLayout,
                   Stage::eTransfer, Access::eTransferWrite, Stage::eFragmentShader,
                   Access::eShaderSampledRead);
@@ -147,12 +151,13 @@ class DepthPeeling : public Technique {
                   vk::ImageLayout::eDepthAttachmentOptimal, Stage::eFragmentShader, {},
                   Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
                   Access::eDepthStencilAttachmentWrite | Access::eDepthStencilAttachmentRead);
-    image_barrier(cmd, layer_, vk::ImageLayout::eUndefined, vk::ImageLayout::eColorAttachmentOptimal,
-                  Stage::eFragmentShader, {}, Stage::eColorAttachmentOutput,
-                  Access::eColorAttachmentWrite);
+    image_barrier(cmd, layer_, vk::ImageLayout::eUndefined,
+                  vk::ImageLayout::eColorAttachmentOptimal, Stage::eFragmentShader, {},
+                  Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite);
     const ColorTarget layer{.image = &layer_, .load = vk::AttachmentLoadOp::eClear};
     begin_rendering(cmd, ctx.extent.size(), {&layer, 1},
-                    DepthTarget{.image = &depth, .load = vk::AttachmentLoadOp::eClear,
+                    DepthTarget{.image = &depth,
+                                .load = vk::AttachmentLoadOp::eClear,
                                 .store = vk::AttachmentStoreOp::eStore});
     cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *peel_);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *peel_.layout, OIT_SET_TECHNIQUE, set,
@@ -172,8 +177,9 @@ class DepthPeeling : public Technique {
                     Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
     const shaderio::PeelParams params{.pass = i};  // for the blend pass's counter
     update_uniform(cmd, params_, &params, sizeof(params), Stage::eFragmentShader);
-    const ColorTarget acc{.image = &accumulation_,
-                          .load = i == 0 ? vk::AttachmentLoadOp::eClear : vk::AttachmentLoadOp::eLoad};
+    const ColorTarget acc{
+        .image = &accumulation_,
+        .load = i == 0 ? vk::AttachmentLoadOp::eClear : vk::AttachmentLoadOp::eLoad};
     begin_rendering(cmd, ctx.extent.size(), {&acc, 1}, std::nullopt);
     cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *under_);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *under_.layout, OIT_SET_FRAME,
@@ -211,7 +217,9 @@ class DepthPeeling : public Technique {
     total_ = query(0);
   }
 
-  shaderio::PeelCounters read_counters() const { return read_mapped<shaderio::PeelCounters>(readback_); }
+  shaderio::PeelCounters read_counters() const {
+    return read_mapped<shaderio::PeelCounters>(readback_);
+  }
 
   uint64_t query(uint32_t index) const {
     const auto [r, v] = queries_.getResult<uint64_t>(
@@ -238,7 +246,10 @@ OIT_REGISTER_TECHNIQUE(DepthPeeling,
                         .summary = "front-to-back depth peeling, one geometry pass per layer",
                         .paper = "Everitt 2001, Interactive Order-Independent Transparency",
                         .tags = {"talk", "peeling"},
-                        .knobs = {{"max_passes", 64, 1, int(shaderio::kMaxPeelPasses),
+                        .knobs = {{"max_passes",
+                                   64,
+                                   1,
+                                   int(shaderio::kMaxPeelPasses),
                                    "cap on peel passes; fragments of deeper layers stay unpeeled",
                                    {1, 2, 3, 4, 6, 8, 12, 16}},
                                   reuse_passes_knob()},

@@ -1,8 +1,8 @@
 #include "techniques/depth_peeling/peel_loop.hpp"
 
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "harness/sync.hpp"
 
@@ -48,7 +48,8 @@ TechniqueStats peel_stats(const shaderio::PeelCounters& c, uint64_t total, uint3
   s.stored = stored;
   s.dropped = total - std::min(total, stored);
   s.passes = passes;
-  s.counters = {{"peel_passes", peels}, {"unpeeled", s.dropped},
+  s.counters = {{"peel_passes", peels},
+                {"unpeeled", s.dropped},
                 {"stopped_by_cap", peels == max_passes && c.peeled[peels - 1] > 0}};
   return s;
 }

@@ -11,9 +11,9 @@
 // pass per peel and keeps both fragments when two share the nearest or farthest depth (the
 // paper's MAX keeps one), in the order they arrive: those are counted as `unordered` (a per-pixel
 // tie count per pass). Peeled fragments are counted with an atomic per pass.
-#include <cstring>
-
 #include <fmt/format.h>
+
+#include <cstring>
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
@@ -44,31 +44,33 @@ class DualDepthPeeling : public Technique {
                                       vk::to_string(f), gpu.info().name));
     const auto usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
     for (int i = 0; i < 2; ++i)
-      minmax_[i] = s.memory.image(kMinMaxFormat, s.extent.size(), usage, fmt::format("min-max depth {}", i));
+      minmax_[i] =
+          s.memory.image(kMinMaxFormat, s.extent.size(), usage, fmt::format("min-max depth {}", i));
     front_ = s.memory.image(kAccumulationFormat, s.extent.size(), usage, "front accumulation");
     back_ = s.memory.image(kAccumulationFormat, s.extent.size(), usage, "back accumulation");
     using Usage = vk::BufferUsageFlagBits;
     params_ = s.memory.buffer(sizeof(shaderio::PeelParams),
-                          Usage::eUniformBuffer | Usage::eTransferDst, "pass index");
+                              Usage::eUniformBuffer | Usage::eTransferDst, "pass index");
     counters_ = s.memory.buffer(sizeof(shaderio::PeelCounters),
-                            Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
-                            "counters");
+                                Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
+                                "counters");
     ties_ = s.memory.buffer(2 * sizeof(uint32_t) * s.extent.pixels(),
-                        Usage::eStorageBuffer | Usage::eTransferDst, "equal-depth counts");
+                            Usage::eStorageBuffer | Usage::eTransferDst, "equal-depth counts");
     readback_ = s.memory.buffer(sizeof(shaderio::PeelCounters), Usage::eTransferDst,
-                            "counter readback", MemoryUse::kReadback);
+                                "counter readback", MemoryUse::kReadback);
     sampler_ = make_nearest_sampler(gpu);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
     const auto sampler = vk::DescriptorType::eCombinedImageSampler;
     for (int i = 0; i < 2; ++i) {
       sets_[i] = std::make_unique<DescriptorSet>(
-          gpu, std::vector{binding(OIT_BINDING_DUAL_OPAQUE_DEPTH, sampler, frag),
-                           binding(OIT_BINDING_DUAL_MINMAX, sampler, frag),
-                           binding(OIT_BINDING_DUAL_FRONT, sampler, frag),
-                           binding(OIT_BINDING_DUAL_BACK, sampler, frag),
-                           binding(OIT_BINDING_DUAL_PARAMS, vk::DescriptorType::eUniformBuffer, frag),
-                           binding(OIT_BINDING_DUAL_COUNTERS, vk::DescriptorType::eStorageBuffer, frag),
-                           binding(OIT_BINDING_DUAL_TIES, vk::DescriptorType::eStorageBuffer, frag)});
+          gpu,
+          std::vector{binding(OIT_BINDING_DUAL_OPAQUE_DEPTH, sampler, frag),
+                      binding(OIT_BINDING_DUAL_MINMAX, sampler, frag),
+                      binding(OIT_BINDING_DUAL_FRONT, sampler, frag),
+                      binding(OIT_BINDING_DUAL_BACK, sampler, frag),
+                      binding(OIT_BINDING_DUAL_PARAMS, vk::DescriptorType::eUniformBuffer, frag),
+                      binding(OIT_BINDING_DUAL_COUNTERS, vk::DescriptorType::eStorageBuffer, frag),
+                      binding(OIT_BINDING_DUAL_TIES, vk::DescriptorType::eStorageBuffer, frag)});
       write_opaque_depth(*sets_[i], OIT_BINDING_DUAL_OPAQUE_DEPTH, s.targets);
       sets_[i]->write(OIT_BINDING_DUAL_MINMAX, minmax_[i], kSampled, *sampler_);
       sets_[i]->write(OIT_BINDING_DUAL_FRONT, front_, kSampled, *sampler_);
@@ -88,7 +90,8 @@ class DualDepthPeeling : public Technique {
               .set_layouts = layouts,
               .color_formats = {kMinMaxFormat, kAccumulationFormat, kAccumulationFormat},
               .blends = {max,
-                         blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eOneMinusDstAlpha, vk::BlendFactor::eOne),
+                         blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eOneMinusDstAlpha,
+                                  vk::BlendFactor::eOne),
                          blend_over()}});
     final_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
                                           .fragment = "dual_depth_peeling/final.frag",
@@ -122,10 +125,12 @@ class DualDepthPeeling : public Technique {
     opaque_depth_to_sampled(cmd, ctx.targets);
     clear_counters(cmd, counters_, Stage::eFragmentShader);
     clear_counters(cmd, ties_, Stage::eFragmentShader);  // their pass tags are per frame
-    image_barrier(cmd, minmax_[0], vk::ImageLayout::eUndefined, vk::ImageLayout::eColorAttachmentOptimal,
-                  Stage::eFragmentShader, {}, Stage::eColorAttachmentOutput,
+    image_barrier(cmd, minmax_[0], vk::ImageLayout::eUndefined,
+                  vk::ImageLayout::eColorAttachmentOptimal, Stage::eFragmentShader, {},
+                  Stage::eColorAttachmentOutput,
                   Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
-    const ColorTarget target{.image = &minmax_[0], .load = vk::AttachmentLoadOp::eClear,
+    const ColorTarget target{.image = &minmax_[0],
+                             .load = vk::AttachmentLoadOp::eClear,
                              .clear = vk::ClearColorValue{std::array{-1.0f, -1.0f, 0.0f, 0.0f}}};
     begin_rendering(cmd, ctx.extent.size(), {&target, 1}, std::nullopt);
     cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *init_);
@@ -153,12 +158,14 @@ class DualDepthPeeling : public Technique {
                   Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
     if (i == 0)
       for (const Image* acc : {&front_, &back_})
-        image_barrier(cmd, *acc, vk::ImageLayout::eUndefined, vk::ImageLayout::eColorAttachmentOptimal,
-                      Stage::eFragmentShader, {}, Stage::eColorAttachmentOutput,
+        image_barrier(cmd, *acc, vk::ImageLayout::eUndefined,
+                      vk::ImageLayout::eColorAttachmentOptimal, Stage::eFragmentShader, {},
+                      Stage::eColorAttachmentOutput,
                       Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
     const auto acc_load = i == 0 ? vk::AttachmentLoadOp::eClear : vk::AttachmentLoadOp::eLoad;
     const ColorTarget targets[] = {
-        {.image = &write, .load = vk::AttachmentLoadOp::eClear,
+        {.image = &write,
+         .load = vk::AttachmentLoadOp::eClear,
          .clear = vk::ClearColorValue{std::array{-1.0f, -1.0f, 0.0f, 0.0f}}},
         {.image = &front_, .load = acc_load},
         {.image = &back_, .load = acc_load}};
@@ -181,7 +188,9 @@ class DualDepthPeeling : public Technique {
     copy_to_host(cmd, counters_, readback_, Stage::eFragmentShader, Access::eShaderStorageWrite);
   }
 
-  shaderio::PeelCounters read_counters() const { return read_mapped<shaderio::PeelCounters>(readback_); }
+  shaderio::PeelCounters read_counters() const {
+    return read_mapped<shaderio::PeelCounters>(readback_);
+  }
 
   uint32_t max_passes_ = 64, passes_ = 0;  // passes_: the last frame's
   bool reuse_ = false;
@@ -194,16 +203,20 @@ class DualDepthPeeling : public Technique {
 
 }  // namespace
 
-OIT_REGISTER_TECHNIQUE(DualDepthPeeling,
-                       {.name = "dual-depth-peeling",
-                        .summary = "peels the nearest and farthest layer per pass",
-                        .paper = "Bavoil and Myers 2008, Order Independent Transparency with Dual Depth Peeling",
-                        .tags = {"talk", "peeling"},
-                        .knobs = {{"max_passes", 64, 1, int(shaderio::kMaxPeelPasses),
-                                   "cap on peel passes (two layers each); deeper layers stay unpeeled",
-                                   {1, 2, 3, 4, 6, 8}},
-                                  reuse_passes_knob()},
-                        .lossless = Knobs{{"max_passes", int(shaderio::kMaxPeelPasses)}},
-                        .passes = {"init", "peel *", "readback wait", "composite"}});
+OIT_REGISTER_TECHNIQUE(
+    DualDepthPeeling,
+    {.name = "dual-depth-peeling",
+     .summary = "peels the nearest and farthest layer per pass",
+     .paper = "Bavoil and Myers 2008, Order Independent Transparency with Dual Depth Peeling",
+     .tags = {"talk", "peeling"},
+     .knobs = {{"max_passes",
+                64,
+                1,
+                int(shaderio::kMaxPeelPasses),
+                "cap on peel passes (two layers each); deeper layers stay unpeeled",
+                {1, 2, 3, 4, 6, 8}},
+               reuse_passes_knob()},
+     .lossless = Knobs{{"max_passes", int(shaderio::kMaxPeelPasses)}},
+     .passes = {"init", "peel *", "readback wait", "composite"}});
 
 }  // namespace oit

@@ -3,10 +3,10 @@
 // k x 8 bytes x pixels whatever the scene. The paper keeps fragments in arrival order and sorts
 // at the end, as here; it stores (color, depth) per slot, as here, with no next pointer.
 // Multisampled, each slot's coverage goes in a parallel array (+4 bytes per slot).
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstring>
-
-#include <fmt/format.h>
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
@@ -21,28 +21,31 @@ class FreePipe : public Technique {
     k_ = uint32_t(s.knobs.at("k"));
     const uint32_t samples = s.extent.samples;
     using Usage = vk::BufferUsageFlagBits;
-    counts_ = s.memory.image(vk::Format::eR32Uint, s.extent.size(),
-                         vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
-                         "per-pixel counters");
+    counts_ =
+        s.memory.image(vk::Format::eR32Uint, s.extent.size(),
+                       vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
+                       "per-pixel counters");
     slots_ = s.memory.buffer(s.extent.pixels() * k_ * sizeof(shaderio::FragmentSlot),
-                         Usage::eStorageBuffer, "fragment arrays");
+                             Usage::eStorageBuffer, "fragment arrays");
     // The cost of coverage: 4 more bytes per slot, beside it.
     if (samples > 1)
       coverage_ = s.memory.buffer(s.extent.pixels() * k_ * sizeof(uint32_t), Usage::eStorageBuffer,
-                              "slot coverage");
+                                  "slot coverage");
     counters_ = s.memory.buffer(sizeof(shaderio::ArrayCounters),
-                            Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
-                            "counters");
+                                Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
+                                "counters");
     readback_ = s.memory.buffer(sizeof(shaderio::ArrayCounters), Usage::eTransferDst,
-                            "counter readback", MemoryUse::kReadback);
+                                "counter readback", MemoryUse::kReadback);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
-    std::vector bindings{binding(OIT_BINDING_ARRAY_COUNTS, vk::DescriptorType::eStorageImage, frag),
-                         binding(OIT_BINDING_ARRAY_SLOTS, vk::DescriptorType::eStorageBuffer, frag),
-                         binding(OIT_BINDING_ARRAY_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)};
+    std::vector bindings{
+        binding(OIT_BINDING_ARRAY_COUNTS, vk::DescriptorType::eStorageImage, frag),
+        binding(OIT_BINDING_ARRAY_SLOTS, vk::DescriptorType::eStorageBuffer, frag),
+        binding(OIT_BINDING_ARRAY_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)};
     if (samples > 1) {  // declared only where written: an unwritten sampler crashes llvmpipe
-      bindings.push_back(binding(OIT_BINDING_ARRAY_COVERAGE, vk::DescriptorType::eStorageBuffer, frag));
-      bindings.push_back(binding(OIT_BINDING_ARRAY_OPAQUE_DEPTH,
-                                 vk::DescriptorType::eCombinedImageSampler, frag));
+      bindings.push_back(
+          binding(OIT_BINDING_ARRAY_COVERAGE, vk::DescriptorType::eStorageBuffer, frag));
+      bindings.push_back(
+          binding(OIT_BINDING_ARRAY_OPAQUE_DEPTH, vk::DescriptorType::eCombinedImageSampler, frag));
     }
     set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
     set_->write(OIT_BINDING_ARRAY_COUNTS, counts_, vk::ImageLayout::eGeneral);
@@ -103,9 +106,11 @@ class FreePipe : public Technique {
     s.dropped = c.arrived - std::min(c.arrived, c.composited);
     s.passes = 1;
     const uint64_t in_slots = c.arrived - std::min(c.arrived, c.dropped);
-    s.unneeded_bytes = slots_.bytes - std::min<uint64_t>(slots_.bytes, in_slots * sizeof(shaderio::FragmentSlot));
+    s.unneeded_bytes =
+        slots_.bytes - std::min<uint64_t>(slots_.bytes, in_slots * sizeof(shaderio::FragmentSlot));
     if (coverage_.bytes > 0)
-      s.unneeded_bytes += coverage_.bytes - std::min<uint64_t>(coverage_.bytes, in_slots * sizeof(uint32_t));
+      s.unneeded_bytes +=
+          coverage_.bytes - std::min<uint64_t>(coverage_.bytes, in_slots * sizeof(uint32_t));
     s.counters = {{"slots_per_pixel", k_}, {"dropped_past_k", c.dropped}};
     return s;
   }
@@ -120,16 +125,20 @@ class FreePipe : public Technique {
 
 }  // namespace
 
-OIT_REGISTER_TECHNIQUE(FreePipe,
-                       {.name = "freepipe",
-                        .summary = "fixed k-slot array per pixel with a per-pixel counter",
-                        .paper = "Liu et al. 2010, FreePipe: a Programmable Parallel Rendering Architecture",
-                        .tags = {"extra", "arrays"},
-                        .knobs = {{"k", 16, 1, 64, "slots per pixel; fragments past k are dropped",
-                                   {1, 2, 4, 8, 16, 32, 64}},
-                                  per_pixel_resolve_knob()},
-                        .lossless = Knobs{{"k", 64}},  // for scenes at most 64 deep
-                        .passes = {"clear", "build", "resolve"},
-                        .samples = {1, 2, 4, 8}});
+OIT_REGISTER_TECHNIQUE(
+    FreePipe, {.name = "freepipe",
+               .summary = "fixed k-slot array per pixel with a per-pixel counter",
+               .paper = "Liu et al. 2010, FreePipe: a Programmable Parallel Rendering Architecture",
+               .tags = {"extra", "arrays"},
+               .knobs = {{"k",
+                          16,
+                          1,
+                          64,
+                          "slots per pixel; fragments past k are dropped",
+                          {1, 2, 4, 8, 16, 32, 64}},
+                         per_pixel_resolve_knob()},
+               .lossless = Knobs{{"k", 64}},  // for scenes at most 64 deep
+               .passes = {"clear", "build", "resolve"},
+               .samples = {1, 2, 4, 8}});
 
 }  // namespace oit

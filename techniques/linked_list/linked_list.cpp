@@ -1,9 +1,9 @@
 #include "techniques/linked_list/linked_list.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstring>
-
-#include <fmt/format.h>
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
@@ -16,7 +16,7 @@ void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   const int absolute = s.knobs.at("node_capacity");
   // The capacity: an absolute count wins, else per pixel, else (0) exactly what the frame needs;
   // node indices are 32-bit with 0xFFFFFFFF as end-of-list.
-  capacity_ = absolute > 0     ? uint64_t(absolute)
+  capacity_ = absolute > 0    ? uint64_t(absolute)
               : per_pixel > 0 ? uint64_t(per_pixel) * s.extent.pixels()
                               : std::max<uint64_t>(s.complexity.total, 1);
   const uint32_t samples = s.extent.samples;
@@ -24,37 +24,40 @@ void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
     throw DeviceError(fmt::format("{} nodes do not fit 32-bit node indices", capacity_));
   // The cost of coverage in a 12-byte node: at samples > 1, 24-bit node indices.
   if (samples > 1 && capacity_ >= shaderio::kNodeIndexEnd)
-    throw DeviceError(fmt::format("{} nodes: at {} samples a list holds at most {} (coverage takes "
-                                  "the top 8 bits of each node's next)",
-                                  capacity_, samples, shaderio::kNodeIndexEnd - 1));
+    throw DeviceError(
+        fmt::format("{} nodes: at {} samples a list holds at most {} (coverage takes "
+                    "the top 8 bits of each node's next)",
+                    capacity_, samples, shaderio::kNodeIndexEnd - 1));
   const uint32_t array_size = uint32_t(s.knobs.at("array_size"));  // 0: composite all
 
   using Usage = vk::BufferUsageFlagBits;
   heads_ = s.memory.image(vk::Format::eR32Uint, s.extent.size(),
-                      vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
-                      "head pointers");
+                          vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
+                          "head pointers");
   // Reached by device address: a node buffer may be larger than maxStorageBufferRange.
-  nodes_ = s.memory.buffer(capacity_ * sizeof(shaderio::ListNode), Usage::eShaderDeviceAddress,
-                       "nodes");
+  nodes_ =
+      s.memory.buffer(capacity_ * sizeof(shaderio::ListNode), Usage::eShaderDeviceAddress, "nodes");
   params_ = s.memory.buffer(sizeof(shaderio::ListParams), Usage::eUniformBuffer, "list params",
-                        MemoryUse::kUpload);
-  const shaderio::ListParams params{.node_address = {uint32_t(nodes_.address), uint32_t(nodes_.address >> 32)},
-                                    .capacity = uint32_t(capacity_)};
+                            MemoryUse::kUpload);
+  const shaderio::ListParams params{
+      .node_address = {uint32_t(nodes_.address), uint32_t(nodes_.address >> 32)},
+      .capacity = uint32_t(capacity_)};
   std::memcpy(params_.mapped, &params, sizeof(params));
   counters_ = s.memory.buffer(sizeof(shaderio::ListCounters),
-                          Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
-                          "counters");
+                              Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
+                              "counters");
   readback_ = s.memory.buffer(sizeof(shaderio::ListCounters), Usage::eTransferDst,
-                          "counter readback", MemoryUse::kReadback);
+                              "counter readback", MemoryUse::kReadback);
 
   const auto frag = vk::ShaderStageFlagBits::eFragment;
-  std::vector bindings{binding(OIT_BINDING_LIST_HEADS, vk::DescriptorType::eStorageImage, frag),
-                       binding(OIT_BINDING_LIST_PARAMS, vk::DescriptorType::eUniformBuffer, frag),
-                       binding(OIT_BINDING_LIST_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)};
+  std::vector bindings{
+      binding(OIT_BINDING_LIST_HEADS, vk::DescriptorType::eStorageImage, frag),
+      binding(OIT_BINDING_LIST_PARAMS, vk::DescriptorType::eUniformBuffer, frag),
+      binding(OIT_BINDING_LIST_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)};
   // Only the multisampled build reads the depth (an unwritten binding crashes llvmpipe).
   if (samples > 1)
-    bindings.push_back(binding(OIT_BINDING_LIST_OPAQUE_DEPTH,
-                               vk::DescriptorType::eCombinedImageSampler, frag));
+    bindings.push_back(
+        binding(OIT_BINDING_LIST_OPAQUE_DEPTH, vk::DescriptorType::eCombinedImageSampler, frag));
   set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
   set_->write(OIT_BINDING_LIST_HEADS, heads_, vk::ImageLayout::eGeneral);
   if (samples > 1)  // read by the multisampled build's per-sample depth test
@@ -65,22 +68,23 @@ void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   const std::vector layouts{s.scene.frame_layout(), set_->layout()};
   // Build: tested against the opaque depth, no depth writes, no color attachments at all
   // (multisampled: no depth attachment either; the shader tests each sample).
-  build_ = make_graphics_pipeline(gpu, {.fragment = build_shader(samples > 1),
-                                        .set_layouts = layouts,
-                                        .depth_format = samples > 1 ? vk::Format::eUndefined : kDepthFormat,
-                                        .depth_test = samples == 1,
-                                        .fragment_constants = {{OIT_SPEC_SAMPLES, samples}},
-                                        .samples = samples});
+  build_ = make_graphics_pipeline(
+      gpu, {.fragment = build_shader(samples > 1),
+            .set_layouts = layouts,
+            .depth_format = samples > 1 ? vk::Format::eUndefined : kDepthFormat,
+            .depth_test = samples == 1,
+            .fragment_constants = {{OIT_SPEC_SAMPLES, samples}},
+            .samples = samples});
   const std::string resolve = resolve_shader(gpu, s, "linked_list");
   resolve_ = make_graphics_pipeline(
-      gpu, {.vertex = "common/fullscreen.vert",
-            .fragment = resolve,
-            .set_layouts = layouts,
-            .color_formats = {kColorFormat},
-            .blends = {blend_over()},
-            .fragment_constants = {{OIT_SPEC_RESOLVE_ARRAY, array_size}, {OIT_SPEC_SAMPLES, samples}},
-            .samples = samples});
-
+      gpu,
+      {.vertex = "common/fullscreen.vert",
+       .fragment = resolve,
+       .set_layouts = layouts,
+       .color_formats = {kColorFormat},
+       .blends = {blend_over()},
+       .fragment_constants = {{OIT_SPEC_RESOLVE_ARRAY, array_size}, {OIT_SPEC_SAMPLES, samples}},
+       .samples = samples});
 }
 
 void LinkedList::record(const FrameContext& ctx, PassTimer& timer) {
@@ -113,7 +117,8 @@ TechniqueStats LinkedList::collect(const Gpu&) {
   s.stored = c.composited;  // what the resolve composited, observed
   s.dropped = c.allocated - std::min<uint64_t>(c.allocated, c.composited);
   s.passes = 1;
-  s.unneeded_bytes = nodes_.bytes - std::min<uint64_t>(nodes_.bytes, in_nodes * sizeof(shaderio::ListNode));
+  s.unneeded_bytes =
+      nodes_.bytes - std::min<uint64_t>(nodes_.bytes, in_nodes * sizeof(shaderio::ListNode));
   // Lost in the resolve: past array_size (counted as the walk left them) or past the walk's
   // bound of kMaxResolveWalk nodes (never seen: the rest of in_nodes - composited).
   s.counters = {{"node_capacity", capacity_},
@@ -124,25 +129,35 @@ TechniqueStats LinkedList::collect(const Gpu&) {
 }
 
 std::vector<Knob> linked_list_knobs() {
-  return {{"nodes_per_pixel", 8, 0, 256, "node buffer size per pixel; 0 = exact (reference mode)",
-           {1, 2, 4, 8}},
-          {"node_capacity", 0, 0, 1 << 30, "absolute node count; overrides nodes_per_pixel when > 0"},
-          {"array_size", 64, 0, int(shaderio::kMaxResolveArray),
-           "most fragments the resolve composites per pixel; 0 = all (reference mode)",
-           {1, 2, 4, 8, 16}},
-          per_pixel_resolve_knob()};
+  return {
+      {"nodes_per_pixel",
+       8,
+       0,
+       256,
+       "node buffer size per pixel; 0 = exact (reference mode)",
+       {1, 2, 4, 8}},
+      {"node_capacity", 0, 0, 1 << 30, "absolute node count; overrides nodes_per_pixel when > 0"},
+      {"array_size",
+       64,
+       0,
+       int(shaderio::kMaxResolveArray),
+       "most fragments the resolve composites per pixel; 0 = all (reference mode)",
+       {1, 2, 4, 8, 16}},
+      per_pixel_resolve_knob()};
 }
 
-Knobs linked_list_lossless() { return {{"nodes_per_pixel", 0}, {"node_capacity", 0}, {"array_size", 0}}; }
+Knobs linked_list_lossless() {
+  return {{"nodes_per_pixel", 0}, {"node_capacity", 0}, {"array_size", 0}};
+}
 
-OIT_REGISTER_TECHNIQUE(LinkedList,
-                       {.name = "linked-list",
-                        .summary = "per-pixel linked lists with a global atomic counter",
-                        .paper = "McKee 2011, Real-Time Concurrent Linked List Construction on the GPU",
-                        .tags = {"talk", "lists", "reference"},
-                        .knobs = linked_list_knobs(),
-                        .lossless = linked_list_lossless(),
-                        .passes = {"clear", "build", "resolve"},
-                        .samples = {1, 2, 4, 8}});
+OIT_REGISTER_TECHNIQUE(
+    LinkedList, {.name = "linked-list",
+                 .summary = "per-pixel linked lists with a global atomic counter",
+                 .paper = "McKee 2011, Real-Time Concurrent Linked List Construction on the GPU",
+                 .tags = {"talk", "lists", "reference"},
+                 .knobs = linked_list_knobs(),
+                 .lossless = linked_list_lossless(),
+                 .passes = {"clear", "build", "resolve"},
+                 .samples = {1, 2, 4, 8}});
 
 }  // namespace oit

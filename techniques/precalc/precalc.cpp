@@ -4,10 +4,10 @@
 // at its pixel's offset plus a per-pixel atomic slot; the resolve sorts and composites like
 // linked-list. The fragment array is sized exactly from a count made when the technique is
 // allocated, and grown after any frame that needs more (its drops are counted, the growth too).
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstring>
-
-#include <fmt/format.h>
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
@@ -26,16 +26,18 @@ class PreCalc : public Technique {
     pixels_ = uint32_t(s.extent.pixels());
     samples_ = s.extent.samples;
     blocks_count_ = (pixels_ + shaderio::kScanBlock - 1) / shaderio::kScanBlock;
-    const auto image_usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst;
-    counts_ = s.memory.image(vk::Format::eR32Uint, s.extent.size(), image_usage, "per-pixel counts");
+    const auto image_usage =
+        vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst;
+    counts_ =
+        s.memory.image(vk::Format::eR32Uint, s.extent.size(), image_usage, "per-pixel counts");
     fill_ = s.memory.image(vk::Format::eR32Uint, s.extent.size(), image_usage, "fill counters");
     offsets_ = s.memory.buffer(pixels_ * 4ull, Usage::eStorageBuffer, "offsets");
     blocks_ = s.memory.buffer(blocks_count_ * 4ull, Usage::eStorageBuffer, "scan blocks");
     counters_ = s.memory.buffer(sizeof(shaderio::PrecalcCounters),
-                            Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
-                            "counters");
+                                Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
+                                "counters");
     readback_ = s.memory.buffer(sizeof(shaderio::PrecalcCounters), Usage::eTransferDst,
-                            "counter readback", MemoryUse::kReadback);
+                                "counter readback", MemoryUse::kReadback);
     std::vector bindings{
         binding(OIT_BINDING_PRECALC_COUNTS, vk::DescriptorType::eStorageImage, kAllStages),
         binding(OIT_BINDING_PRECALC_OFFSETS, vk::DescriptorType::eStorageBuffer, kAllStages),
@@ -44,7 +46,8 @@ class PreCalc : public Technique {
         binding(OIT_BINDING_PRECALC_FILL, vk::DescriptorType::eStorageImage, kAllStages),
         binding(OIT_BINDING_PRECALC_COUNTERS, vk::DescriptorType::eStorageBuffer, kAllStages)};
     if (samples_ > 1) {  // declared only where written: an unwritten sampler crashes llvmpipe
-      bindings.push_back(binding(OIT_BINDING_PRECALC_COVERAGE, vk::DescriptorType::eStorageBuffer, kAllStages));
+      bindings.push_back(
+          binding(OIT_BINDING_PRECALC_COVERAGE, vk::DescriptorType::eStorageBuffer, kAllStages));
       bindings.push_back(binding(OIT_BINDING_PRECALC_OPAQUE_DEPTH,
                                  vk::DescriptorType::eCombinedImageSampler, kAllStages));
     }
@@ -62,21 +65,23 @@ class PreCalc : public Technique {
     const vk::Format depth_format = ms ? vk::Format::eUndefined : kDepthFormat;
 
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
-    count_ = make_graphics_pipeline(gpu, {.fragment = ms ? "precalc/count_ms.frag" : "harness/complexity.frag",
-                                          .set_layouts = layouts,
-                                          .depth_format = depth_format,
-                                          .depth_test = !ms,
-                                          .samples = samples_});
+    count_ = make_graphics_pipeline(
+        gpu, {.fragment = ms ? "precalc/count_ms.frag" : "harness/complexity.frag",
+              .set_layouts = layouts,
+              .depth_format = depth_format,
+              .depth_test = !ms,
+              .samples = samples_});
     const auto& sg = gpu.subgroup();
     const bool subgroups = (sg.supportedStages & vk::ShaderStageFlagBits::eCompute) &&
                            (sg.supportedOperations & vk::SubgroupFeatureFlagBits::eArithmetic);
     scan_ = make_compute_pipeline(gpu, subgroups ? "precalc/scan.comp" : "precalc/scan_shared.comp",
                                   layouts, {}, sizeof(shaderio::ScanPush));
-    fill_pass_ = make_graphics_pipeline(gpu, {.fragment = ms ? "precalc/fill_ms.frag" : "precalc/fill.frag",
-                                              .set_layouts = layouts,
-                                              .depth_format = depth_format,
-                                              .depth_test = !ms,
-                                              .samples = samples_});
+    fill_pass_ =
+        make_graphics_pipeline(gpu, {.fragment = ms ? "precalc/fill_ms.frag" : "precalc/fill.frag",
+                                     .set_layouts = layouts,
+                                     .depth_format = depth_format,
+                                     .depth_test = !ms,
+                                     .samples = samples_});
     const std::string resolve = resolve_shader(gpu, s, "precalc");
     resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
                                             .fragment = resolve,
@@ -98,7 +103,6 @@ class PreCalc : public Technique {
                    vk::AccessFlagBits2::eShaderStorageWrite);
     });
     resize_fragments(gpu, read_counters().total);
-
   }
 
   void record(const FrameContext& ctx, PassTimer& timer) override {
@@ -133,7 +137,8 @@ class PreCalc : public Technique {
       ++growths_;
     }
     // Lost before the array grew, or in the resolve past kMaxResolveArray per pixel.
-    s.counters = {{"array_capacity", capacity_}, {"array_growths", growths_},
+    s.counters = {{"array_capacity", capacity_},
+                  {"array_growths", growths_},
                   {"dropped_array_full", c.dropped},
                   {"dropped_resolve", c.total - std::min(c.total, c.composited + c.dropped)}};
     return s;
@@ -149,7 +154,8 @@ class PreCalc : public Technique {
         vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite;
     {
       auto scope = timer.scope(cmd, "count");
-      for (const Image* image : {&counts_, &fill_}) clear_storage_image(cmd, *image, 0, frag | compute);
+      for (const Image* image : {&counts_, &fill_})
+        clear_storage_image(cmd, *image, 0, frag | compute);
       clear_counters(cmd, counters_, frag | compute);
       record_capture_pass(ctx, count_, set_->set());
     }
@@ -172,12 +178,12 @@ class PreCalc : public Technique {
   void resize_fragments(const Gpu& gpu, uint64_t capacity) {
     capacity_ = std::max<uint64_t>(capacity, 1);
     gpu.device().waitIdle();  // the old array may still be bound by a finished frame
-    fragments_ = memory_->buffer(capacity_ * sizeof(shaderio::FragmentSlot),
-                                 Usage::eStorageBuffer, "fragment array");
+    fragments_ = memory_->buffer(capacity_ * sizeof(shaderio::FragmentSlot), Usage::eStorageBuffer,
+                                 "fragment array");
     set_->write(OIT_BINDING_PRECALC_FRAGMENTS, fragments_);
     if (samples_ > 1) {  // the cost of coverage: 4 more bytes per fragment, beside it
-      coverage_ = memory_->buffer(capacity_ * sizeof(uint32_t), Usage::eStorageBuffer,
-                                  "fragment coverage");
+      coverage_ =
+          memory_->buffer(capacity_ * sizeof(uint32_t), Usage::eStorageBuffer, "fragment coverage");
       set_->write(OIT_BINDING_PRECALC_COVERAGE, coverage_);
     }
   }
@@ -197,14 +203,13 @@ class PreCalc : public Technique {
 
 }  // namespace
 
-OIT_REGISTER_TECHNIQUE(PreCalc,
-                       {.name = "precalc",
-                        .summary = "count, prefix sum, exact per-pixel arrays",
-                        .paper = "DirectX 11 SDK, OIT11 sample (PreCalc)",
-                        .tags = {"talk", "arrays"},
-                        .knobs = {per_pixel_resolve_knob()},
-                        .lossless = Knobs{},
-                        .passes = {"count", "scan", "fill", "resolve"},
-                        .samples = {1, 2, 4, 8}});
+OIT_REGISTER_TECHNIQUE(PreCalc, {.name = "precalc",
+                                 .summary = "count, prefix sum, exact per-pixel arrays",
+                                 .paper = "DirectX 11 SDK, OIT11 sample (PreCalc)",
+                                 .tags = {"talk", "arrays"},
+                                 .knobs = {per_pixel_resolve_knob()},
+                                 .lossless = Knobs{},
+                                 .passes = {"count", "scan", "fill", "resolve"},
+                                 .samples = {1, 2, 4, 8}});
 
 }  // namespace oit

@@ -43,12 +43,12 @@ class UnsortedBlend : public Technique {
 
 }  // namespace
 
-OIT_REGISTER_TECHNIQUE(UnsortedBlend,
-                       {.name = "unsorted-blend",
-                        .summary = "fixed-function blending in draw order; not OIT, the speed baseline",
-                        .kind = TechniqueKind::kBaseline,
-                        .tags = {"extra"},
-                        .passes = {"blend"},
-                        .samples = {1, 2, 4, 8}});
+OIT_REGISTER_TECHNIQUE(
+    UnsortedBlend, {.name = "unsorted-blend",
+                    .summary = "fixed-function blending in draw order; not OIT, the speed baseline",
+                    .kind = TechniqueKind::kBaseline,
+                    .tags = {"extra"},
+                    .passes = {"blend"},
+                    .samples = {1, 2, 4, 8}});
 
 }  // namespace oit
