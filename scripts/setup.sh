@@ -11,6 +11,7 @@ packages=(
   libglfw3-dev xvfb xauth                    # the viewer, and its test under Xvfb
   python3 python3-matplotlib python3-jinja2   # the report (reports/report.py)
   chromium                                   # tests open report.html headless
+  clang-format flake8                        # scripts/lint.sh: the format and lint checks
 )
 
 missing=()

@@ -5,6 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${1:-release}"
 scripts/setup.sh
+scripts/lint.sh
 scripts/fetch-models.sh
 scripts/build.sh "$preset"
 ctest --preset "$preset"

@@ -110,7 +110,8 @@ class Row(dict):
                 if re.fullmatch(r"peel \d+", name):
                     name = "peel passes"
                 out[name] = out.get(name, 0.0) + v
-        rank = {n: i for i, n in enumerate(pass_order(registry(self.run).get(self["technique"], {})))}
+        order = pass_order(registry(self.run).get(self["technique"], {}))
+        rank = {n: i for i, n in enumerate(order)}
         return dict(sorted(out.items(), key=lambda kv: (rank.get(kv[0], len(rank)), kv[0])))
 
 

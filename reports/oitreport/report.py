@@ -53,11 +53,10 @@ def markdown(s):
     out += ["## Scenes\n", tables.SCENES_INTRO + "\n", s["scenes"].markdown(),
             s["scenes"].note + "\n"]
     out += ["## The talk's table\n", TALK_NOTE + "\n", s["talk"].markdown(),
-           "## Our extra rows\n", "Techniques the talk's table does not have, same frame.\n",
-           s["extra"].markdown(),
-           "## Memory per technique\n", "The technique's own buffers and images (not the scene "
-           "or the opaque targets), and per fragment it stored.\n", s["memory"].markdown(),
-           "## The cost of anti-aliasing\n", s["aa"].note + "\n", s["aa"].markdown()]
+            "## Our extra rows\n", "Techniques the talk's table does not have, same frame.\n",
+            s["extra"].markdown(),
+            "## Memory per technique\n", s["memory"].note + "\n", s["memory"].markdown(),
+            "## The cost of anti-aliasing\n", s["aa"].note + "\n", s["aa"].markdown()]
     for c in s["aa_charts"]:
         out.append(f"![{c.title}]({c.png})\n\n{c.caption} ([SVG]({c.svg}))\n")
 
@@ -110,7 +109,7 @@ def render_html(s):
         autoescape=jinja2.select_autoescape(["html", "j2"]), undefined=jinja2.StrictUndefined)
     env.filters["code"] = code
     return env.get_template("report.html.j2").render(s=s, talk_note=TALK_NOTE,
-                                                      scenes_intro=tables.SCENES_INTRO)
+                                                     scenes_intro=tables.SCENES_INTRO)
 
 
 def write(path, text):

@@ -272,7 +272,8 @@ def stability_table(run):
     rows = [[t] + [stability_cell(by.get((t, s))) for s in scenes] for t in techniques]
     note = (f"Each cell: pixels off by over 2/255, fragments lost (dropped, unpeeled, collided), "
             f"fragments composited in an order the method cannot control (unordered: equal "
-            f"depths blended as they arrived), where there were any, geometry passes. FAILS: over {100 * FAIL_FRACTION:.0f}% of pixels off, or the "
+            f"depths blended as they arrived), where there were any, geometry passes. "
+            f"FAILS: over {100 * FAIL_FRACTION:.0f}% of pixels off, or the "
             f"technique could not run. `---`: not run, or not measured.")
     return Table(["technique"] + scenes, rows, note=note)
 
@@ -292,6 +293,7 @@ def entries_table(run):
                      num(fps(r), ".1f"), num(v("bytes"), ".2f", 2**-20),
                      num(v("bytes_per_fragment"), ".1f"),
                      num(v("needed_bytes_per_fragment"), ".1f"), num(v("dropped"), ".0f"),
-                     num(v("unordered"), ".0f"), num(v("rmse"), ".5f"), num(v("max_error"), ".0f", 255, "/255"),
+                     num(v("unordered"), ".0f"), num(v("rmse"), ".5f"),
+                     num(v("max_error"), ".0f", 255, "/255"),
                      num(v("frac_over_2_255"), ".3f", 100, "%")])
     return Table(header, rows, align=["left", "left"] + ["right"] * 10)

@@ -93,7 +93,8 @@ class TablesMissingTest(unittest.TestCase):
         # The newer file's precalc has bytes but no bytes_per_fragment.
         self.assertEqual(c[("precalc", "Teapot: Device A")], "1.0 MiB (--- B/fragment, --- needed)")
         self.assertEqual(c[("depth-peeling", "Teapot: Device A")], "---")  # newer one failed
-        self.assertEqual(c[("linked-list", "Teapot: Device A")], "1.0 MiB (10 B/fragment, --- needed)")
+        self.assertEqual(c[("linked-list", "Teapot: Device A")],
+                         "1.0 MiB (10 B/fragment, --- needed)")
 
     def test_cost_of_anti_aliasing_without_target_memory(self):
         runs = [data.load(fixture("talk_a.json")), data.load(fixture("talk_a_newer.json"))]

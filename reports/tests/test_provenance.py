@@ -125,7 +125,8 @@ class ProvenanceTest(unittest.TestCase):
         self.assertEqual(c[("Linked List", "Teapot: talk")], "743 fps (x1.00)")
         self.assertEqual(c[("Linked List", "Teapot: Device C")], "---")  # missing: no dagger
         m = cells_of(tables.memory_table(self.runs))
-        self.assertEqual(m[("linked-list", "Teapot: Device A")], "1.0 MiB (10 B/fragment, --- needed) \u2020")
+        self.assertEqual(m[("linked-list", "Teapot: Device A")],
+                         "1.0 MiB (10 B/fragment, --- needed) \u2020")
         e = cells_of(tables.entries_table(self.runs[2]))
         self.assertIn("teapot/freepipe/k:1/512x384 \u2020", [k[0] for k in e])
 

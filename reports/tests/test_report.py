@@ -138,14 +138,14 @@ def write_artifacts(results_path):
     counts[4:8, 4:12] = 3
     Image.fromarray(counts).save(os.path.join(d, "teapot-1024x768.complexity.png"))
     manifest = {"scenes": {"teapot/1024x768": {"reference": "teapot-1024x768.reference.png",
-                                                "complexity": "teapot-1024x768.complexity.png",
-                                                "max_depth_complexity": 3,
-                                                "histogram": [160, 0, 0, 32]}},
-                "entries": {"teapot/linked-list/1024x768": {"image":
-                                                             "teapot-linked_list-1024x768.png",
-                                                             "scene": "teapot/1024x768"},
-                            "teapot/precalc/1024x768": {"image": "teapot-precalc-1024x768.png",
-                                                         "scene": "teapot/1024x768"}}}
+                                               "complexity": "teapot-1024x768.complexity.png",
+                                               "max_depth_complexity": 3,
+                                               "histogram": [160, 0, 0, 32]}},
+                "entries": {
+                    "teapot/linked-list/1024x768": {"image": "teapot-linked_list-1024x768.png",
+                                                    "scene": "teapot/1024x768"},
+                    "teapot/precalc/1024x768": {"image": "teapot-precalc-1024x768.png",
+                                                "scene": "teapot/1024x768"}}}
     with open(os.path.join(d, "manifest.json"), "w") as f:
         json.dump(manifest, f)
 
