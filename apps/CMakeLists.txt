@@ -1,2 +1,3 @@
+add_subdirectory(cli)
 add_subdirectory(oitbench)
 add_subdirectory(oitbench-view)

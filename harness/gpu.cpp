@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <iostream>
+#include <stdexcept>
 
 namespace oit {
 namespace {
@@ -274,6 +275,12 @@ void Gpu::submit_and_wait(const std::function<void(vk::CommandBuffer)>& record) 
   record(*cmd);
   cmd.end();
   submit_and_wait(*cmd);
+}
+
+void Gpu::check_validation() const {
+  if (const uint32_t n = validation_messages())
+    throw std::runtime_error(
+        fmt::format("{} validation message{} (printed above)", n, n == 1 ? "" : "s"));
 }
 
 }  // namespace oit

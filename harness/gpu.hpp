@@ -61,6 +61,9 @@ class Gpu {
   bool validation_enabled() const { return log_ != nullptr; }
   // Messages so far (0 when validation is off).
   uint32_t validation_messages() const { return log_ ? log_->count.load() : 0; }
+  // Throws std::runtime_error when the validation layers reported anything (each message was
+  // printed as it came): a run with --validate fails on any message.
+  void check_validation() const;
   std::vector<std::string> validation_log() const;
 
   // Index of a memory type with the given properties among the allowed bits; throws if none.

@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 
+#include "apps/cli/options.hpp"
 #include "apps/oitbench-view/swapchain.hpp"
 #include "harness/run.hpp"
 #include "scenes/catalog.hpp"
@@ -70,11 +71,12 @@ struct Orbit {
 };
 
 struct Options {
-  std::string scene = "quads", technique = reference_technique().name, screenshot, device;
-  std::vector<std::string> knobs;
-  uint32_t width = 1024, height = 768, samples = 1;
+  cli::SelectionOptions selection;
+  cli::ExtentOptions extent;
+  cli::DeviceOptions device;
+  std::string screenshot;
   int frames = 0;
-  bool cycle = false, validate = false;
+  bool cycle = false;
 };
 
 class Viewer {
@@ -83,10 +85,10 @@ class Viewer {
       : o_(o), window_(window), gpu_(gpu), runner_(gpu) {
     for (const SceneInfo& s : scene_catalog()) scenes_.push_back(s.name);
     for (const TechniqueInfo& t : technique_registry()) techniques_.push_back(t.name);
-    scene_ = o.scene;
-    technique_ = o.cycle ? 0 : index_of(techniques_, o.technique, "technique");
+    scene_ = o.selection.scene;
+    technique_ = o.cycle ? 0 : index_of(techniques_, o.selection.technique, "technique");
     knobs_[techniques_[technique_]] =
-        resolve_knobs(find_technique(techniques_[technique_]), parse_knobs(o.knobs));
+        resolve_knobs(find_technique(techniques_[technique_]), parse_knobs(o.selection.knobs));
     glfwSetWindowUserPointer(window, this);
     glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int mods) {
       if (action != GLFW_RELEASE)
@@ -149,11 +151,7 @@ class Viewer {
     }
     session_.reset();
     swapchain_.reset();
-    if (gpu_.validation_messages()) {
-      std::cerr << fmt::format("oitbench-view: error: {} validation messages\n",
-                               gpu_.validation_messages());
-      return 1;
-    }
+    gpu_.check_validation();  // main() turns it into an error line and exit 1
     return 0;
   }
 
@@ -182,7 +180,7 @@ class Viewer {
       session_ = runner_.open({.scene = scene_,
                                .technique = techniques_[technique_],
                                .knobs = knobs(),
-                               .extent = {e.width, e.height, o_.samples},
+                               .extent = {e.width, e.height, o_.extent.samples},
                                .camera = orbit_ ? std::optional(orbit_->camera()) : std::nullopt});
     } catch (const std::exception& ex) {
       // A scene that cannot load or a technique the device cannot run: said, not fatal.
@@ -349,8 +347,8 @@ int run(const Options& o) {
   } terminate;
   if (!glfwVulkanSupported()) throw DeviceError("GLFW finds no Vulkan loader for windows");
   glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
-  GLFWwindow* window =
-      glfwCreateWindow(int(o.width), int(o.height), "oitbench-view", nullptr, nullptr);
+  GLFWwindow* window = glfwCreateWindow(int(o.extent.width), int(o.extent.height), "oitbench-view",
+                                        nullptr, nullptr);
   if (!window) throw DeviceError(fmt::format("cannot create a window: {}", glfw_error));
   struct Destroy {
     GLFWwindow* w;
@@ -358,7 +356,7 @@ int run(const Options& o) {
   } destroy{window};
   uint32_t count = 0;
   const char** names = glfwGetRequiredInstanceExtensions(&count);
-  GpuOptions g{.device = o.device, .validation = o.validate};
+  GpuOptions g = o.device.gpu();
   for (uint32_t i = 0; i < count; ++i) g.instance_extensions.emplace_back(names[i]);
   g.make_surface = [window](VkInstance instance) {
     VkSurfaceKHR surface = VK_NULL_HANDLE;
@@ -384,26 +382,15 @@ int run(const Options& o) {
 int main(int argc, char** argv) {
   oit::view::Options o;
   CLI::App app{"oitbench-view: look at a scene through any oitbench technique"};
-  app.add_option("--scene", o.scene, "scene spec (see 'oitbench list')")->capture_default_str();
-  app.add_option("--technique", o.technique, "technique name")->capture_default_str();
-  app.add_option("--knob", o.knobs, "technique knob as name=value; repeatable");
-  app.add_option("--width", o.width, "window width")
-      ->capture_default_str()
-      ->check(CLI::Range(16u, 16384u));
-  app.add_option("--height", o.height, "window height")
-      ->capture_default_str()
-      ->check(CLI::Range(16u, 16384u));
-  app.add_option("--samples", o.samples, "samples per pixel (MSAA)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({1u, 2u, 4u, 8u}));
+  oit::cli::add_selection_options(app, o.selection);
+  oit::cli::add_extent_options(app, o.extent);  // the window's size
   app.add_option("--screenshot", o.screenshot,
                  "after --frames frames, write the last presented image");
   app.add_option("--frames", o.frames,
                  "frames to render, then exit (0: until closed); with --cycle, per technique")
       ->check(CLI::Range(0, 100000));
   app.add_flag("--cycle", o.cycle, "render every technique in turn (from the first), then exit");
-  app.add_option("--device", o.device, "Vulkan device whose name contains this");
-  app.add_flag("--validate", o.validate, "Khronos validation with synchronization validation");
+  oit::cli::add_device_options(app, o.device);
   app.footer(oit::view::kKeys);
   try {
     app.parse(argc, argv);

@@ -1,7 +1,8 @@
-add_executable(oitbench main.cpp options.cpp list.cpp render.cpp info.cpp bench.cpp report.cpp)
+add_executable(oitbench main.cpp list.cpp render.cpp info.cpp bench.cpp report.cpp)
 # Scenes and techniques are object libraries linked directly: their self-registration objects
 # must not be dropped as unreferenced archive members.
-target_link_libraries(oitbench PRIVATE oit_bench oit_run oit_techniques oit_scenes CLI11::CLI11)
+target_link_libraries(oitbench PRIVATE oit_cli_options oit_bench oit_run oit_techniques oit_scenes
+                      CLI11::CLI11)
 target_compile_definitions(oitbench PRIVATE OITBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The contract with users and scripts: build/<preset>/bin/oitbench.
 set_target_properties(oitbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

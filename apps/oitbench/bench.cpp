@@ -63,8 +63,7 @@ void setup_bench(CLI::App& app, int& exit_code) {
     Gpu gpu(o->device.gpu());
     exit_code = run_benchmarks(gpu, suite, int(argv.size() - 1), argv.data(),
                                {.resume = o->resume, .artifacts = o->artifacts});
-    if (gpu.validation_messages())
-      throw std::runtime_error(fmt::format("{} validation messages", gpu.validation_messages()));
+    gpu.check_validation();
   });
 
   auto c = std::make_shared<CompareOptions>();

@@ -1,28 +1,11 @@
-// Command-line options shared by the oitbench subcommands.
+// The oitbench subcommands; the options they share with oitbench-view are apps/cli/options.hpp.
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <string>
-#include <vector>
 
-#include "harness/frame.hpp"
-#include "harness/gpu.hpp"
-#include "techniques/technique.hpp"
+#include "apps/cli/options.hpp"
 
 namespace oit::cli {
-
-struct DeviceOptions {
-  std::string device;
-  bool validate = false;
-  GpuOptions gpu() const { return {.device = device, .validation = validate}; }
-};
-void add_device_options(CLI::App& app, DeviceOptions& options);
-
-struct ExtentOptions {
-  uint32_t width = 1024, height = 768, samples = 1;
-  Extent extent() const { return {width, height, samples}; }
-};
-void add_extent_options(CLI::App& app, ExtentOptions& options);
 
 void setup_list(CLI::App& app);
 void setup_render(CLI::App& app);

@@ -12,9 +12,7 @@ namespace {
 struct RenderOptions {
   DeviceOptions device;
   ExtentOptions extent;
-  std::string scene = "quads";
-  std::string technique = reference_technique().name;
-  std::vector<std::string> knobs;
+  SelectionOptions selection;
   std::string out;
   bool json = false, reverse = false, no_compare = false;
   int frames = 3, warmup = 1;
@@ -23,9 +21,9 @@ struct RenderOptions {
 void render(const RenderOptions& o) {
   Gpu gpu(o.device.gpu());
   Runner runner(gpu);
-  const Result r = runner.run({.scene = o.scene,
-                               .technique = o.technique,
-                               .knobs = parse_knobs(o.knobs),
+  const Result r = runner.run({.scene = o.selection.scene,
+                               .technique = o.selection.technique,
+                               .knobs = parse_knobs(o.selection.knobs),
                                .extent = o.extent.extent(),
                                .warmup = o.warmup,
                                .frames = o.frames,
@@ -45,8 +43,7 @@ void render(const RenderOptions& o) {
       fmt::print("  error vs reference: rmse {:.5f}, max {:.4f}, {:.3f}% pixels over 2/255\n",
                  r.error->rms, r.error->max, 100 * r.error->fraction_over);
   }
-  if (gpu.validation_messages())
-    throw std::runtime_error(fmt::format("{} validation messages", gpu.validation_messages()));
+  gpu.check_validation();
 }
 
 }  // namespace
@@ -54,11 +51,7 @@ void render(const RenderOptions& o) {
 void setup_render(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", "render one frame of a scene with a technique");
-  cmd->add_option("--scene", o->scene, "scene spec, e.g. quads or layers:n=64")
-      ->capture_default_str();
-  cmd->add_option("--technique", o->technique, "technique name (see 'oitbench list')")
-      ->capture_default_str();
-  cmd->add_option("--knob", o->knobs, "technique knob as name=value; repeatable");
+  add_selection_options(*cmd, o->selection);
   cmd->add_option("--out", o->out, "write the image (.png, .exr, ...)");
   cmd->add_flag("--json", o->json, "print one JSON object with timings, memory, stats and error");
   cmd->add_option("--frames", o->frames, "timed frames (medians are reported)")

@@ -1,8 +1,4 @@
-#include "apps/oitbench/options.hpp"
-
-#include <fmt/format.h>
-
-#include <stdexcept>
+#include "apps/cli/options.hpp"
 
 namespace oit::cli {
 
@@ -25,6 +21,14 @@ void add_extent_options(CLI::App& app, ExtentOptions& o) {
                  "samples per pixel (MSAA); techniques that cannot say 'not supported'")
       ->check(CLI::IsMember({1u, 2u, 4u, 8u}))
       ->capture_default_str();
+}
+
+void add_selection_options(CLI::App& app, SelectionOptions& o) {
+  app.add_option("--scene", o.scene, "scene spec, e.g. quads or layers:n=64 (see 'oitbench list')")
+      ->capture_default_str();
+  app.add_option("--technique", o.technique, "technique name (see 'oitbench list')")
+      ->capture_default_str();
+  app.add_option("--knob", o.knobs, "technique knob as name=value; repeatable");
 }
 
 }  // namespace oit::cli
