@@ -44,7 +44,8 @@ std::vector<std::string> strings(const nlohmann::json& j, const char* key,
 
 std::string BenchEntry::name() const {
   std::string n = scene + "/" + technique;
-  for (const auto& [k, v] : knobs) n += fmt::format("/{}:{}", k, v);
+  const TechniqueInfo& info = find_technique(technique);
+  for (const auto& [k, v] : knobs) n += fmt::format("/{}:{}", k, knob_text(info, k, v));
   return n + "/" + extent.str();
 }
 
@@ -94,7 +95,7 @@ Suite load_suite(const std::string& spec) {
         }
       }
       const auto extents = strings(g, "extents", where);
-      std::vector<Knobs> knob_sets{Knobs{}};
+      std::vector<nlohmann::json> knob_sets{nlohmann::json::object()};
       // "knobs": "sweep": each technique's registered sweep, one knob at a time (its defaults
       // where it registers none).
       const bool sweep = g.contains("knobs") && g["knobs"].is_string();
@@ -106,16 +107,14 @@ Suite load_suite(const std::string& spec) {
         for (const auto& k : g["knobs"]) {
           if (!k.is_object())
             throw std::invalid_argument(fmt::format("{}: a knob set is not an object", where));
-          Knobs set;
           // JSON numbers convert by truncation: 2.5 or 1e12 must not become 2 or garbage.
-          for (const auto& [name, v] : k.items()) {
-            if (!v.is_number_integer() || v.get<int64_t>() < std::numeric_limits<int>::min() ||
-                v.get<int64_t>() > std::numeric_limits<int>::max())
+          for (const auto& [name, v] : k.items())
+            if (!v.is_string() &&
+                (!v.is_number_integer() || v.get<int64_t>() < std::numeric_limits<int>::min() ||
+                 v.get<int64_t>() > std::numeric_limits<int>::max()))
               throw std::invalid_argument(
-                  fmt::format("{}: knob {}={} is not an integer", where, name, v.dump()));
-            set[name] = v.get<int>();
-          }
-          knob_sets.push_back(set);
+                  fmt::format("{}: knob {}={} is not an integer or a name", where, name, v.dump()));
+          knob_sets.push_back(k);
         }
       }
       std::map<std::string, std::vector<Knobs>> sets;
@@ -127,7 +126,16 @@ Suite load_suite(const std::string& spec) {
             for (int v : k.sweep) mine.push_back({{k.name, v}});
           if (mine.empty()) mine.push_back({});
         } else {
-          mine = knob_sets;
+          for (const nlohmann::json& spec : knob_sets) {  // names are the technique's own
+            std::vector<std::string> pairs;
+            for (const auto& [name, v] : spec.items())
+              pairs.push_back(name + "=" + (v.is_string() ? v.get<std::string>() : v.dump()));
+            try {
+              mine.push_back(parse_knobs(info, pairs));
+            } catch (const std::invalid_argument& e) {
+              throw std::invalid_argument(fmt::format("{}: {}", where, e.what()));
+            }
+          }
         }
         for (const Knobs& k : mine) resolve_knobs(info, k);  // check names and ranges
       }

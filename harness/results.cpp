@@ -1,5 +1,7 @@
 #include "harness/results.hpp"
 
+#include <map>
+
 namespace oit {
 
 nlohmann::json to_json(const DeviceInfo& d) {
@@ -37,6 +39,21 @@ nlohmann::json to_json(const ImageError& e) {
           {"threshold", e.threshold}};
 }
 
+namespace {
+
+// Values as users write them: a knob's name (e.g. "auto") where it has one, else the number.
+nlohmann::json knobs_json(const std::string& technique, const Knobs& knobs) {
+  const TechniqueInfo& info = find_technique(technique);
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [name, value] : knobs) {
+    const std::string text = knob_text(info, name, value);
+    out[name] = text == std::to_string(value) ? nlohmann::json(value) : nlohmann::json(text);
+  }
+  return out;
+}
+
+}  // namespace
+
 nlohmann::json to_json(const Result& r) {
   nlohmann::json passes = nlohmann::json::array();
   for (const PassTime& p : r.passes) passes.push_back({{"name", p.name}, {"ms", p.ms}});
@@ -45,7 +62,7 @@ nlohmann::json to_json(const Result& r) {
   nlohmann::json j = {
       {"scene", r.scene},
       {"technique", r.technique},
-      {"knobs", r.knobs},
+      {"knobs", knobs_json(r.technique, r.knobs)},
       {"extent",
        {{"width", r.extent.width}, {"height", r.extent.height}, {"samples", r.extent.samples}}},
       {"device", to_json(r.device)},
@@ -93,7 +110,8 @@ nlohmann::json to_json(const Result& r) {
 nlohmann::json to_json(const TechniqueInfo& t) {
   nlohmann::json knobs = nlohmann::json::array();
   for (const Knob& k : t.knobs)
-    knobs.push_back({{"name", k.name},
+    knobs.push_back({{"names", std::map<std::string, int>(k.names.begin(), k.names.end())},
+                     {"name", k.name},
                      {"default", k.value},
                      {"min", k.min},
                      {"max", k.max},

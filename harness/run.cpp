@@ -166,6 +166,18 @@ Runner::Session::~Session() = default;
 const DepthComplexity& Runner::Session::complexity() const { return prepared_.complexity; }
 
 Runner::Frame Runner::Session::render(bool read_back) {
+  // A technique whose pool overflowed grows it and asks for the frame again (stats.redo): the
+  // frame is redone, a few times at most, and each redo is counted (frames_redone).
+  constexpr int kMaxRedos = 4;
+  Frame f = render_once(read_back);
+  for (int i = 0; result_.stats.redo && i < kMaxRedos; ++i) {
+    ++redone_;
+    f = render_once(read_back);
+  }
+  return f;
+}
+
+Runner::Frame Runner::Session::render_once(bool read_back) {
   const Extent extent = result_.extent;
   const FrameTargets& targets = prepared_.targets;
   vk::CommandBuffer cmd = *cmd_;
@@ -245,6 +257,7 @@ Result Runner::Session::finish(const std::vector<Frame>& frames) {
   if (frames.empty()) throw std::logic_error("no frames to summarize");
   Result r = result_;
   r.frames = int(frames.size());
+  if (redone_ > 0) r.stats.counters.emplace_back("frames_redone", redone_);
   // Passes by name, in the order first seen: a frame may record more or fewer than another
   // (depth peeling decides per frame), and a name may recur in a frame (each wait), summed.
   std::vector<std::string> names;

@@ -98,6 +98,7 @@ class Runner {
 
    private:
     friend class Runner;
+    Frame render_once(bool read_back);
     Session(const Gpu& gpu, Prepared& prepared, const RunRequest& request,
             const ImageRGBA8* reference);
     const Gpu& gpu_;
@@ -109,6 +110,7 @@ class Runner {
     Buffer readback_;
     vk::raii::CommandBuffer cmd_;
     Result result_;
+    uint64_t redone_ = 0;  // frames rendered again after the technique grew a pool
   };
 
   std::unique_ptr<Session> open(const RunRequest& request);

@@ -9,24 +9,52 @@
 
 namespace oit {
 
-Knobs parse_knobs(const std::vector<std::string>& pairs) {
+std::string Knob::text(int v) const {
+  for (const auto& [n, value] : names)
+    if (value == v) return n;
+  return std::to_string(v);
+}
+
+bool Knob::accepts(int v) const {
+  return (v >= min && v <= max) ||
+         std::any_of(names.begin(), names.end(), [&](const auto& n) { return n.second == v; });
+}
+
+int Knob::parse(const std::string& text, const std::string& technique) const {
+  for (const auto& [n, value] : names)
+    if (n == text) return value;
+  int value = 0;
+  const char* end = text.data() + text.size();
+  // from_chars leaves `value` at 0 when the number is past int's range: check its error.
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec == std::errc() && ptr == end && accepts(value)) return value;
+  std::string named;
+  for (const auto& [n, v] : names) named += fmt::format(" or {}", n);
+  throw std::invalid_argument(fmt::format("knob {}={} of '{}': expected an integer in [{}, {}]{}",
+                                          name, text, technique, min, max, named));
+}
+
+Knobs parse_knobs(const TechniqueInfo& info, const std::vector<std::string>& pairs) {
   Knobs knobs;
   for (const std::string& p : pairs) {
     const size_t eq = p.find('=');
-    int value = 0;
-    const char* begin = eq == std::string::npos ? nullptr : p.data() + eq + 1;
-    const char* end = p.data() + p.size();
-    if (eq == std::string::npos || eq == 0 || begin == end)
-      throw std::invalid_argument(fmt::format("--knob '{}' is not name=integer", p));
-    // from_chars leaves `value` at 0 when the number is past int's range: check its error.
-    const auto [ptr, ec] = std::from_chars(begin, end, value);
-    if (ec == std::errc::result_out_of_range)
-      throw std::invalid_argument(fmt::format("--knob '{}': the value is out of range", p));
-    if (ec != std::errc() || ptr != end)
-      throw std::invalid_argument(fmt::format("--knob '{}' is not name=integer", p));
-    knobs[p.substr(0, eq)] = value;
+    if (eq == std::string::npos || eq == 0 || eq + 1 == p.size())
+      throw std::invalid_argument(fmt::format("--knob '{}' is not name=value", p));
+    const std::string name = p.substr(0, eq);
+    auto k = std::find_if(info.knobs.begin(), info.knobs.end(),
+                          [&](const Knob& kn) { return kn.name == name; });
+    if (k == info.knobs.end()) {
+      resolve_knobs(info, {{name, 0}});  // throws, naming the knobs it has
+    }
+    knobs[name] = k->parse(p.substr(eq + 1), info.name);
   }
   return knobs;
+}
+
+std::string knob_text(const TechniqueInfo& info, const std::string& knob, int value) {
+  for (const Knob& k : info.knobs)
+    if (k.name == knob) return k.text(value);
+  return std::to_string(value);
 }
 
 Knob per_pixel_resolve_knob() {
@@ -140,19 +168,10 @@ Knobs resolve_knobs(const TechniqueInfo& info, const Knobs& given) {
       throw std::invalid_argument(fmt::format("technique '{}' has no knob '{}' (knobs: {})",
                                               info.name, name, known.empty() ? "none" : known));
     }
-    if (value < k->min || value > k->max)
-      throw std::invalid_argument(fmt::format("knob {}={} is outside [{}, {}] for '{}'", name,
-                                              value, k->min, k->max, info.name));
+    if (!k->accepts(value)) k->parse(std::to_string(value), info.name);  // throws, naming both
     out[name] = value;
   }
   return out;
-}
-
-std::string knob_string(const Knobs& knobs) {
-  std::string s;
-  for (const auto& [name, value] : knobs)
-    s += fmt::format("{}{}:{}", s.empty() ? "" : "/", name, value);
-  return s;
 }
 
 }  // namespace oit

@@ -29,6 +29,13 @@ struct Knob {
   int value, min, max;  // default and inclusive range
   std::string help;
   std::vector<int> sweep = {};  // the values the knobs suite runs, one knob at a time
+  // Named values (e.g. "auto") and the integers that stand for them, outside [min, max].
+  std::vector<std::pair<std::string, int>> names = {};
+  // A value as users write it: its name, or the number.
+  std::string text(int value) const;
+  // Parses a name or an integer; throws std::invalid_argument naming the range and the names.
+  int parse(const std::string& text, const std::string& technique) const;
+  bool accepts(int value) const;
 };
 using Knobs = std::map<std::string, int>;  // name -> value; ordered, so names are deterministic
 
@@ -60,6 +67,8 @@ struct TechniqueStats {
   // Bytes allocated ahead for fragments that did not come (unused nodes, slots, array): the
   // allocation less this is what the stored fragments and the per-pixel state need.
   uint64_t unneeded_bytes = 0;
+  // The frame overflowed a pool that collect() has now grown: the harness renders it again.
+  bool redo = false;
   std::vector<std::pair<std::string, uint64_t>> counters;  // technique-specific, by name
 };
 
@@ -126,10 +135,11 @@ std::vector<std::string> select_techniques(const std::string& selector);
 bool register_technique(TechniqueInfo info);
 // Fills defaults, rejects unknown knobs and values out of range (std::invalid_argument).
 Knobs resolve_knobs(const TechniqueInfo& info, const Knobs& given);
-// "name=value" pairs (the --knob options), as integers; throws std::invalid_argument on bad syntax.
-Knobs parse_knobs(const std::vector<std::string>& pairs);
-// "nodes_per_pixel:8/array_size:64", the knob part of benchmark names.
-std::string knob_string(const Knobs& knobs);
+// "name=value" pairs (the --knob options) of a technique, values numbers or the knob's names;
+// throws std::invalid_argument on bad syntax, unknown knobs and values.
+Knobs parse_knobs(const TechniqueInfo& info, const std::vector<std::string>& pairs);
+// The value's text (its name where it has one) of a technique's knob.
+std::string knob_text(const TechniqueInfo& info, const std::string& knob, int value);
 
 }  // namespace oit
 

@@ -42,7 +42,7 @@ TEST(CliTest, RenderWritesAnImageAndOneJsonLine) {
   const auto j = nlohmann::json::parse(o.text);
   EXPECT_EQ(j["scene"], "quads");
   EXPECT_EQ(j["technique"], "linked-list");
-  EXPECT_EQ(j["knobs"]["nodes_per_pixel"], 8);
+  EXPECT_EQ(j["knobs"]["nodes_per_pixel"], "auto");  // a named value reads as its name
   EXPECT_EQ(j["extent"]["width"], 160);
   EXPECT_FALSE(j["device"]["name"].get<std::string>().empty());
   EXPECT_EQ(j["passes"].size(), 4u);
@@ -68,11 +68,12 @@ TEST(CliTest, BadInputExitsNonZeroWithAMessage) {
   const Case cases[] = {
       {"render --scene nowhere", "unknown scene 'nowhere'"},
       {"render --technique magic", "unknown technique 'magic'"},
-      {"render --knob nodes_per_pixel=9999", "outside [0, 256]"},
-      {"render --knob nodes_per_pixel", "not name=integer"},
+      {"render --knob nodes_per_pixel=9999", "expected an integer in [0, 256] or auto"},
+      {"render --knob nodes_per_pixel", "not name=value"},
       {"render --knob bogus=1", "has no knob 'bogus'"},
-      {"render --knob nodes_per_pixel=99999999999", "out of range"},
-      {"render --knob nodes_per_pixel=2.5", "not name=integer"},
+      {"render --knob nodes_per_pixel=99999999999", "expected an integer in [0, 256]"},
+      {"render --knob nodes_per_pixel=2.5", "expected an integer in [0, 256]"},
+      {"render --knob nodes_per_pixel=most", "expected an integer in [0, 256] or auto"},
       {"render --scene layers:n=2.5", "not a whole number"},
       {"render --scene teapot:palette=plaid", "is not one of uniform, varied"},
       {"render --width 0", "--width"},

@@ -107,11 +107,44 @@ TEST_F(LinkedListTest, TimesEveryPass) {
   EXPECT_GE(one.gpu_ms, parts);
   EXPECT_EQ(names, (std::vector<std::string>{"opaque", "clear", "build", "resolve"}));
   EXPECT_GT(r.gpu_ms, 0.0);
-  // Memory: head image + 8 nodes of 12 bytes per pixel + counters.
+  // Memory (nodes_per_pixel=auto): the pool holds what the frame stored, with at most half
+  // again as headroom (1024 nodes at least).
   uint64_t nodes = 0;
   for (const auto& [purpose, bytes] : r.memory.items)
     if (purpose == "nodes") nodes = bytes;
-  EXPECT_GE(nodes, kExtent.pixels() * 8 * 12);
+  EXPECT_GE(nodes, r.stats.stored * 12);
+  EXPECT_LE(nodes, (r.stats.stored + r.stats.stored / 2 + 1024) * 12);
+}
+
+uint64_t counter(const Result& r, const std::string& name) {
+  for (const auto& [n, v] : r.stats.counters)
+    if (n == name) return v;
+  return ~0ull;
+}
+
+// Auto sizing starts at one node a pixel: 16 layers overflow it, the pool grows from what the
+// GPU counted and the frame is redone, so even a single frame loses nothing; a shallow scene's
+// pool shrinks to its need.
+TEST_F(LinkedListTest, AutoSizingGrowsOnOverflowAndRedoesTheFrame) {
+  const Result deep = runner().run({.scene = "layers:n=16",
+                                    .technique = "linked-list",
+                                    .extent = kExtent,
+                                    .warmup = 0,
+                                    .frames = 1});
+  EXPECT_EQ(deep.stats.dropped, 0u);
+  EXPECT_EQ(counter(deep, "pool_regrowths"), 1u);
+  EXPECT_EQ(counter(deep, "frames_redone"), 1u);
+  EXPECT_GE(counter(deep, "node_capacity"), 16 * kExtent.pixels());
+  ASSERT_TRUE(deep.error);
+  EXPECT_EQ(deep.error->max, 0.0);
+  const Result fixed = runner().run({.scene = "layers:n=16",
+                                     .technique = "linked-list",
+                                     .knobs = {{"nodes_per_pixel", 1}},
+                                     .extent = kExtent,
+                                     .warmup = 0,
+                                     .frames = 1});
+  EXPECT_EQ(fixed.stats.dropped, 15 * kExtent.pixels());  // a fixed pool does not grow
+  EXPECT_EQ(counter(fixed, "frames_redone"), ~0ull);      // nor redo
 }
 
 }  // namespace

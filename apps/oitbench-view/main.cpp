@@ -88,7 +88,7 @@ class Viewer {
     scene_ = o.selection.scene;
     technique_ = o.cycle ? 0 : index_of(techniques_, o.selection.technique, "technique");
     knobs_[techniques_[technique_]] =
-        resolve_knobs(find_technique(techniques_[technique_]), parse_knobs(o.selection.knobs));
+        parse_knobs(find_technique(techniques_[technique_]), o.selection.knobs);
     glfwSetWindowUserPointer(window, this);
     glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int mods) {
       if (action != GLFW_RELEASE)

@@ -44,7 +44,8 @@ void setup_list(CLI::App& app) {
       fmt::print("  {:<30} {} ({}; {})\n", t.name, t.summary, to_string(t.kind),
                  fmt::join(t.tags, ", "));
       for (const Knob& k : t.knobs)
-        fmt::print("      {}={} [{}..{}]  {}\n", k.name, k.value, k.min, k.max, k.help);
+        fmt::print("      {}={} [{}..{}{}]  {}\n", k.name, k.text(k.value), k.min, k.max,
+                   k.names.empty() ? "" : fmt::format("|{}", k.names.front().first), k.help);
     }
     fmt::print("\nScenes:\n");
     for (const SceneInfo& s : scene_catalog()) {

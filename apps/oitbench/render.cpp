@@ -21,14 +21,15 @@ struct RenderOptions {
 void render(const RenderOptions& o) {
   Gpu gpu(o.device.gpu());
   Runner runner(gpu);
-  const Result r = runner.run({.scene = o.selection.scene,
-                               .technique = o.selection.technique,
-                               .knobs = parse_knobs(o.selection.knobs),
-                               .extent = o.extent.extent(),
-                               .warmup = o.warmup,
-                               .frames = o.frames,
-                               .reverse_order = o.reverse,
-                               .compare = !o.no_compare});
+  const Result r =
+      runner.run({.scene = o.selection.scene,
+                  .technique = o.selection.technique,
+                  .knobs = parse_knobs(find_technique(o.selection.technique), o.selection.knobs),
+                  .extent = o.extent.extent(),
+                  .warmup = o.warmup,
+                  .frames = o.frames,
+                  .reverse_order = o.reverse,
+                  .compare = !o.no_compare});
   if (!o.out.empty()) write_image(r.image, o.out);
   if (o.json) {
     std::cout << to_json(r).dump() << "\n";

@@ -10,16 +10,36 @@
 
 namespace oit {
 
+namespace {
+using Usage = vk::BufferUsageFlagBits;
+}  // namespace
+
+void LinkedList::make_nodes() {
+  // Reached by device address: a node buffer may be larger than maxStorageBufferRange.
+  nodes_ =
+      memory_->buffer(capacity_ * sizeof(shaderio::ListNode), Usage::eShaderDeviceAddress, "nodes");
+  const shaderio::ListParams params{
+      .node_address = {uint32_t(nodes_.address), uint32_t(nodes_.address >> 32)},
+      .capacity = uint32_t(capacity_)};
+  std::memcpy(params_.mapped, &params, sizeof(params));
+}
+
 void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   check_device(gpu);
+  memory_ = &s.memory;
   const int per_pixel = s.knobs.at("nodes_per_pixel");
   const int absolute = s.knobs.at("node_capacity");
-  // The capacity: an absolute count wins, else per pixel, else (0) exactly what the frame needs;
-  // node indices are 32-bit with 0xFFFFFFFF as end-of-list.
+  // The capacity: an absolute count wins, else per pixel, else (0) exactly what the frame needs
+  // (the reference mode, the only one that may read the harness's count); auto starts at one
+  // node a pixel and follows what the GPU counts (collect). Node indices are 32-bit with
+  // 0xFFFFFFFF as end-of-list.
+  auto_ = absolute == 0 && per_pixel == kAutoNodes;
   capacity_ = absolute > 0    ? uint64_t(absolute)
               : per_pixel > 0 ? uint64_t(per_pixel) * s.extent.pixels()
+              : auto_         ? s.extent.pixels()
                               : std::max<uint64_t>(s.complexity.total, 1);
   const uint32_t samples = s.extent.samples;
+  max_capacity_ = (samples > 1 ? shaderio::kNodeIndexEnd : shaderio::kListEnd) - 1;
   if (capacity_ >= shaderio::kListEnd)
     throw DeviceError(fmt::format("{} nodes do not fit 32-bit node indices", capacity_));
   // The cost of coverage in a 12-byte node: at samples > 1, 24-bit node indices.
@@ -30,19 +50,12 @@ void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
                     capacity_, samples, shaderio::kNodeIndexEnd - 1));
   const uint32_t array_size = uint32_t(s.knobs.at("array_size"));  // 0: composite all
 
-  using Usage = vk::BufferUsageFlagBits;
   heads_ = s.memory.image(vk::Format::eR32Uint, s.extent.size(),
                           vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
                           "head pointers");
-  // Reached by device address: a node buffer may be larger than maxStorageBufferRange.
-  nodes_ =
-      s.memory.buffer(capacity_ * sizeof(shaderio::ListNode), Usage::eShaderDeviceAddress, "nodes");
   params_ = s.memory.buffer(sizeof(shaderio::ListParams), Usage::eUniformBuffer, "list params",
                             MemoryUse::kUpload);
-  const shaderio::ListParams params{
-      .node_address = {uint32_t(nodes_.address), uint32_t(nodes_.address >> 32)},
-      .capacity = uint32_t(capacity_)};
-  std::memcpy(params_.mapped, &params, sizeof(params));
+  make_nodes();
   counters_ = s.memory.buffer(sizeof(shaderio::ListCounters),
                               Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
                               "counters");
@@ -109,7 +122,7 @@ void LinkedList::record(const FrameContext& ctx, PassTimer& timer) {
   copy_to_host(cmd, counters_, readback_, frag, vk::AccessFlagBits2::eShaderStorageWrite);
 }
 
-TechniqueStats LinkedList::collect(const Gpu&) {
+TechniqueStats LinkedList::collect(const Gpu& gpu) {
   const auto c = read_mapped<shaderio::ListCounters>(readback_);
   const uint64_t in_nodes = std::min<uint64_t>(c.allocated, capacity_);
   TechniqueStats s;
@@ -117,11 +130,26 @@ TechniqueStats LinkedList::collect(const Gpu&) {
   s.stored = c.composited;  // what the resolve composited, observed
   s.dropped = c.allocated - std::min<uint64_t>(c.allocated, c.composited);
   s.passes = 1;
+  if (auto_) {
+    // Sized to what the GPU counted, with headroom: grown when the frame overflowed (and then
+    // redone), shrunk when it holds half again what the frame took.
+    const uint64_t target =
+        std::min<uint64_t>(std::max<uint64_t>(c.allocated + c.allocated / 4, 1024), max_capacity_);
+    const bool overflowed = c.allocated > capacity_ && capacity_ < max_capacity_;
+    if (overflowed || capacity_ > c.allocated + c.allocated / 2 + 1024) {
+      gpu.device().waitIdle();  // the old pool may still be bound by a finished frame
+      capacity_ = target;
+      make_nodes();
+      regrowths_ += overflowed;
+      s.redo = overflowed;
+    }
+  }
   s.unneeded_bytes =
       nodes_.bytes - std::min<uint64_t>(nodes_.bytes, in_nodes * sizeof(shaderio::ListNode));
   // Lost in the resolve: past array_size (counted as the walk left them) or past the walk's
   // bound of kMaxResolveWalk nodes (never seen: the rest of in_nodes - composited).
   s.counters = {{"node_capacity", capacity_},
+                {"pool_regrowths", regrowths_},
                 {"dropped_node_capacity", c.allocated - in_nodes},
                 {"dropped_resolve_array", c.resolve_overflow},
                 {"dropped_resolve", in_nodes - std::min<uint64_t>(in_nodes, c.composited)}};
@@ -131,11 +159,13 @@ TechniqueStats LinkedList::collect(const Gpu&) {
 std::vector<Knob> linked_list_knobs() {
   return {
       {"nodes_per_pixel",
-       8,
+       kAutoNodes,
        0,
        256,
-       "node buffer size per pixel; 0 = exact (reference mode)",
-       {1, 2, 4, 8}},
+       "node buffer size per pixel; auto: from the last frame's count with 25% headroom, grown "
+       "(and the frame redone) on overflow; 0 = exact (reference mode)",
+       {1, 2, 4, 8},
+       {{"auto", kAutoNodes}}},
       {"node_capacity", 0, 0, 1 << 30, "absolute node count; overrides nodes_per_pixel when > 0"},
       {"array_size",
        64,

@@ -10,6 +10,8 @@ namespace oit {
 
 // The knobs of the list family: node capacity and the resolve's per-pixel limit.
 std::vector<Knob> linked_list_knobs();
+// nodes_per_pixel=auto: the pool follows the GPU's count of the last frame.
+inline constexpr int kAutoNodes = -1;
 // Sized from the exact fragment count, every fragment composited: the reference mode.
 Knobs linked_list_lossless();
 
@@ -27,6 +29,10 @@ class LinkedList : public Technique {
   virtual void check_device(const Gpu&) const {}
 
  private:
+  void make_nodes();  // the node pool at capacity_, and its address in the params
+  MemoryLedger* memory_ = nullptr;
+  bool auto_ = false;
+  uint64_t max_capacity_ = 0, regrowths_ = 0;
   Image heads_;
   Buffer nodes_, params_, counters_, readback_;
   std::unique_ptr<DescriptorSet> set_;
