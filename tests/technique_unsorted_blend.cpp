@@ -45,5 +45,21 @@ TEST_F(UnsortedBlendTest, ReversedOrderChangesTheImage) {
   EXPECT_FALSE(a.image == b.image);
 }
 
+// Its stored count is what its blend pass shaded (a tally in the shader, early depth tests),
+// not the harness's: the two counts agree, one sample and four.
+TEST_F(UnsortedBlendTest, CountsWhatItBlended) {
+  for (const Extent e : {Extent{256, 192}, Extent{256, 192, 4}}) {
+    const Result r = runner().run({.scene = "teapot:tess=4",
+                                   .technique = "unsorted-blend",
+                                   .extent = e,
+                                   .warmup = 0,
+                                   .frames = 1,
+                                   .compare = false});
+    EXPECT_GT(r.stats.stored, 0u);
+    EXPECT_EQ(r.stats.stored, r.scene_stats.fragments) << e.str();
+    EXPECT_EQ(r.stats.dropped, 0u) << e.str();
+  }
+}
+
 }  // namespace
 }  // namespace oit::test

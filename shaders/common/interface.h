@@ -153,6 +153,13 @@ struct PeelCounters {
   uint peeled[kMaxPeelPasses];  // fragments composited by each peel pass
 };
 
+// ---- Unsorted blending ----------------------------------------------------------------------
+#define OIT_BINDING_BLEND_COUNTERS 0  // BlendCounters
+struct BlendCounters {
+  uint composited;  // fragments the blend pass shaded and blended: the stored count
+  uint pad0, pad1, pad2;
+};
+
 // ---- Depth peeling ---------------------------------------------------------------------------
 #define OIT_BINDING_PEEL_OPAQUE_DEPTH 0  // sampler2D: the opaque depth
 #define OIT_BINDING_PEEL_PREVIOUS 1      // sampler2D: depth of the layer peeled last
@@ -210,6 +217,7 @@ static_assert(sizeof(FragmentSlot) == 8);
 static_assert(sizeof(ArrayCounters) == 16);
 static_assert(sizeof(PrecalcCounters) == 16);
 static_assert(sizeof(PeelParams) == 16);
+static_assert(sizeof(BlendCounters) == 16);
 static_assert(sizeof(ScanPush) == 8);
 static_assert(sizeof(BucketCounters) == 16);
 static_assert(OIT_BINDING_PRECALC_COUNTS == OIT_BINDING_COMPLEXITY_COUNTS);

@@ -1,7 +1,10 @@
 // unsorted-blend: transparent geometry blended with fixed-function "over" in draw order. It is
 // not order-independent; it is the speed-of-light baseline every technique is compared with.
 // Multisampled, it is plain MSAA: fixed-function coverage, depth test and blend per sample.
+#include <algorithm>
+
 #include "harness/sync.hpp"
+#include "shaders/common/interface.h"
 #include "techniques/technique.hpp"
 
 namespace oit {
@@ -10,33 +13,56 @@ namespace {
 class UnsortedBlend : public Technique {
  public:
   void allocate(const Gpu& gpu, const TechniqueSetup& s) override {
+    using Usage = vk::BufferUsageFlagBits;
+    // Draws straight into the shared targets: its only memory is its counter.
+    counters_ = s.memory.buffer(sizeof(shaderio::BlendCounters),
+                                Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
+                                "counters");
+    readback_ = s.memory.buffer(sizeof(shaderio::BlendCounters), Usage::eTransferDst,
+                                "counter readback", MemoryUse::kReadback);
+    set_ = std::make_unique<DescriptorSet>(
+        gpu, std::vector{binding(OIT_BINDING_BLEND_COUNTERS, vk::DescriptorType::eStorageBuffer,
+                                 vk::ShaderStageFlagBits::eFragment)});
+    set_->write(OIT_BINDING_BLEND_COUNTERS, counters_);
     blend_ = make_graphics_pipeline(gpu, {.fragment = "unsorted_blend/blend.frag",
-                                          .set_layouts = {s.scene.frame_layout()},
+                                          .set_layouts = {s.scene.frame_layout(), set_->layout()},
                                           .color_formats = {kColorFormat},
                                           .blends = {blend_over()},
                                           .depth_format = kDepthFormat,
                                           .depth_test = true,
                                           .samples = s.extent.samples});
-    // Fixed-function blending composites every fragment that passes the opaque depth test.
-    fragments_ = s.complexity.total;
-    // Draws straight into the shared targets: no memory of its own.
+    fragments_ = s.complexity.total;  // the harness's count, to set what it composited beside
   }
 
   void record(const FrameContext& ctx, PassTimer& timer) override {
-    auto scope = timer.scope(ctx.cmd, "blend");
-    const ColorTarget color{.image = &ctx.targets.color};
-    begin_rendering(ctx.cmd, ctx.extent.size(), {&color, 1},
-                    DepthTarget{.image = &ctx.targets.depth});
-    ctx.cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *blend_);
-    ctx.scene.draw(ctx.cmd, *blend_.layout, true);
-    ctx.cmd.endRendering();
+    const auto frag = vk::PipelineStageFlagBits2::eFragmentShader;
+    {
+      auto scope = timer.scope(ctx.cmd, "blend");
+      clear_counters(ctx.cmd, counters_, frag);
+      const ColorTarget color{.image = &ctx.targets.color};
+      begin_rendering(ctx.cmd, ctx.extent.size(), {&color, 1},
+                      DepthTarget{.image = &ctx.targets.depth});
+      ctx.cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *blend_);
+      ctx.cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *blend_.layout,
+                                 OIT_SET_TECHNIQUE, set_->set(), nullptr);
+      ctx.scene.draw(ctx.cmd, *blend_.layout, true);
+      ctx.cmd.endRendering();
+    }
+    copy_to_host(ctx.cmd, counters_, readback_, frag, vk::AccessFlagBits2::eShaderStorageWrite);
   }
 
   TechniqueStats collect(const Gpu&) override {
-    return {.fragments = fragments_, .stored = fragments_, .passes = 1};
+    const auto c = read_mapped<shaderio::BlendCounters>(readback_);
+    // Fixed-function blending composites whatever passes the depth test; the count says so.
+    return {.fragments = fragments_,
+            .stored = c.composited,
+            .dropped = fragments_ - std::min<uint64_t>(fragments_, c.composited),
+            .passes = 1};
   }
 
  private:
+  Buffer counters_, readback_;
+  std::unique_ptr<DescriptorSet> set_;
   Pipeline blend_;
   uint64_t fragments_ = 0;
 };
