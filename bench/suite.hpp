@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/frame.hpp"
+#include "harness/passes.hpp"
 #include "techniques/technique.hpp"
 
 namespace oit {

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "harness/frame.hpp"
+#include "harness/passes.hpp"
 
 namespace oit {
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "harness/complexity.hpp"
-#include "harness/frame.hpp"
 #include "harness/image.hpp"
+#include "harness/passes.hpp"
 #include "techniques/technique.hpp"
 
 namespace oit {

@@ -57,27 +57,6 @@ std::string knob_text(const TechniqueInfo& info, const std::string& knob, int va
   return std::to_string(value);
 }
 
-Knob per_pixel_resolve_knob() {
-  return {"per_pixel_resolve", 0, 0, 1,
-          "at samples > 1: 0 resolves per sample, 1 once per pixel averaging the samples"};
-}
-
-std::string resolve_shader(const Gpu& gpu, const TechniqueSetup& setup, const std::string& folder) {
-  if (setup.extent.samples == 1) return folder + "/resolve.frag";
-  if (setup.knobs.at("per_pixel_resolve") != 0) return folder + "/resolve_pixel.frag";
-  if (!gpu.physical().getFeatures().sampleRateShading)
-    throw DeviceError(
-        fmt::format("per-sample resolve needs sampleRateShading, which {} lacks "
-                    "(per_pixel_resolve=1 does without)",
-                    gpu.info().name));
-  return folder + "/resolve_sample.frag";
-}
-
-void require_single_sample(const TechniqueSetup& setup, const std::string& why) {
-  if (setup.extent.samples > 1)
-    throw UnsupportedError(
-        fmt::format("not supported at {} samples: {}", setup.extent.samples, why));
-}
 namespace {
 
 std::vector<TechniqueInfo>& registry() {

@@ -16,10 +16,10 @@
 #include <vector>
 
 #include "harness/complexity.hpp"
-#include "harness/frame.hpp"
 #include "harness/gpu.hpp"
 #include "harness/memory.hpp"
 #include "harness/pass_timer.hpp"
+#include "harness/passes.hpp"
 
 namespace oit {
 
@@ -90,15 +90,6 @@ class Technique {
 struct UnsupportedError : DeviceError {
   using DeviceError::DeviceError;
 };
-// Throws UnsupportedError unless the frame has one sample per pixel.
-void require_single_sample(const TechniqueSetup& setup, const std::string& why);
-
-// Multisampled resolves (shaders/common/msaa_resolve.glsl), shared by the array techniques: the
-// knob that picks per-sample or per-pixel, and the resolve shader for the frame,
-// "<folder>/resolve.frag" at one sample, else its resolve_sample or resolve_pixel variant.
-// Throws DeviceError when per-sample needs sampleRateShading and the device lacks it.
-Knob per_pixel_resolve_knob();
-std::string resolve_shader(const Gpu& gpu, const TechniqueSetup& setup, const std::string& folder);
 
 // Exact: composites every fragment in depth order where it loses nothing (counted where it
 // does); approximate: bounded memory, an error it reports; baseline: not OIT, for comparison.

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "harness/frame.hpp"
 #include "harness/gpu.hpp"
+#include "harness/passes.hpp"
 #include "techniques/technique.hpp"
 
 namespace oit::cli {

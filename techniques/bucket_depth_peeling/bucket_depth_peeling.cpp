@@ -4,6 +4,7 @@
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
+#include "techniques/multisample.hpp"
 
 namespace oit {
 namespace {

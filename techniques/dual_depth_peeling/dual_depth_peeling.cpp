@@ -18,6 +18,7 @@
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
 #include "techniques/depth_peeling/peel_loop.hpp"
+#include "techniques/multisample.hpp"
 
 namespace oit {
 namespace {

@@ -7,6 +7,7 @@
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
+#include "techniques/multisample.hpp"
 
 namespace oit {
 

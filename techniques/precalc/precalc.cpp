@@ -11,6 +11,7 @@
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
+#include "techniques/multisample.hpp"
 #include "techniques/technique.hpp"
 
 namespace oit {

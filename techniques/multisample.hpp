@@ -1,0 +1,20 @@
+// What the techniques share about sample counts: the single-sample check, and the multisampled
+// resolves (shaders/common/msaa_resolve.glsl) of the array and list techniques.
+#pragma once
+
+#include <string>
+
+#include "techniques/technique.hpp"
+
+namespace oit {
+
+// Throws UnsupportedError unless the frame has one sample per pixel.
+void require_single_sample(const TechniqueSetup& setup, const std::string& why);
+
+// The knob that picks per-sample or per-pixel resolve, and the resolve shader for the frame,
+// "<folder>/resolve.frag" at one sample, else its resolve_sample or resolve_pixel variant.
+// Throws DeviceError when per-sample needs sampleRateShading and the device lacks it.
+Knob per_pixel_resolve_knob();
+std::string resolve_shader(const Gpu& gpu, const TechniqueSetup& setup, const std::string& folder);
+
+}  // namespace oit
