@@ -39,7 +39,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ArrayTechniqueTest, ::testing::ValuesIn(kScenes
                          });
 
 TEST_P(ArrayTechniqueTest, AggregatedCounterMatchesTheReference) {
-  // Sized exactly, like the reference: the default 8 nodes per pixel cannot hold deep scenes.
+  // Sized exactly, like the reference (a fixed or auto pool would be a different test).
   const Result r = run(runner(), "linked-list-aggregated", reference_knobs());
   ASSERT_TRUE(r.error);
   EXPECT_LE(r.error->max, 1.0 / 255.0);
