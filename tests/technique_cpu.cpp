@@ -71,16 +71,10 @@ uint64_t sum(const std::vector<uint32_t>& v) {
   return s;
 }
 
-// Exactly equal depths (the three nearest planes drawn twice, so every device rasterizes the
-// twins alike): dual depth peeling blends each tied pair in arrival order and must count every
-// fragment of it as unordered, as many as the CPU finds tied; depth peeling keeps one of each
-// pair and loses the other. No other fragment is tied, so the counts are exact.
-TEST_F(GpuTest, EqualDepthsAreCountedAsTheCpuFindsThem) {
-  const std::string scene = "layers:n=6,tied=3";
-  const CpuFrame cpu = render_cpu_reference(make_scene(scene), kExtent.width, kExtent.height);
-  const uint64_t tied = sum(cpu.tied);
-  ASSERT_EQ(tied, 6 * kExtent.pixels());  // three pairs at every pixel
-  const auto run = [&](const char* technique) {
+class TieTest : public GpuTest {
+ protected:
+  // A peeling technique with passes enough for every layer, one frame, no reference image.
+  Result peel(const std::string& scene, const char* technique) {
     return runner().run({.scene = scene,
                          .technique = technique,
                          .knobs = {{"max_passes", 512}},
@@ -88,20 +82,26 @@ TEST_F(GpuTest, EqualDepthsAreCountedAsTheCpuFindsThem) {
                          .warmup = 0,
                          .frames = 1,
                          .compare = false});
-  };
-  const Result dual = run("dual-depth-peeling");
+  }
+};
+
+// Exactly equal depths (the three nearest planes drawn twice, so every device rasterizes the
+// twins alike): dual depth peeling blends each tied pair in arrival order and must count every
+// fragment of it as unordered, as many as the CPU finds tied; depth peeling keeps one of each
+// pair and loses the other. No other fragment is tied, so the counts are exact.
+TEST_F(TieTest, EqualDepthsAreCountedAsTheCpuFindsThem) {
+  const std::string scene = "layers:n=6,tied=3";
+  const CpuFrame cpu = render_cpu_reference(make_scene(scene), kExtent.width, kExtent.height);
+  const uint64_t tied = sum(cpu.tied);
+  ASSERT_EQ(tied, 6 * kExtent.pixels());  // three pairs at every pixel
+  const Result dual = peel(scene, "dual-depth-peeling");
   EXPECT_EQ(dual.stats.unordered, tied);
   EXPECT_EQ(dual.stats.dropped, 0u);
-  const Result single = run("depth-peeling");
+  const Result single = peel(scene, "depth-peeling");
   EXPECT_EQ(single.stats.dropped, tied / 2);
   EXPECT_EQ(single.stats.unordered, 0u);
   // Where no depth is tied, nothing is unordered.
-  const Result distinct = runner().run({.scene = "layers:n=6",
-                                        .technique = "dual-depth-peeling",
-                                        .extent = kExtent,
-                                        .warmup = 0,
-                                        .frames = 1,
-                                        .compare = false});
+  const Result distinct = peel("layers:n=6", "dual-depth-peeling");
   EXPECT_EQ(distinct.stats.unordered, 0u);
 }
 
@@ -109,18 +109,9 @@ TEST_F(GpuTest, EqualDepthsAreCountedAsTheCpuFindsThem) {
 // finds far fewer ties), so the check is between the two peelings, which see the same depths:
 // of a group of m >= 2 tied fragments depth peeling loses m - 1 and dual peeling counts m
 // unordered, so the unordered count lies in (lost, 2 * lost].
-TEST_F(GpuTest, DualDepthPeelingCountsCoplanarTiesThatDepthPeelingLoses) {
-  const auto run = [&](const char* technique) {
-    return runner().run({.scene = "coplanar",
-                         .technique = technique,
-                         .knobs = {{"max_passes", 512}},
-                         .extent = kExtent,
-                         .warmup = 0,
-                         .frames = 1,
-                         .compare = false});
-  };
-  const Result dual = run("dual-depth-peeling");
-  const Result single = run("depth-peeling");
+TEST_F(TieTest, DualDepthPeelingCountsCoplanarTiesThatDepthPeelingLoses) {
+  const Result dual = peel("coplanar", "dual-depth-peeling");
+  const Result single = peel("coplanar", "depth-peeling");
   std::cout << "coplanar: dual peeling unordered " << dual.stats.unordered
             << ", depth peeling lost " << single.stats.dropped << "\n";
   EXPECT_GT(single.stats.dropped, 0u);
