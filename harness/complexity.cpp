@@ -42,31 +42,31 @@ DepthComplexity measure_depth_complexity(const Gpu& gpu, const SceneGpu& scene,
   set.write(OIT_BINDING_COMPLEXITY_COUNTS, counts, vk::ImageLayout::eGeneral);
   if (multisampled) write_opaque_depth(set, OIT_BINDING_COMPLEXITY_DEPTH, targets);
   // One sample: the depth attachment's early test. More: the shader's per-sample test, as the
-  // multisampled captures do (record_capture_pass).
+  // multisampled captures do (FrameRecorder::geometry).
   const Pipeline count = make_graphics_pipeline(
       gpu, {.fragment = multisampled ? "harness/complexity_ms.frag" : "harness/complexity.frag",
             .set_layouts = {scene.frame_layout(), set.layout()},
             .depth_format = multisampled ? vk::Format::eUndefined : kDepthFormat,
             .depth_test = !multisampled,
             .samples = extent.samples});
-  PassTimer timer(gpu, 4);
-
-  gpu.submit_and_wait([&](vk::CommandBuffer cmd) {
-    timer.reset(cmd);
-    const FrameContext ctx{cmd, gpu, scene, targets, extent};
-    opaque.record(ctx, timer);
-    clear_storage_image(cmd, counts, 0, vk::PipelineStageFlagBits2::eFragmentShader);
-    record_capture_pass(ctx, count, set.set());
-    image_barrier(cmd, counts, vk::ImageLayout::eGeneral, vk::ImageLayout::eTransferSrcOptimal,
-                  vk::PipelineStageFlagBits2::eFragmentShader,
-                  vk::AccessFlagBits2::eShaderStorageWrite, vk::PipelineStageFlagBits2::eCopy,
-                  vk::AccessFlagBits2::eTransferRead);
-    cmd.copyImageToBuffer(
-        *counts, vk::ImageLayout::eTransferSrcOptimal, *readback,
-        vk::BufferImageCopy{.imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
-                            .imageExtent = {extent.width, extent.height, 1}});
-    memory_barrier(cmd, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,
-                   vk::PipelineStageFlagBits2::eHost, vk::AccessFlagBits2::eHostRead);
+  run_frame(gpu, scene, targets, opaque, extent, [&](FrameRecorder& frame) {
+    frame.geometry("count",
+                   {.pipeline = &count, .set = set.set(), .before = [&](vk::CommandBuffer cmd) {
+                      clear_storage_image(cmd, counts, 0,
+                                          vk::PipelineStageFlagBits2::eFragmentShader);
+                    }});
+    frame.pass("copy", [&](vk::CommandBuffer cmd) {
+      image_barrier(cmd, counts, vk::ImageLayout::eGeneral, vk::ImageLayout::eTransferSrcOptimal,
+                    vk::PipelineStageFlagBits2::eFragmentShader,
+                    vk::AccessFlagBits2::eShaderStorageWrite, vk::PipelineStageFlagBits2::eCopy,
+                    vk::AccessFlagBits2::eTransferRead);
+      cmd.copyImageToBuffer(
+          *counts, vk::ImageLayout::eTransferSrcOptimal, *readback,
+          vk::BufferImageCopy{.imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
+                              .imageExtent = {extent.width, extent.height, 1}});
+      memory_barrier(cmd, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,
+                     vk::PipelineStageFlagBits2::eHost, vk::AccessFlagBits2::eHostRead);
+    });
   });
 
   DepthComplexity dc{.extent = extent};

@@ -1,10 +1,12 @@
-// GPU time per named pass from timestamp queries: each pass is recorded inside a scope, e.g.
-//   { auto s = timer.scope(cmd, "build"); ...draws... }
-// and the frame clock around all of it: a timestamp before the frame's first command (reset)
-// and one after its last (end_frame). What no scope covers is the frame's untimed part.
-// Ticks are masked by the queue's timestampValidBits and scaled by timestampPeriod.
+// GPU time per named pass from timestamp queries, on one clock: a frame is a run of stamps, and
+// each pass runs from the stamp that opens it to the next one. next(cmd, "build") ends the open
+// pass and starts "build" with one stamp; close() ends it without starting another; the frame
+// clock runs from the frame's first stamp (its first pass's) to end_frame()'s. Stamp intervals no
+// pass covers are the frame's untimed part. Ticks are masked by the queue's timestampValidBits and
+// scaled by timestampPeriod.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 #include <vulkan/vulkan_raii.hpp>
@@ -18,45 +20,42 @@ struct PassTime {
   double ms = 0;
 };
 
+struct FrameTimes {
+  std::vector<PassTime> passes;  // recording order; a name may recur (each readback wait)
+  double frame_ms = 0;           // the frame clock: first stamp to last
+  double untimed_ms = 0;         // stamp intervals inside the frame that no pass covers
+};
+
 class PassTimer {
  public:
   // Enough for a frame of 512 peel passes, each with its readback wait, and the rest.
-  explicit PassTimer(const Gpu& gpu, uint32_t max_scopes = 1088);
+  explicit PassTimer(const Gpu& gpu, uint32_t max_passes = 1088);
 
-  class Scope {
-   public:
-    Scope(PassTimer& timer, vk::CommandBuffer cmd, std::string name);
-    Scope(const Scope&) = delete;
-    Scope& operator=(const Scope&) = delete;
-    ~Scope();
-
-   private:
-    PassTimer& timer_;
-    vk::CommandBuffer cmd_;
-    uint32_t index_;
-  };
-
-  // Records the reset of the query pool and the frame clock's start; call first in each frame's
-  // command buffer, and end_frame() after its last command that belongs to the frame.
-  void reset(vk::CommandBuffer cmd);
+  // Resets the pool; first in each frame's command buffer. The first stamp starts the clock.
+  void begin_frame(vk::CommandBuffer cmd);
+  // One stamp that ends the open pass (if any) and starts `name`. Later command buffers of the
+  // same frame (a frame that submits midway) go on with the same timer.
+  void next(vk::CommandBuffer cmd, std::string name);
+  // Ends the open pass; what follows until the next pass is untimed.
+  void close(vk::CommandBuffer cmd);
+  // Ends the open pass and the frame clock; last in the frame.
   void end_frame(vk::CommandBuffer cmd);
-  [[nodiscard]] Scope scope(vk::CommandBuffer cmd, std::string name) {
-    return Scope(*this, cmd, std::move(name));
-  }
-  // A part of the frame that starts in one command buffer and ends in another (the wait of a
-  // frame that submits midway): open() returns the index that close() takes.
-  uint32_t open(vk::CommandBuffer cmd, std::string name);
-  void close(vk::CommandBuffer cmd, uint32_t index);
-  // The scopes of the last submitted frame, in recording order. Call after it completed.
-  std::vector<PassTime> read() const;
-  // The last submitted frame's clock, from reset() to end_frame(), in ms.
-  double frame_ms() const;
+  // The last submitted frame's passes and clock. Call after it completed.
+  FrameTimes read() const;
 
  private:
+  void stamp(vk::CommandBuffer cmd);
+
   const Gpu& gpu_;
   vk::raii::QueryPool pool_{nullptr};
-  uint32_t capacity_;
-  std::vector<std::string> names_;
+  uint32_t capacity_;  // stamps
+  uint32_t stamps_ = 0;
+  struct Span {
+    std::string name;
+    uint32_t begin, end;  // stamp indices
+  };
+  std::vector<Span> spans_;
+  bool open_ = false, begun_ = false;
   uint64_t mask_;
   double ns_per_tick_;
 };

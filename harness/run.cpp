@@ -183,44 +183,44 @@ Runner::Frame Runner::Session::render_once(bool read_back) {
   vk::CommandBuffer cmd = *cmd_;
   cmd_.reset();
   cmd.begin({.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
-  timer_.reset(cmd);
   using Clock = std::chrono::steady_clock;
   std::optional<Clock::time_point> first_submit;  // the CPU frame starts at the first submit
-  const auto wait_for_gpu = [&] {
-    const uint32_t wait = timer_.open(cmd, "readback wait");
+  const auto wait = [&] {
     cmd.end();
     if (!first_submit) first_submit = Clock::now();
     gpu_.submit_and_wait(cmd);
     cmd_.reset();
     cmd.begin({.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
-    timer_.close(cmd, wait);
   };
-  const FrameContext ctx{cmd, gpu_, prepared_.gpu, targets, extent, wait_for_gpu};
-  prepared_.opaque.record(ctx, timer_);
-  technique_->record(ctx, timer_);
+  FrameRecorder frame(gpu_, prepared_.gpu, targets, extent, timer_, cmd, wait);
+  frame.begin();
+  prepared_.opaque.record(frame);
+  technique_->record(frame);
+  frame.end_technique();
   using Stage = vk::PipelineStageFlagBits2;
   using Access = vk::AccessFlagBits2;
   if (targets.samples > 1) {
     // The multisample resolve is part of the frame, and timed as such.
-    auto scope = timer_.scope(cmd, "sample resolve");
-    image_barrier(cmd, targets.color, vk::ImageLayout::eColorAttachmentOptimal,
-                  vk::ImageLayout::eTransferSrcOptimal, Stage::eColorAttachmentOutput,
-                  Access::eColorAttachmentWrite, Stage::eResolve, Access::eTransferRead);
-    image_barrier(cmd, targets.resolved, vk::ImageLayout::eUndefined,
-                  vk::ImageLayout::eTransferDstOptimal, Stage::eCopy, {}, Stage::eResolve,
-                  Access::eTransferWrite);
-    const vk::ImageSubresourceLayers layer{vk::ImageAspectFlagBits::eColor, 0, 0, 1};
-    cmd.resolveImage(*targets.color, vk::ImageLayout::eTransferSrcOptimal, *targets.resolved,
-                     vk::ImageLayout::eTransferDstOptimal,
-                     vk::ImageResolve{.srcSubresource = layer,
-                                      .dstSubresource = layer,
-                                      .extent = {extent.width, extent.height, 1}});
-    // Back to the contract's layout for the next frame's opaque pass (which discards it).
-    image_barrier(cmd, targets.color, vk::ImageLayout::eTransferSrcOptimal,
-                  vk::ImageLayout::eColorAttachmentOptimal, Stage::eResolve, {},
-                  Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite);
+    frame.pass("sample resolve", [&](vk::CommandBuffer cmd) {
+      image_barrier(cmd, targets.color, vk::ImageLayout::eColorAttachmentOptimal,
+                    vk::ImageLayout::eTransferSrcOptimal, Stage::eColorAttachmentOutput,
+                    Access::eColorAttachmentWrite, Stage::eResolve, Access::eTransferRead);
+      image_barrier(cmd, targets.resolved, vk::ImageLayout::eUndefined,
+                    vk::ImageLayout::eTransferDstOptimal, Stage::eCopy, {}, Stage::eResolve,
+                    Access::eTransferWrite);
+      const vk::ImageSubresourceLayers layer{vk::ImageAspectFlagBits::eColor, 0, 0, 1};
+      cmd.resolveImage(*targets.color, vk::ImageLayout::eTransferSrcOptimal, *targets.resolved,
+                       vk::ImageLayout::eTransferDstOptimal,
+                       vk::ImageResolve{.srcSubresource = layer,
+                                        .dstSubresource = layer,
+                                        .extent = {extent.width, extent.height, 1}});
+      // Back to the contract's layout for the next frame's opaque pass (which discards it).
+      image_barrier(cmd, targets.color, vk::ImageLayout::eTransferSrcOptimal,
+                    vk::ImageLayout::eColorAttachmentOptimal, Stage::eResolve, {},
+                    Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite);
+    });
   }
-  timer_.end_frame(cmd);  // the readback below is the harness's, not the frame's
+  frame.end();  // the readback below is the harness's, not the frame's
   if (read_back) {
     const bool resolved = targets.samples > 1;
     image_barrier(
@@ -241,8 +241,10 @@ Runner::Frame Runner::Session::render_once(bool read_back) {
   const auto t0 = first_submit.value_or(Clock::now());
   gpu_.submit_and_wait(cmd);
   const auto t1 = Clock::now();
-  Frame f{.passes = timer_.read(),
-          .frame_ms = timer_.frame_ms(),
+  FrameTimes times = timer_.read();
+  Frame f{.passes = std::move(times.passes),
+          .frame_ms = times.frame_ms,
+          .untimed_ms = times.untimed_ms,
           .cpu_ms = std::chrono::duration<double, std::milli>(t1 - t0).count()};
   if (read_back) {
     result_.image = {extent.width, extent.height, std::vector<uint8_t>(extent.pixels() * 4)};
@@ -280,7 +282,7 @@ Result Runner::Session::finish(const std::vector<Frame>& frames) {
   std::vector<double> frame_ms, untimed;
   for (const Frame& f : frames) {
     frame_ms.push_back(f.frame_ms);
-    untimed.push_back(f.untimed_ms());
+    untimed.push_back(f.untimed_ms);
   }
   r.gpu_ms = median(frame_ms);
   r.untimed_ms = median(untimed);
@@ -288,12 +290,6 @@ Result Runner::Session::finish(const std::vector<Frame>& frames) {
     if (t.name != "opaque") r.technique_ms += t.ms;
   if (reference_ && !r.image.pixels.empty()) r.error = compare_images(r.image, *reference_);
   return r;
-}
-
-double Runner::Frame::untimed_ms() const {
-  double sum = 0;
-  for (const PassTime& p : passes) sum += p.ms;
-  return frame_ms - sum;
 }
 
 std::unique_ptr<Runner::Session> Runner::open(const RunRequest& req) {

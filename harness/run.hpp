@@ -76,10 +76,10 @@ class Runner {
 
   struct Frame {
     std::vector<PassTime> passes;  // GPU ms per pass, recording order
-    double frame_ms = 0;           // the frame clock: before its first command, after its last
+    double frame_ms = 0;           // the frame clock: its first stamp to its last
+    double untimed_ms = 0;         // stamp intervals of the frame no pass covers
     double cpu_ms = 0;             // submit to fence
     double gpu_ms() const { return frame_ms; }
-    double untimed_ms() const;  // frame_ms less every pass
   };
 
   // One technique allocated on one prepared scene, rendering frame by frame (the benchmark

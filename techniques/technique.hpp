@@ -1,6 +1,7 @@
 // The interface every OIT technique implements, and the registry that names them. A technique
-// owns its GPU memory (made through the harness's ledger, which counts it), records its passes
-// inside named timer scopes, and reports what it stored and what it lost. Adding one touches its
+// owns its GPU memory (made through the harness's ledger, which counts it), names its passes to
+// the harness's frame recorder (which times them and places the barriers between them), and
+// reports what it stored and what it lost. Adding one touches its
 // own folder and shaders, nothing else.
 #pragma once
 
@@ -16,9 +17,9 @@
 #include <vector>
 
 #include "harness/complexity.hpp"
+#include "harness/frame_recorder.hpp"
 #include "harness/gpu.hpp"
 #include "harness/memory.hpp"
-#include "harness/pass_timer.hpp"
 #include "harness/passes.hpp"
 
 namespace oit {
@@ -43,8 +44,7 @@ struct TechniqueSetup {
   Extent extent;
   const SceneGpu& scene;
   const FrameTargets& targets;
-  // The shared opaque pass, for techniques that measure the scene on the GPU before sizing
-  // themselves (precalc's count and scan), recorded into their own submissions.
+  // The shared opaque pass, recorded first by run_frame.
   const OpaquePass& opaque;
   // Exact per-pixel fragment counts, measured by the harness. Only the reference mode of a
   // technique (a knob set to "exact") may size itself from it; a technique's own passes must
@@ -54,6 +54,11 @@ struct TechniqueSetup {
   // Every buffer and image the technique makes, now or after a frame (a growth), comes from
   // here: the harness counts them. It outlives the technique.
   MemoryLedger& memory;
+  // A frame of its own, untimed, before the first: the opaque pass, then body's passes. For
+  // techniques that measure the scene on the GPU before sizing themselves (precalc's count).
+  void run_frame(const Gpu& gpu, const std::function<void(FrameRecorder&)>& body) const {
+    oit::run_frame(gpu, scene, targets, opaque, extent, body);
+  }
 };
 
 struct TechniqueStats {
@@ -79,8 +84,9 @@ class Technique {
   // this scene and extent. Throws DeviceError when the device cannot (missing feature, size
   // past a limit).
   virtual void allocate(const Gpu& gpu, const TechniqueSetup& setup) = 0;
-  // Records the technique's passes for one frame, each inside timer.scope(cmd, "<pass>").
-  virtual void record(const FrameContext& ctx, PassTimer& timer) = 0;
+  // Records the technique's passes for one frame, each by name through `frame`, after the
+  // opaque pass. Every command lies in a pass; the harness orders each pass after the last.
+  virtual void record(FrameRecorder& frame) = 0;
   // Reads back its counters after the frame completed.
   virtual TechniqueStats collect(const Gpu& gpu) = 0;
 };

@@ -35,22 +35,26 @@ TEST_F(HarnessTest, BuffersAccountTheirBytes) {
                DeviceError);
 }
 
-TEST_F(HarnessTest, PassTimerMeasuresNamedScopes) {
+TEST_F(HarnessTest, PassTimerSplitsTheFrameClockIntoPasses) {
   PassTimer timer(gpu());
   Buffer big = make_buffer(gpu(), 64 << 20, vk::BufferUsageFlagBits::eTransferDst, "fill");
   gpu().submit_and_wait([&](vk::CommandBuffer cmd) {
-    timer.reset(cmd);
-    { auto s = timer.scope(cmd, "empty"); }
-    {
-      auto s = timer.scope(cmd, "fill");
-      cmd.fillBuffer(*big, 0, VK_WHOLE_SIZE, 7);
-    }
+    timer.begin_frame(cmd);
+    timer.next(cmd, "empty");
+    timer.next(cmd, "fill");
+    cmd.fillBuffer(*big, 0, VK_WHOLE_SIZE, 7);
+    timer.close(cmd);
+    cmd.fillBuffer(*big, 0, VK_WHOLE_SIZE, 9);  // between passes: untimed
+    timer.end_frame(cmd);
   });
-  const auto t = timer.read();
-  ASSERT_EQ(t.size(), 2u);
-  EXPECT_EQ(t[0].name, "empty");
-  EXPECT_EQ(t[1].name, "fill");
-  EXPECT_GT(t[1].ms, t[0].ms) << "filling 64 MiB takes longer than nothing";
+  const FrameTimes t = timer.read();
+  ASSERT_EQ(t.passes.size(), 2u);
+  EXPECT_EQ(t.passes[0].name, "empty");
+  EXPECT_EQ(t.passes[1].name, "fill");
+  EXPECT_GT(t.passes[1].ms, t.passes[0].ms) << "filling 64 MiB takes longer than nothing";
+  EXPECT_GT(t.untimed_ms, t.passes[0].ms) << "the fill outside every pass is untimed";
+  // The clock is the passes and the gap between them, to the tick.
+  EXPECT_NEAR(t.frame_ms, t.passes[0].ms + t.passes[1].ms + t.untimed_ms, 1e-6);
 }
 
 }  // namespace

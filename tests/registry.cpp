@@ -16,7 +16,7 @@ bool pass_matches(const std::string& declared, const std::string& name) {
   return declared == name;
 }
 
-TEST_F(GpuTest, EveryTechniqueRecordsThePassesItRegisters) {
+TEST_F(GpuTest, EveryTechniqueRecordsThePassesItRegistersAndNothingOutside) {
   for (const TechniqueInfo& t : technique_registry()) {
     const Result r = runner().run({.scene = "quads",
                                    .technique = t.name,
@@ -26,6 +26,11 @@ TEST_F(GpuTest, EveryTechniqueRecordsThePassesItRegisters) {
                                    .compare = false});
     ASSERT_FALSE(r.passes.empty()) << t.name;
     EXPECT_EQ(r.passes.front().name, "opaque") << t.name;  // the harness's
+    // Every command of the frame lies in a pass: the passes split the frame clock.
+    double sum = 0;
+    for (const PassTime& p : r.passes) sum += p.ms;
+    EXPECT_EQ(r.untimed_ms, 0.0) << t.name;
+    EXPECT_NEAR(sum, r.gpu_ms, 1e-6 * r.gpu_ms) << t.name;
     for (size_t i = 1; i < r.passes.size(); ++i)
       EXPECT_TRUE(
           std::any_of(t.passes.begin(), t.passes.end(),
@@ -45,10 +50,14 @@ TEST(Registry, DescribesEveryTechniqueCompletely) {
     EXPECT_FALSE(t.summary.empty()) << t.name;
     EXPECT_FALSE(t.passes.empty()) << t.name;
     EXPECT_TRUE(std::count(t.samples.begin(), t.samples.end(), 1u)) << t.name;
-    if (t.kind != TechniqueKind::kBaseline) EXPECT_FALSE(t.paper.empty()) << t.name;
+    if (t.kind != TechniqueKind::kBaseline) {
+      EXPECT_FALSE(t.paper.empty()) << t.name;
+    }
     for (const Knob& k : t.knobs)
       for (int v : k.sweep) EXPECT_TRUE(v >= k.min && v <= k.max) << t.name << " " << k.name;
-    if (t.lossless) EXPECT_NO_THROW(resolve_knobs(t, *t.lossless)) << t.name;
+    if (t.lossless) {
+      EXPECT_NO_THROW(resolve_knobs(t, *t.lossless)) << t.name;
+    }
     references += t.has_tag("reference");
   }
   EXPECT_EQ(references, 1u);

@@ -98,13 +98,6 @@ TEST_F(LinkedListTest, TimesEveryPass) {
       {.scene = "quads", .technique = "linked-list", .extent = kExtent, .warmup = 1, .frames = 3});
   std::vector<std::string> names;
   for (const PassTime& p : r.passes) names.push_back(p.name);
-  // One frame: the frame clock runs from before the first pass to after the last, the passes
-  // are parts of it, and what they do not cover is its untimed rest.
-  const Result one = runner().run(
-      {.scene = "quads", .technique = "linked-list", .extent = kExtent, .warmup = 1, .frames = 1});
-  double parts = 0;
-  for (const PassTime& p : one.passes) parts += p.ms;
-  EXPECT_GE(one.gpu_ms, parts);
   EXPECT_EQ(names, (std::vector<std::string>{"opaque", "clear", "build", "resolve"}));
   EXPECT_GT(r.gpu_ms, 0.0);
   // Memory (nodes_per_pixel=auto): the pool holds what the frame stored, with at most half

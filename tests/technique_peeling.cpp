@@ -114,8 +114,8 @@ TEST_P(PeelingTest, EveryFrameDecidesAfterEachPassUnlessToldToReuse) {
     EXPECT_EQ(wait_ms(reuse), -1.0) << t << ": a reused count needs no readback";
     EXPECT_EQ(decide.stats.passes, reuse.stats.passes) << t;
     EXPECT_TRUE(decide.image == reuse.image) << t;
-    // The frame clock encloses every part, the waits included (no scope spans a wait wrongly).
-    EXPECT_GE(decide.untimed_ms, 0.0) << t;
+    // The frame clock encloses the waits.
+    EXPECT_LT(wait_ms(decide), decide.gpu_ms) << t;
   }
 }
 

@@ -146,68 +146,38 @@ void BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
     });
 }
 
-void BucketDepthPeeling::to_attachment(vk::CommandBuffer cmd, const Image& image) const {
-  image_barrier(cmd, image, vk::ImageLayout::eUndefined, vk::ImageLayout::eColorAttachmentOptimal,
-                Stage::eFragmentShader, {}, Stage::eColorAttachmentOutput,
-                Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
-}
-
-void BucketDepthPeeling::to_sampled(vk::CommandBuffer cmd, const Image& image) const {
-  image_barrier(cmd, image, vk::ImageLayout::eColorAttachmentOptimal, kSampled,
-                Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite,
-                Stage::eFragmentShader, Access::eShaderSampledRead);
-}
-
-void BucketDepthPeeling::record_geometry_pass(const FrameContext& ctx, const Pipeline& pipeline,
-                                              std::span<const ColorTarget> targets) {
-  for (const ColorTarget& t : targets) to_attachment(ctx.cmd, *t.image);
-  begin_rendering(ctx.cmd, ctx.extent.size(), targets, std::nullopt);
-  ctx.cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline);
-  ctx.cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pipeline.layout, OIT_SET_TECHNIQUE,
-                             set_->set(), nullptr);
-  ctx.scene.draw(ctx.cmd, *pipeline.layout, true);
-  ctx.cmd.endRendering();
-  for (const ColorTarget& t : targets) to_sampled(ctx.cmd, *t.image);
-}
-
-void BucketDepthPeeling::record(const FrameContext& ctx, PassTimer& timer) {
-  const vk::CommandBuffer cmd = ctx.cmd;
+void BucketDepthPeeling::record(FrameRecorder& frame) {
   auto cleared = [](const Image& image, vk::ClearColorValue value) {
     return ColorTarget{.image = &image, .load = vk::AttachmentLoadOp::eClear, .clear = value};
   };
-  {
-    auto scope = timer.scope(cmd, "bounds");
-    opaque_depth_to_sampled(cmd, ctx.targets);
-    clear_counters(cmd, counters_, Stage::eFragmentShader);
-    const ColorTarget bounds =
-        cleared(bounds_, vk::ClearColorValue{std::array{-1.0f, -1.0f, 0.0f, 0.0f}});
-    record_geometry_pass(ctx, bounds_pass_, {&bounds, 1});
-  }
+  // Every geometry pass tests the opaque depth in its shader; their targets end shader-readable.
+  const auto geometry = [&](std::string name, const Pipeline& pipeline,
+                            std::vector<ColorTarget> colors,
+                            std::function<void(vk::CommandBuffer)> before = {}) {
+    frame.geometry(std::move(name), {.pipeline = &pipeline,
+                                     .set = set_->set(),
+                                     .colors = std::move(colors),
+                                     .depth = OpaqueDepth::kSampled,
+                                     .before = std::move(before)});
+  };
+  frame.read_back(counters_, readback_);
+  geometry("bounds", bounds_pass_,
+           {cleared(bounds_, vk::ClearColorValue{std::array{-1.0f, -1.0f, 0.0f, 0.0f}})},
+           [&](vk::CommandBuffer cmd) { clear_counters(cmd, counters_, Stage::eFragmentShader); });
   if (adaptive_) {
-    auto scope = timer.scope(cmd, "histogram");
     std::vector<ColorTarget> bins;
     for (const Image& h : histogram_)
       bins.push_back(cleared(h, vk::ClearColorValue{std::array{0u, 0u, 0u, 0u}}));
-    record_geometry_pass(ctx, histogram_pass_, bins);
+    geometry("histogram", histogram_pass_, bins);
   }
-  {
-    auto scope = timer.scope(cmd, "buckets");
-    std::vector<ColorTarget> buckets;
-    for (const Image& d : depths_)
-      buckets.push_back(cleared(d, vk::ClearColorValue{std::array{0.0f, 0.0f, 0.0f, 0.0f}}));
-    record_geometry_pass(ctx, capture_pass_, buckets);
-  }
-  {
-    auto scope = timer.scope(cmd, "colors");
+  std::vector<ColorTarget> buckets;
+  for (const Image& d : depths_)
+    buckets.push_back(cleared(d, vk::ClearColorValue{std::array{0.0f, 0.0f, 0.0f, 0.0f}}));
+  geometry("buckets", capture_pass_, buckets);
+  geometry("colors", color_pass_, {}, [&](vk::CommandBuffer cmd) {
     clear_storage_image(cmd, colors_, 0, Stage::eFragmentShader);
-    record_geometry_pass(ctx, color_pass_, {});
-  }
-  auto scope = timer.scope(cmd, "resolve");
-  memory_barrier(cmd, Stage::eFragmentShader, Access::eShaderStorageWrite, Stage::eFragmentShader,
-                 Access::eShaderStorageRead | Access::eShaderStorageWrite);
-  record_composite_pass(ctx, resolve_pass_, set_->set());
-  opaque_depth_to_attachment(cmd, ctx.targets);
-  copy_to_host(cmd, counters_, readback_, Stage::eFragmentShader, Access::eShaderStorageWrite);
+  });
+  frame.composite("resolve", resolve_pass_, set_->set());
 }
 
 TechniqueStats BucketDepthPeeling::collect(const Gpu&) {

@@ -31,15 +31,11 @@ class BucketDepthPeeling : public Technique {
   // pass; else uniform buckets over each pixel's depth range.
   explicit BucketDepthPeeling(bool adaptive) : adaptive_(adaptive) {}
   void allocate(const Gpu& gpu, const TechniqueSetup& setup) override;
-  void record(const FrameContext& ctx, PassTimer& timer) override;
+  void record(FrameRecorder& frame) override;
   TechniqueStats collect(const Gpu& gpu) override;
 
  private:
   const bool adaptive_;
-  void record_geometry_pass(const FrameContext& ctx, const Pipeline& pipeline,
-                            std::span<const ColorTarget> targets);
-  void to_sampled(vk::CommandBuffer cmd, const Image& image) const;
-  void to_attachment(vk::CommandBuffer cmd, const Image& image) const;
 
   uint32_t buckets_ = 0, depth_targets_ = 0, histogram_targets_ = 0;
   Image bounds_, colors_, unused_histogram_;

@@ -107,13 +107,18 @@ class DepthPeeling : public Technique {
     count_fragments(gpu, s);
   }
 
-  void record(const FrameContext& ctx, PassTimer& timer) override {
-    begin_frame(ctx);
-    const uint32_t fixed = reuse_ ? passes_ : 0;
-    passes_ = record_peel_loop(ctx, timer, max_passes_, fixed, counters_, readback_,
-                               [&](uint32_t i) { record_peel(ctx, i); });
-    auto scope = timer.scope(ctx.cmd, "composite");
-    end_frame(ctx);
+  void record(FrameRecorder& frame) override {
+    frame.read_back(counters_, readback_);
+    passes_ = record_peels(frame, max_passes_, reuse_, passes_, readback_,
+                           [&](uint32_t i, vk::CommandBuffer cmd) {
+                             if (i == 0) clear(cmd);
+                             record_peel(frame, cmd, i);
+                           });
+    frame.composite("composite", final_, sets_[0]->set(), [&](vk::CommandBuffer cmd) {
+      image_barrier(cmd, accumulation_, vk::ImageLayout::eColorAttachmentOptimal, kSampled,
+                    Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite,
+                    Stage::eFragmentShader, Access::eShaderSampledRead);
+    });
   }
 
   TechniqueStats collect(const Gpu&) override {
@@ -126,12 +131,9 @@ class DepthPeeling : public Technique {
     return bool(features & vk::FormatFeatureFlagBits::eColorAttachmentBlend);
   }
 
-  // Clears the counters and the "previous layer" depth to 0 (nothing peeled yet), and lets
-  // peels sample the opaque depth.
-  void begin_frame(const FrameContext& ctx) {
-    const vk::CommandBuffer cmd = ctx.cmd;
+  // Clears the counters and the "previous layer" depth to 0 (nothing peeled yet).
+  void clear(vk::CommandBuffer cmd) {
     clear_counters(cmd, counters_, Stage::eFragmentShader);
-    opaque_depth_to_sampled(cmd, ctx.targets);
     image_barrier(cmd, depth_[1], vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
                   Stage::eFragmentShader | Stage::eLateFragmentTests, {}, Stage::eTransfer,
                   Access::eTransferWrite);
@@ -143,8 +145,7 @@ class DepthPeeling : public Technique {
                   Access::eShaderSampledRead);
   }
 
-  void record_peel(const FrameContext& ctx, uint32_t i) {
-    const vk::CommandBuffer cmd = ctx.cmd;
+  void record_peel(const FrameRecorder& frame, vk::CommandBuffer cmd, uint32_t i) {
     const Image& depth = depth_[i % 2];
     const vk::DescriptorSet set = sets_[i % 2]->set();
     // Pass 0 takes the cleared depth_[0]; later passes the one read as "previous" two passes ago.
@@ -156,14 +157,14 @@ class DepthPeeling : public Technique {
                   vk::ImageLayout::eColorAttachmentOptimal, Stage::eFragmentShader, {},
                   Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite);
     const ColorTarget layer{.image = &layer_, .load = vk::AttachmentLoadOp::eClear};
-    begin_rendering(cmd, ctx.extent.size(), {&layer, 1},
+    begin_rendering(cmd, frame.extent().size(), {&layer, 1},
                     DepthTarget{.image = &depth,
                                 .load = vk::AttachmentLoadOp::eClear,
                                 .store = vk::AttachmentStoreOp::eStore});
     cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *peel_);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *peel_.layout, OIT_SET_TECHNIQUE, set,
                            nullptr);
-    ctx.scene.draw(cmd, *peel_.layout, true);
+    frame.scene().draw(cmd, *peel_.layout, true);
     cmd.endRendering();
     image_barrier(cmd, depth, vk::ImageLayout::eDepthAttachmentOptimal, kSampledDepthLayout,
                   Stage::eLateFragmentTests, Access::eDepthStencilAttachmentWrite,
@@ -181,39 +182,30 @@ class DepthPeeling : public Technique {
     const ColorTarget acc{
         .image = &accumulation_,
         .load = i == 0 ? vk::AttachmentLoadOp::eClear : vk::AttachmentLoadOp::eLoad};
-    begin_rendering(cmd, ctx.extent.size(), {&acc, 1}, std::nullopt);
+    begin_rendering(cmd, frame.extent().size(), {&acc, 1}, std::nullopt);
     cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *under_);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *under_.layout, OIT_SET_FRAME,
-                           {ctx.scene.frame_set(), set}, nullptr);
+                           {frame.scene().frame_set(), set}, nullptr);
     cmd.draw(3, 1, 0, 0);
     cmd.endRendering();
-  }
-
-  void end_frame(const FrameContext& ctx) {
-    const vk::CommandBuffer cmd = ctx.cmd;
-    image_barrier(cmd, accumulation_, vk::ImageLayout::eColorAttachmentOptimal, kSampled,
-                  Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite,
-                  Stage::eFragmentShader, Access::eShaderSampledRead);
-    record_composite_pass(ctx, final_, sets_[0]->set());
-    opaque_depth_to_attachment(cmd, ctx.targets);
-    copy_to_host(cmd, counters_, readback_, Stage::eFragmentShader, Access::eShaderStorageWrite);
   }
 
   // The fragments in front of the opaque depth, once, by the occlusion query (after an opaque
   // pass of its own).
   void count_fragments(const Gpu& gpu, const TechniqueSetup& s) {
-    PassTimer unused(gpu, 4);  // outlives the submission that writes it
-    gpu.submit_and_wait([&](vk::CommandBuffer cmd) {
-      const FrameContext ctx{cmd, gpu, s.scene, s.targets, s.extent};
-      unused.reset(cmd);
-      s.opaque.record(ctx, unused);
-      cmd.resetQueryPool(*queries_, 0, 1);
-      begin_rendering(cmd, s.extent.size(), {}, DepthTarget{.image = &s.targets.depth});
-      cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *count_);
-      cmd.beginQuery(*queries_, 0, vk::QueryControlFlagBits::ePrecise);
-      s.scene.draw(cmd, *count_.layout, true);
-      cmd.endQuery(*queries_, 0);
-      cmd.endRendering();
+    s.run_frame(gpu, [&](FrameRecorder& frame) {
+      frame.pass(
+          "count",
+          [&](vk::CommandBuffer cmd) {
+            cmd.resetQueryPool(*queries_, 0, 1);
+            begin_rendering(cmd, s.extent.size(), {}, DepthTarget{.image = &s.targets.depth});
+            cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *count_);
+            cmd.beginQuery(*queries_, 0, vk::QueryControlFlagBits::ePrecise);
+            s.scene.draw(cmd, *count_.layout, true);
+            cmd.endQuery(*queries_, 0);
+            cmd.endRendering();
+          },
+          OpaqueDepth::kAttachment);
     });
     total_ = query(0);
   }

@@ -1,12 +1,14 @@
 #include "techniques/depth_peeling/peel_loop.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 
 #include "harness/sync.hpp"
 
 namespace oit {
+
+namespace {
+constexpr auto kSampled = OpaqueDepth::kSampled;
+}  // namespace
 
 Knob reuse_passes_knob() {
   return {"reuse_passes", 0, 0, 1,
@@ -14,29 +16,15 @@ Knob reuse_passes_knob() {
           "frame's pass count (no readback; a frame late when the scene changes)"};
 }
 
-uint32_t record_peel_loop(const FrameContext& ctx, PassTimer& timer, uint32_t max_passes,
-                          uint32_t fixed, const Buffer& counters, const Buffer& readback,
-                          const std::function<void(uint32_t)>& peel) {
+uint32_t record_peels(FrameRecorder& frame, uint32_t max_passes, bool reuse, uint32_t last,
+                      const Buffer& readback,
+                      const std::function<void(uint32_t, vk::CommandBuffer)>& peel) {
   const uint32_t cap = std::min(max_passes, shaderio::kMaxPeelPasses);
-  if (fixed == 0 && !ctx.wait_for_gpu)
-    throw std::logic_error("a peel loop that decides per pass needs a frame that can wait");
-  uint32_t passes = 0;
-  for (uint32_t i = 0; i < (fixed ? std::min(fixed, cap) : cap); ++i) {
-    // At the cap there is nothing left to decide: no readback, no wait.
-    const bool decide = !fixed && i + 1 < cap;
-    {
-      auto scope = timer.scope(ctx.cmd, fmt::format("peel {}", i));
-      peel(i);
-      if (decide)
-        copy_to_host(ctx.cmd, counters, readback, vk::PipelineStageFlagBits2::eFragmentShader,
-                     vk::AccessFlagBits2::eShaderStorageWrite);
-    }
-    ++passes;
-    if (!decide) continue;
-    ctx.wait_for_gpu();
-    if (read_mapped<shaderio::PeelCounters>(readback).peeled[i] == 0) break;  // nothing peeled
-  }
-  return passes;
+  if (reuse && last > 0) return frame.repeat("peel", std::min(last, cap), peel, {}, kSampled);
+  const auto peeled_any = [&](uint32_t i) {
+    return read_mapped<shaderio::PeelCounters>(readback).peeled[i] != 0;
+  };
+  return frame.repeat("peel", cap, peel, peeled_any, kSampled);
 }
 
 TechniqueStats peel_stats(const shaderio::PeelCounters& c, uint64_t total, uint32_t peels,

@@ -1,6 +1,6 @@
-// What depth-peeling and dual-depth-peeling share: the frame's peel loop, which decides after
-// every pass whether to go on (the paper's occlusion-query loop: the CPU reads what the pass
-// peeled, inside the measured frame), and their stats from the per-pass peeled counts.
+// What depth-peeling and dual-depth-peeling share: when the frame's peel loop stops (after every
+// pass the CPU reads what it peeled, inside the measured frame: the paper's occlusion-query
+// loop), and their stats from the per-pass peeled counts.
 #pragma once
 
 #include <functional>
@@ -14,15 +14,15 @@ namespace oit {
 // 1 reuses the previous frame's count (the common shortcut: no round trip, one frame late).
 Knob reuse_passes_knob();
 
-// Records peel passes "peel 0", "peel 1", ... each in its own scope: `peel(i)` records pass i,
-// whose shader counts what it peeled into `counters` (shaderio::PeelCounters). With `fixed` > 0
-// it records that many and never waits; otherwise, after each pass but one at the cap, it
-// copies `counters` into `readback`, the frame waits for the GPU (ctx.wait_for_gpu, timed as
-// "readback wait"), and the loop stops after the first pass that peeled nothing, or at
-// `max_passes`. Returns the passes recorded.
-uint32_t record_peel_loop(const FrameContext& ctx, PassTimer& timer, uint32_t max_passes,
-                          uint32_t fixed, const Buffer& counters, const Buffer& readback,
-                          const std::function<void(uint32_t)>& peel);
+// Records the frame's peel passes "peel 0", "peel 1", ... through frame.repeat, each by
+// `peel(i, cmd)` with the opaque depth sampled; its shader counts what it peeled into the
+// counters that `readback` receives (shaderio::PeelCounters, registered with frame.read_back).
+// Deciding (reuse off, or no previous frame), the frame waits after each pass and stops after
+// the first that peeled nothing, or at max_passes; reusing, it records the previous frame's
+// `last` passes and never waits. Returns the passes recorded.
+uint32_t record_peels(FrameRecorder& frame, uint32_t max_passes, bool reuse, uint32_t last,
+                      const Buffer& readback,
+                      const std::function<void(uint32_t, vk::CommandBuffer)>& peel);
 
 // Stats of `peels` peel passes over `total` fragments: stored = peeled, dropped = never peeled.
 // `passes` counts every geometry pass (dual adds its min-max pass).

@@ -101,16 +101,27 @@ class DualDepthPeeling : public Technique {
                                           .blends = {blend_over()}});
   }
 
-  void record(const FrameContext& ctx, PassTimer& timer) override {
-    {
-      auto scope = timer.scope(ctx.cmd, "init");
-      record_init(ctx);
-    }
-    const uint32_t fixed = reuse_ ? passes_ : 0;
-    passes_ = record_peel_loop(ctx, timer, max_passes_, fixed, counters_, readback_,
-                               [&](uint32_t i) { record_peel(ctx, i); });
-    auto scope = timer.scope(ctx.cmd, "composite");
-    record_final(ctx);
+  void record(FrameRecorder& frame) override {
+    frame.read_back(counters_, readback_);
+    const ColorTarget minmax{.image = &minmax_[0],
+                             .load = vk::AttachmentLoadOp::eClear,
+                             .clear = vk::ClearColorValue{std::array{-1.0f, -1.0f, 0.0f, 0.0f}}};
+    frame.geometry("init", {.pipeline = &init_,
+                            .set = sets_[1]->set(),
+                            .colors = {minmax},
+                            .depth = OpaqueDepth::kSampled,
+                            .before = [&](vk::CommandBuffer cmd) {
+                              clear_counters(cmd, counters_, Stage::eFragmentShader);
+                              // Their pass tags are per frame.
+                              clear_counters(cmd, ties_, Stage::eFragmentShader);
+                            }});
+    passes_ = record_peels(frame, max_passes_, reuse_, passes_, readback_,
+                           [&](uint32_t i, vk::CommandBuffer cmd) { record_peel(frame, cmd, i); });
+    if (passes_ == 0) return;
+    frame.composite("composite", final_, sets_[0]->set(), [&](vk::CommandBuffer cmd) {
+      to_sampled(cmd, front_);
+      to_sampled(cmd, back_);
+    });
   }
 
   TechniqueStats collect(const Gpu&) override {
@@ -121,35 +132,13 @@ class DualDepthPeeling : public Technique {
   }
 
  private:
-  void record_init(const FrameContext& ctx) {
-    const vk::CommandBuffer cmd = ctx.cmd;
-    opaque_depth_to_sampled(cmd, ctx.targets);
-    clear_counters(cmd, counters_, Stage::eFragmentShader);
-    clear_counters(cmd, ties_, Stage::eFragmentShader);  // their pass tags are per frame
-    image_barrier(cmd, minmax_[0], vk::ImageLayout::eUndefined,
-                  vk::ImageLayout::eColorAttachmentOptimal, Stage::eFragmentShader, {},
-                  Stage::eColorAttachmentOutput,
-                  Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
-    const ColorTarget target{.image = &minmax_[0],
-                             .load = vk::AttachmentLoadOp::eClear,
-                             .clear = vk::ClearColorValue{std::array{-1.0f, -1.0f, 0.0f, 0.0f}}};
-    begin_rendering(cmd, ctx.extent.size(), {&target, 1}, std::nullopt);
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *init_);
-    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *init_.layout, OIT_SET_TECHNIQUE,
-                           sets_[1]->set(), nullptr);
-    ctx.scene.draw(cmd, *init_.layout, true);
-    cmd.endRendering();
-    to_sampled(cmd, minmax_[0]);
-  }
-
   void to_sampled(vk::CommandBuffer cmd, const Image& image) {
     image_barrier(cmd, image, vk::ImageLayout::eColorAttachmentOptimal, kSampled,
                   Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite,
                   Stage::eFragmentShader, Access::eShaderSampledRead);
   }
 
-  void record_peel(const FrameContext& ctx, uint32_t i) {
-    const vk::CommandBuffer cmd = ctx.cmd;
+  void record_peel(const FrameRecorder& frame, vk::CommandBuffer cmd, uint32_t i) {
     const Image& write = minmax_[(i + 1) % 2];
     const shaderio::PeelParams params{.pass = i};  // for the shader's counter
     update_uniform(cmd, params_, &params, sizeof(params), Stage::eFragmentShader);
@@ -170,23 +159,13 @@ class DualDepthPeeling : public Technique {
          .clear = vk::ClearColorValue{std::array{-1.0f, -1.0f, 0.0f, 0.0f}}},
         {.image = &front_, .load = acc_load},
         {.image = &back_, .load = acc_load}};
-    begin_rendering(cmd, ctx.extent.size(), targets, std::nullopt);
+    begin_rendering(cmd, frame.extent().size(), targets, std::nullopt);
     cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *peel_);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *peel_.layout, OIT_SET_TECHNIQUE,
                            sets_[i % 2]->set(), nullptr);
-    ctx.scene.draw(cmd, *peel_.layout, true);
+    frame.scene().draw(cmd, *peel_.layout, true);
     cmd.endRendering();
     to_sampled(cmd, write);
-  }
-
-  void record_final(const FrameContext& ctx) {
-    const vk::CommandBuffer cmd = ctx.cmd;
-    if (passes_ == 0) return;
-    to_sampled(cmd, front_);
-    to_sampled(cmd, back_);
-    record_composite_pass(ctx, final_, sets_[0]->set());
-    opaque_depth_to_attachment(cmd, ctx.targets);
-    copy_to_host(cmd, counters_, readback_, Stage::eFragmentShader, Access::eShaderStorageWrite);
   }
 
   shaderio::PeelCounters read_counters() const {

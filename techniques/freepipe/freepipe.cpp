@@ -76,26 +76,15 @@ class FreePipe : public Technique {
                                             .samples = samples});
   }
 
-  void record(const FrameContext& ctx, PassTimer& timer) override {
-    const vk::CommandBuffer cmd = ctx.cmd;
+  void record(FrameRecorder& frame) override {
     const auto frag = vk::PipelineStageFlagBits2::eFragmentShader;
-    const auto storage_rw =
-        vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite;
-    {
-      auto scope = timer.scope(cmd, "clear");
+    frame.read_back(counters_, readback_);
+    frame.pass("clear", [&](vk::CommandBuffer cmd) {
       clear_storage_image(cmd, counts_, 0, frag);
       clear_counters(cmd, counters_, frag);
-    }
-    {
-      auto scope = timer.scope(cmd, "build");
-      record_capture_pass(ctx, build_, set_->set());
-    }
-    memory_barrier(cmd, frag, vk::AccessFlagBits2::eShaderStorageWrite, frag, storage_rw);
-    {
-      auto scope = timer.scope(cmd, "resolve");
-      record_composite_pass(ctx, resolve_, set_->set());
-    }
-    copy_to_host(cmd, counters_, readback_, frag, vk::AccessFlagBits2::eShaderStorageWrite);
+    });
+    frame.geometry("build", {.pipeline = &build_, .set = set_->set()});
+    frame.composite("resolve", resolve_, set_->set());
   }
 
   TechniqueStats collect(const Gpu&) override {

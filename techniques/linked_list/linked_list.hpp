@@ -18,7 +18,7 @@ Knobs linked_list_lossless();
 class LinkedList : public Technique {
  public:
   void allocate(const Gpu& gpu, const TechniqueSetup& setup) override;
-  void record(const FrameContext& ctx, PassTimer& timer) override;
+  void record(FrameRecorder& frame) override;
   TechniqueStats collect(const Gpu& gpu) override;
 
  protected:

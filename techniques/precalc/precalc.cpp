@@ -94,34 +94,18 @@ class PreCalc : public Technique {
 
     // Pre-count: the opaque pass, the count pass and the scan, once, to size the array exactly.
     resize_fragments(gpu, 1);
-    PassTimer unused(gpu, 8);  // outlives the submission that writes it
-    gpu.submit_and_wait([&](vk::CommandBuffer cmd) {
-      unused.reset(cmd);
-      const FrameContext ctx{cmd, gpu, s.scene, s.targets, s.extent};
-      s.opaque.record(ctx, unused);
-      record_count_and_scan(ctx, unused);
-      copy_to_host(cmd, counters_, readback_, vk::PipelineStageFlagBits2::eComputeShader,
-                   vk::AccessFlagBits2::eShaderStorageWrite);
+    s.run_frame(gpu, [&](FrameRecorder& frame) {
+      frame.read_back(counters_, readback_);
+      record_count_and_scan(frame);
     });
     resize_fragments(gpu, read_counters().total);
   }
 
-  void record(const FrameContext& ctx, PassTimer& timer) override {
-    const vk::CommandBuffer cmd = ctx.cmd;
-    const auto frag = vk::PipelineStageFlagBits2::eFragmentShader;
-    const auto storage_rw =
-        vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite;
-    record_count_and_scan(ctx, timer);
-    {
-      auto scope = timer.scope(cmd, "fill");
-      record_capture_pass(ctx, fill_pass_, set_->set());
-    }
-    memory_barrier(cmd, frag, vk::AccessFlagBits2::eShaderStorageWrite, frag, storage_rw);
-    {
-      auto scope = timer.scope(cmd, "resolve");
-      record_composite_pass(ctx, resolve_, set_->set());
-    }
-    copy_to_host(cmd, counters_, readback_, frag, vk::AccessFlagBits2::eShaderStorageWrite);
+  void record(FrameRecorder& frame) override {
+    frame.read_back(counters_, readback_);
+    record_count_and_scan(frame);
+    frame.geometry("fill", {.pipeline = &fill_pass_, .set = set_->set()});
+    frame.composite("resolve", resolve_, set_->set());
   }
 
   TechniqueStats collect(const Gpu& gpu) override {
@@ -147,33 +131,30 @@ class PreCalc : public Technique {
 
  private:
   // Count pass, then the three scan phases; leaves offsets and counters.total for the fill.
-  void record_count_and_scan(const FrameContext& ctx, PassTimer& timer) {
-    const vk::CommandBuffer cmd = ctx.cmd;
+  void record_count_and_scan(FrameRecorder& frame) {
     const auto frag = vk::PipelineStageFlagBits2::eFragmentShader;
     const auto compute = vk::PipelineStageFlagBits2::eComputeShader;
-    const auto storage_rw =
-        vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite;
-    {
-      auto scope = timer.scope(cmd, "count");
-      for (const Image* image : {&counts_, &fill_})
-        clear_storage_image(cmd, *image, 0, frag | compute);
-      clear_counters(cmd, counters_, frag | compute);
-      record_capture_pass(ctx, count_, set_->set());
-    }
-    memory_barrier(cmd, frag, vk::AccessFlagBits2::eShaderStorageWrite, compute, storage_rw);
-    {
-      auto scope = timer.scope(cmd, "scan");
+    frame.geometry("count",
+                   {.pipeline = &count_, .set = set_->set(), .before = [&](vk::CommandBuffer cmd) {
+                      for (const Image* image : {&counts_, &fill_})
+                        clear_storage_image(cmd, *image, 0, frag | compute);
+                      clear_counters(cmd, counters_, frag | compute);
+                    }});
+    frame.pass("scan", [&](vk::CommandBuffer cmd) {
       cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *scan_);
       cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *scan_.layout, OIT_SET_FRAME,
-                             {ctx.scene.frame_set(), set_->set()}, nullptr);
+                             {frame.scene().frame_set(), set_->set()}, nullptr);
       const shaderio::ScanPush phases[] = {{0, pixels_}, {1, blocks_count_}, {2, pixels_}};
       for (const shaderio::ScanPush& push : phases) {
         cmd.pushConstants(*scan_.layout, vk::ShaderStageFlagBits::eCompute, 0, sizeof(push), &push);
         cmd.dispatch(push.phase == 1 ? 1 : blocks_count_, 1, 1);
-        memory_barrier(cmd, compute, vk::AccessFlagBits2::eShaderStorageWrite, compute | frag,
-                       storage_rw);
+        // Between phases; the last one's writes reach the fill through the pass barrier.
+        if (push.phase < 2)
+          memory_barrier(
+              cmd, compute, vk::AccessFlagBits2::eShaderStorageWrite, compute,
+              vk::AccessFlagBits2::eShaderStorageRead | vk::AccessFlagBits2::eShaderStorageWrite);
       }
-    }
+    });
   }
 
   void resize_fragments(const Gpu& gpu, uint64_t capacity) {

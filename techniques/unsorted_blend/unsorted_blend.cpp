@@ -34,21 +34,22 @@ class UnsortedBlend : public Technique {
     fragments_ = s.complexity.total;  // the harness's count, to set what it composited beside
   }
 
-  void record(const FrameContext& ctx, PassTimer& timer) override {
-    const auto frag = vk::PipelineStageFlagBits2::eFragmentShader;
-    {
-      auto scope = timer.scope(ctx.cmd, "blend");
-      clear_counters(ctx.cmd, counters_, frag);
-      const ColorTarget color{.image = &ctx.targets.color};
-      begin_rendering(ctx.cmd, ctx.extent.size(), {&color, 1},
-                      DepthTarget{.image = &ctx.targets.depth});
-      ctx.cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *blend_);
-      ctx.cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *blend_.layout,
+  void record(FrameRecorder& frame) override {
+    frame.read_back(counters_, readback_);
+    frame.pass(
+        "blend",
+        [&](vk::CommandBuffer cmd) {
+          clear_counters(cmd, counters_, vk::PipelineStageFlagBits2::eFragmentShader);
+          const ColorTarget color{.image = &frame.targets().color};
+          begin_rendering(cmd, frame.extent().size(), {&color, 1},
+                          DepthTarget{.image = &frame.targets().depth});
+          cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *blend_);
+          cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *blend_.layout,
                                  OIT_SET_TECHNIQUE, set_->set(), nullptr);
-      ctx.scene.draw(ctx.cmd, *blend_.layout, true);
-      ctx.cmd.endRendering();
-    }
-    copy_to_host(ctx.cmd, counters_, readback_, frag, vk::AccessFlagBits2::eShaderStorageWrite);
+          frame.scene().draw(cmd, *blend_.layout, true);
+          cmd.endRendering();
+        },
+        OpaqueDepth::kAttachment);
   }
 
   TechniqueStats collect(const Gpu&) override {

@@ -1,0 +1,142 @@
+#include "harness/frame_recorder.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "harness/passes.hpp"
+#include "harness/sync.hpp"
+#include "shaders/common/interface.h"
+
+namespace oit {
+namespace {
+using Stage = vk::PipelineStageFlagBits2;
+using Access = vk::AccessFlagBits2;
+constexpr auto kShaderRead = vk::ImageLayout::eShaderReadOnlyOptimal;
+constexpr auto kFragmentTests = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests;
+}  // namespace
+
+FrameRecorder::FrameRecorder(const Gpu& gpu, const SceneGpu& scene, const FrameTargets& targets,
+                             Extent extent, PassTimer& timer, vk::CommandBuffer cmd,
+                             std::function<void()> wait)
+    : gpu_(gpu),
+      scene_(scene),
+      targets_(targets),
+      extent_(extent),
+      timer_(timer),
+      cmd_(cmd),
+      wait_(std::move(wait)) {}
+
+void FrameRecorder::begin() { timer_.begin_frame(cmd_); }
+
+void FrameRecorder::pass(std::string name, const std::function<void(vk::CommandBuffer)>& body,
+                         std::optional<OpaqueDepth> depth) {
+  timer_.next(cmd_, std::move(name));
+  if (depth) use_depth(cmd_, *depth);
+  body(cmd_);
+}
+
+void FrameRecorder::use_depth(vk::CommandBuffer cmd, OpaqueDepth depth) {
+  if (depth == depth_) return;
+  // Read-only depth may still be tested as an attachment, so the sampled layout keeps the
+  // fragment tests among its users.
+  if (depth == OpaqueDepth::kSampled)
+    image_barrier(cmd, targets_.depth, vk::ImageLayout::eDepthAttachmentOptimal,
+                  kSampledDepthLayout, kFragmentTests, Access::eDepthStencilAttachmentWrite,
+                  Stage::eFragmentShader | kFragmentTests,
+                  Access::eShaderSampledRead | Access::eDepthStencilAttachmentRead);
+  else
+    image_barrier(cmd, targets_.depth, kSampledDepthLayout,
+                  vk::ImageLayout::eDepthAttachmentOptimal, Stage::eFragmentShader | kFragmentTests,
+                  {}, kFragmentTests,
+                  Access::eDepthStencilAttachmentRead | Access::eDepthStencilAttachmentWrite);
+  depth_ = depth;
+}
+
+void FrameRecorder::geometry(std::string name, const GeometryPass& g) {
+  // Multisampled, no depth attachment: the shader tests each sample against the opaque depth.
+  const bool attachment = g.depth == OpaqueDepth::kAttachment && targets_.samples == 1;
+  pass(
+      std::move(name),
+      [&](vk::CommandBuffer cmd) {
+        if (g.before) g.before(cmd);
+        for (const ColorTarget& t : g.colors) {
+          const bool cleared = t.load == vk::AttachmentLoadOp::eClear;
+          image_barrier(cmd, *t.image, cleared ? vk::ImageLayout::eUndefined : kShaderRead,
+                        vk::ImageLayout::eColorAttachmentOptimal, Stage::eFragmentShader, {},
+                        Stage::eColorAttachmentOutput,
+                        Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
+        }
+        begin_rendering(
+            cmd, extent_.size(), g.colors,
+            attachment ? std::optional(DepthTarget{.image = &targets_.depth}) : std::nullopt);
+        cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, **g.pipeline);
+        cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *g.pipeline->layout,
+                               OIT_SET_TECHNIQUE, g.set, nullptr);
+        scene_.draw(cmd, *g.pipeline->layout, true);
+        cmd.endRendering();
+        for (const ColorTarget& t : g.colors)
+          image_barrier(cmd, *t.image, vk::ImageLayout::eColorAttachmentOptimal, kShaderRead,
+                        Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite,
+                        Stage::eFragmentShader, Access::eShaderSampledRead);
+      },
+      attachment ? OpaqueDepth::kAttachment : OpaqueDepth::kSampled);
+}
+
+void FrameRecorder::composite(std::string name, const Pipeline& pipeline, vk::DescriptorSet set,
+                              const std::function<void(vk::CommandBuffer)>& before) {
+  pass(std::move(name), [&](vk::CommandBuffer cmd) {
+    if (before) before(cmd);
+    const ColorTarget color{.image = &targets_.color};
+    begin_rendering(cmd, extent_.size(), {&color, 1}, std::nullopt);
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pipeline.layout, OIT_SET_FRAME,
+                           {scene_.frame_set(), set}, nullptr);
+    cmd.draw(3, 1, 0, 0);
+    cmd.endRendering();
+  });
+}
+
+uint32_t FrameRecorder::repeat(const std::string& name, uint32_t max,
+                               const std::function<void(uint32_t, vk::CommandBuffer)>& body,
+                               const std::function<bool(uint32_t)>& again,
+                               std::optional<OpaqueDepth> depth) {
+  if (again && !can_wait())
+    throw std::logic_error("a loop that decides per pass needs a frame that can wait");
+  uint32_t passes = 0;
+  for (uint32_t i = 0; i < max; ++i) {
+    pass(
+        fmt::format("{} {}", name, i), [&](vk::CommandBuffer cmd) { body(i, cmd); }, depth);
+    ++passes;
+    if (!again || i + 1 == max) continue;  // at the cap there is nothing left to decide
+    wait_for_gpu();
+    if (!again(i)) break;
+  }
+  return passes;
+}
+
+void FrameRecorder::read_back(const Buffer& src, const Buffer& dst) {
+  read_backs_.emplace_back(&src, &dst);
+}
+
+void FrameRecorder::copy_read_backs(vk::CommandBuffer cmd) {
+  for (const auto& [src, dst] : read_backs_)
+    copy_to_host(cmd, *src, *dst, Stage::eAllCommands, Access::eMemoryWrite);
+}
+
+void FrameRecorder::wait_for_gpu() {
+  if (!wait_) throw std::logic_error("this frame cannot wait for the GPU");
+  copy_read_backs(cmd_);
+  timer_.next(cmd_, "readback wait");  // ended by the next pass's stamp, in the next submission
+  wait_();
+}
+
+void FrameRecorder::end_technique() {
+  copy_read_backs(cmd_);
+  read_backs_.clear();
+  use_depth(cmd_, OpaqueDepth::kAttachment);
+}
+
+void FrameRecorder::end() { timer_.end_frame(cmd_); }
+
+}  // namespace oit
