@@ -117,6 +117,9 @@ nlohmann::json to_json(const TechniqueInfo& t) {
                      {"max", k.max},
                      {"help", k.help},
                      {"sweep", k.sweep}});
+  nlohmann::json bounds = nlohmann::json::array();
+  for (const ErrorBound& b : t.error_bounds)
+    bounds.push_back({{"scene", b.scene}, {"rmse", b.rmse}, {"over", b.over}});
   return {{"name", t.name},
           {"summary", t.summary},
           {"paper", t.paper},
@@ -125,7 +128,8 @@ nlohmann::json to_json(const TechniqueInfo& t) {
           {"knobs", knobs},
           {"lossless", t.lossless ? nlohmann::json(*t.lossless) : nlohmann::json()},
           {"passes", t.passes},
-          {"samples", t.samples}};
+          {"samples", t.samples},
+          {"error_bounds", bounds}};
 }
 
 nlohmann::json technique_registry_json() {

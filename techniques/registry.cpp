@@ -117,6 +117,9 @@ std::vector<std::string> select_techniques(const std::string& selector) {
 bool register_technique(TechniqueInfo info) {
   auto& r = registry();
   if (info.lossless) resolve_knobs(info, *info.lossless);  // a registration error fails loudly
+  if ((info.kind == TechniqueKind::kApproximate) == info.error_bounds.empty())
+    throw std::logic_error(fmt::format(
+        "technique '{}': approximate techniques state error bounds, and only they", info.name));
   for (const TechniqueInfo& t : r)
     if (t.name == info.name)
       throw std::logic_error(fmt::format("technique '{}' is registered twice", info.name));

@@ -102,6 +102,14 @@ struct UnsupportedError : DeviceError {
 enum class TechniqueKind { kExact, kApproximate, kBaseline };
 std::string to_string(TechniqueKind kind);
 
+// An approximate technique's stated accuracy on one scene at its default knobs, at the tests'
+// extent (tests/technique_approximate.cpp holds it to this; the report judges stability by it).
+struct ErrorBound {
+  std::string scene;  // a scene spec
+  double rmse;        // at most
+  double over;        // fraction of pixels off by more than 2/255, at most
+};
+
 // The registration: everything the CLI, suites, reports and tests know of a technique.
 struct TechniqueInfo {
   std::string name;
@@ -117,6 +125,9 @@ struct TechniqueInfo {
   // Its timed passes, in order; "peel *" stands for "peel 0", "peel 1", ...
   std::vector<std::string> passes;
   std::vector<uint32_t> samples = {1};  // sample counts it runs at (others: UnsupportedError)
+  // Approximate techniques: the error each stated scene stays within (at least one). Exact and
+  // baseline techniques have none: exact ones match the reference where they lose nothing.
+  std::vector<ErrorBound> error_bounds = {};
   std::function<std::unique_ptr<Technique>()> create;
   bool has_tag(const std::string& tag) const;
 };

@@ -54,7 +54,7 @@ TEST(Registry, DescribesEveryTechniqueCompletely) {
       EXPECT_FALSE(t.paper.empty()) << t.name;
     }
     for (const Knob& k : t.knobs)
-      for (int v : k.sweep) EXPECT_TRUE(v >= k.min && v <= k.max) << t.name << " " << k.name;
+      for (int v : k.sweep) EXPECT_TRUE(k.accepts(v)) << t.name << " " << k.name;
     if (t.lossless) {
       EXPECT_NO_THROW(resolve_knobs(t, *t.lossless)) << t.name;
     }

@@ -43,6 +43,7 @@ void setup_list(CLI::App& app) {
     for (const TechniqueInfo& t : technique_registry()) {
       fmt::print("  {:<30} {} ({}; {})\n", t.name, t.summary, to_string(t.kind),
                  fmt::join(t.tags, ", "));
+      if (!t.paper.empty()) fmt::print("      paper: {}\n", t.paper);
       for (const Knob& k : t.knobs)
         fmt::print("      {}={} [{}..{}{}]  {}\n", k.name, k.text(k.value), k.min, k.max,
                    k.names.empty() ? "" : fmt::format("|{}", k.names.front().first), k.help);

@@ -99,6 +99,21 @@ class Row(dict):
         w, h = self["extent"].split("x")[:2]
         return int(w) * int(h)
 
+    @property
+    def registration(self):
+        return registry(self.run).get(self["technique"], {})
+
+    @property
+    def approximate(self):
+        return self.registration.get("kind") == "approximate"
+
+    def error_bound(self):
+        """The registration's stated bound for this entry's scene ({"rmse", "over"}), or None."""
+        for b in self.registration.get("error_bounds") or []:
+            if isinstance(b, dict) and b.get("scene") == self["scene"]:
+                return b
+        return None
+
     def passes_ms(self):
         """GPU ms per pass in frame order, peel passes summed into one. (Google Benchmark
         writes counters sorted by name: the order is the technique's registered one, from the

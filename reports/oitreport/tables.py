@@ -245,8 +245,17 @@ def pareto_rows(rows, key):
 
 
 def fails(row):
-    frac = row.value("frac_over_2_255")
-    return (row.failed and not row.unsupported) or (frac is not None and frac > FAIL_FRACTION)
+    """Could not run, or broke: an exact or baseline method with over FAIL_FRACTION of pixels
+    off; an approximate one past the error bound its registration states for the scene (where
+    it states none, it is not judged)."""
+    if row.failed:
+        return not row.unsupported
+    frac, rmse = row.value("frac_over_2_255"), row.value("rmse")
+    if row.approximate:
+        b = row.error_bound()
+        return b is not None and ((frac is not None and frac > b["over"]) or
+                                  (rmse is not None and rmse > b["rmse"]))
+    return frac is not None and frac > FAIL_FRACTION
 
 
 def stability_cell(r):
@@ -273,7 +282,8 @@ def stability_table(run):
     note = (f"Each cell: pixels off by over 2/255, fragments lost (dropped, unpeeled, collided), "
             f"fragments composited in an order the method cannot control (unordered: equal "
             f"depths blended as they arrived), where there were any, geometry passes. "
-            f"FAILS: over {100 * FAIL_FRACTION:.0f}% of pixels off, or the "
+            f"FAILS: over {100 * FAIL_FRACTION:.0f}% of pixels off (approximate methods: past "
+            f"the RMSE or pixel share their registration states for the scene), or the "
             f"technique could not run. `---`: not run, or not measured.")
     return Table(["technique"] + scenes, rows, note=note)
 

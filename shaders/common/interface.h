@@ -160,6 +160,17 @@ struct BlendCounters {
   uint pad0, pad1, pad2;
 };
 
+// ---- Weighted blended OIT -----------------------------------------------------------------------
+#define OIT_BINDING_WEIGHTED_COUNTERS 0  // WeightedCounters
+#define OIT_BINDING_WEIGHTED_ACCUM 1     // sampler2D: sum of weighted premultiplied color, weight
+#define OIT_BINDING_WEIGHTED_REVEAL 2    // sampler2D: product of (1 - alpha), the revealage
+#define OIT_SPEC_WEIGHT 0                // the paper's weight function, by equation (7-10; 0: 1)
+struct WeightedCounters {
+  uint composited;  // fragments the accumulation pass shaded and added: the stored count
+  uint overflow;    // pixels whose 16-bit accumulation overflowed (composited as the paper does)
+  uint pad0, pad1;
+};
+
 // ---- Depth peeling ---------------------------------------------------------------------------
 #define OIT_BINDING_PEEL_OPAQUE_DEPTH 0  // sampler2D: the opaque depth
 #define OIT_BINDING_PEEL_PREVIOUS 1      // sampler2D: depth of the layer peeled last
@@ -218,6 +229,7 @@ static_assert(sizeof(ArrayCounters) == 16);
 static_assert(sizeof(PrecalcCounters) == 16);
 static_assert(sizeof(PeelParams) == 16);
 static_assert(sizeof(BlendCounters) == 16);
+static_assert(sizeof(WeightedCounters) == 16);
 static_assert(sizeof(ScanPush) == 8);
 static_assert(sizeof(BucketCounters) == 16);
 static_assert(OIT_BINDING_PRECALC_COUNTS == OIT_BINDING_COMPLEXITY_COUNTS);

@@ -1,0 +1,142 @@
+// weighted-blended: weighted blended OIT (McGuire and Bavoil, JCGT 2013). One geometry pass adds
+// every fragment's premultiplied color times a depth weight into an RGBA16F accumulation and
+// multiplies its (1 - alpha) into a revealage target; a full-screen pass composites the
+// weighted average color over the opaque image with coverage 1 - revealage. Bounded memory
+// (10 or 9 bytes a pixel), no sort, one geometry pass: approximate wherever a pixel has more
+// than one layer, exact (to the targets' precision) where it has one.
+#include "harness/sync.hpp"
+#include "shaders/common/interface.h"
+#include "techniques/multisample.hpp"
+#include "techniques/technique.hpp"
+
+namespace oit {
+namespace {
+
+using Usage = vk::BufferUsageFlagBits;
+constexpr auto kAccumFormat = vk::Format::eR16G16B16A16Sfloat;
+constexpr auto kSampled = vk::ImageLayout::eShaderReadOnlyOptimal;
+
+class WeightedBlended : public Technique {
+ public:
+  void allocate(const Gpu& gpu, const TechniqueSetup& s) override {
+    require_single_sample(s, "its accumulation targets are single-sampled");
+    const vk::Format reveal_format =
+        s.knobs.at("r8_revealage") ? vk::Format::eR8Unorm : vk::Format::eR16Unorm;
+    for (vk::Format f : {kAccumFormat, reveal_format}) {
+      const auto features = gpu.physical().getFormatProperties(f).optimalTilingFeatures;
+      if (!(features & vk::FormatFeatureFlagBits::eColorAttachmentBlend))
+        throw DeviceError(vk::to_string(f) + " is not a blendable color attachment here");
+    }
+    const auto usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
+    accum_ = s.memory.image(kAccumFormat, s.extent.size(), usage, "accumulation");
+    reveal_ = s.memory.image(reveal_format, s.extent.size(), usage, "revealage");
+    counters_ = s.memory.buffer(sizeof(shaderio::WeightedCounters),
+                                Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
+                                "counters");
+    readback_ = s.memory.buffer(sizeof(shaderio::WeightedCounters), Usage::eTransferDst,
+                                "counter readback", MemoryUse::kReadback);
+    sampler_ = make_nearest_sampler(gpu);
+    const auto frag = vk::ShaderStageFlagBits::eFragment;
+    const auto sampled = vk::DescriptorType::eCombinedImageSampler;
+    set_ = std::make_unique<DescriptorSet>(
+        gpu, std::vector{
+                 binding(OIT_BINDING_WEIGHTED_COUNTERS, vk::DescriptorType::eStorageBuffer, frag),
+                 binding(OIT_BINDING_WEIGHTED_ACCUM, sampled, frag),
+                 binding(OIT_BINDING_WEIGHTED_REVEAL, sampled, frag)});
+    set_->write(OIT_BINDING_WEIGHTED_COUNTERS, counters_);
+    set_->write(OIT_BINDING_WEIGHTED_ACCUM, accum_, kSampled, *sampler_);
+    set_->write(OIT_BINDING_WEIGHTED_REVEAL, reveal_, kSampled, *sampler_);
+    const std::vector layouts{s.scene.frame_layout(), set_->layout()};
+    accumulate_ = make_graphics_pipeline(
+        gpu, {.fragment = "weighted_blended/accumulate.frag",
+              .set_layouts = layouts,
+              .color_formats = {kAccumFormat, reveal_format},
+              .blends = {blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eOne, vk::BlendFactor::eOne),
+                         blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eZero,
+                                  vk::BlendFactor::eOneMinusSrcColor)},
+              .depth_format = kDepthFormat,
+              .depth_test = true,
+              .fragment_constants = {{OIT_SPEC_WEIGHT, uint32_t(s.knobs.at("weight"))}}});
+    composite_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
+                                              .fragment = "weighted_blended/composite.frag",
+                                              .set_layouts = layouts,
+                                              .color_formats = {kColorFormat},
+                                              .blends = {blend_over()}});
+    fragments_ = s.complexity.total;  // the harness's count, to set what it composited beside
+  }
+
+  void record(FrameRecorder& frame) override {
+    frame.read_back(counters_, readback_);
+    const auto cleared = [](const Image& image, float value) {
+      return ColorTarget{.image = &image,
+                         .load = vk::AttachmentLoadOp::eClear,
+                         .clear = vk::ClearColorValue{std::array{value, value, value, value}}};
+    };
+    frame.geometry("accumulate", {.pipeline = &accumulate_,
+                                  .set = set_->set(),
+                                  .colors = {cleared(accum_, 0.0f), cleared(reveal_, 1.0f)},
+                                  .before = [&](vk::CommandBuffer cmd) {
+                                    clear_counters(cmd, counters_,
+                                                   vk::PipelineStageFlagBits2::eFragmentShader);
+                                  }});
+    frame.composite("composite", composite_, set_->set());
+  }
+
+  TechniqueStats collect(const Gpu&) override {
+    const auto c = read_mapped<shaderio::WeightedCounters>(readback_);
+    // Every fragment is blended, none stored: its error is the weighting's, not a loss.
+    return {.fragments = fragments_,
+            .stored = c.composited,
+            .dropped = fragments_ - std::min<uint64_t>(fragments_, c.composited),
+            .passes = 1,
+            .counters = {{"overflow_pixels", c.overflow}}};
+  }
+
+ private:
+  Image accum_, reveal_;
+  Buffer counters_, readback_;
+  vk::raii::Sampler sampler_{nullptr};
+  std::unique_ptr<DescriptorSet> set_;
+  Pipeline accumulate_, composite_;
+  uint64_t fragments_ = 0;
+};
+
+}  // namespace
+
+OIT_REGISTER_TECHNIQUE(
+    WeightedBlended,
+    {.name = "weighted-blended",
+     .summary = "one additive pass weighted by depth, one composite; no sort, bounded memory",
+     .paper = "McGuire and Bavoil 2013, Weighted Blended Order-Independent Transparency",
+     .kind = TechniqueKind::kApproximate,
+     .tags = {"blended"},
+     .knobs = {{"weight",
+                10,
+                7,
+                10,
+                "the paper's weight function by equation: 7-9 of the view distance (tuned for "
+                "depths to 500 units), 10 of the window depth; constant: 1 (a plain average)",
+                {7, 8, 9, 10, 0},
+                {{"constant", 0}}},
+               {"r8_revealage", 0, 0, 1, "1: an R8 revealage target; 0: R16", {0, 1}}},
+     .passes = {"accumulate", "composite"},
+     // Measured on lavapipe at 160x120 and 512x384 (the same to 3%; README): one layer is exact
+     // by the paper's argument; elsewhere 1.3x the RMSE and the fraction seen, plus 1% of pixels,
+     // to hold on other rasterizers. The stability suite's scenes are all here.
+     .error_bounds = {{"layers:n=1", 1e-3, 0.0},
+                      {"quads", 0.02, 0.21},
+                      {"teapot:tess=4", 0.014, 0.13},
+                      {"dragon:res=4", 0.019, 0.16},
+                      {"layers:n=64", 0.0077, 0.01},
+                      {"intersecting", 0.019, 0.15},
+                      {"many-draws", 0.055, 0.31},
+                      {"coplanar", 0.027, 0.29},
+                      {"faint", 0.0024, 0.045},
+                      {"dense", 0.066, 0.14},
+                      {"mecha", 0.005, 0.034},
+                      {"clustered", 0.021, 1.0},
+                      {"particles", 0.022, 0.13},
+                      {"foliage", 0.025, 0.13},
+                      {"glass", 0.017, 0.23}}});
+
+}  // namespace oit

@@ -1,0 +1,29 @@
+// Every approximate technique, held to the error bounds its registration states: on each stated
+// scene at the tests' extent its error against the reference is reported and within the bound.
+// A technique that registers no bound cannot be
+// approximate (registry.cpp refuses it), so none escapes this test.
+#include "tests/gpu_test.hpp"
+
+namespace oit::test {
+namespace {
+
+const Extent kExtent{160, 120};
+
+TEST_F(GpuTest, ApproximateTechniquesStayWithinTheirStatedErrorBounds) {
+  size_t checked = 0;
+  for (const TechniqueInfo& t : technique_registry()) {
+    if (t.kind != TechniqueKind::kApproximate) continue;
+    for (const ErrorBound& b : t.error_bounds) {
+      const Result r = runner().run(
+          {.scene = b.scene, .technique = t.name, .extent = kExtent, .warmup = 0, .frames = 1});
+      ASSERT_TRUE(r.error.has_value()) << t.name << " on " << b.scene;
+      EXPECT_LE(r.error->rms, b.rmse) << t.name << " on " << b.scene;  // NaN fails too
+      EXPECT_LE(r.error->fraction_over, b.over) << t.name << " on " << b.scene;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0u);
+}
+
+}  // namespace
+}  // namespace oit::test
