@@ -194,6 +194,14 @@ Gpu::Gpu(const GpuOptions& options) {
   timestamp_valid_bits_ = family->timestampValidBits;
 
   // Enable what every pass needs, plus optional features that later techniques check for.
+  const auto available = physical_.enumerateDeviceExtensionProperties();
+  const auto has_extension = [&](const char* name) {
+    return std::any_of(available.begin(), available.end(), [&](const vk::ExtensionProperties& e) {
+      return std::string_view(e.extensionName.data()) == name;
+    });
+  };
+  const bool interlock_extension = has_extension(VK_EXT_FRAGMENT_SHADER_INTERLOCK_EXTENSION_NAME);
+  using InterlockFeatures = vk::PhysicalDeviceFragmentShaderInterlockFeaturesEXT;
   const auto supported =
       physical_.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features,
                              vk::PhysicalDeviceVulkan13Features>();
@@ -201,7 +209,7 @@ Gpu::Gpu(const GpuOptions& options) {
   const auto& s12 = supported.get<vk::PhysicalDeviceVulkan12Features>();
   const auto& s13 = supported.get<vk::PhysicalDeviceVulkan13Features>();
   vk::StructureChain<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features,
-                     vk::PhysicalDeviceVulkan13Features>
+                     vk::PhysicalDeviceVulkan13Features, InterlockFeatures>
       enable;
   auto& e10 = enable.get<vk::PhysicalDeviceFeatures2>().features;
   e10.fragmentStoresAndAtomics = VK_TRUE;
@@ -210,23 +218,36 @@ Gpu::Gpu(const GpuOptions& options) {
   e10.sampleRateShading = s10.sampleRateShading;
   e10.shaderInt64 = s10.shaderInt64;
   e10.occlusionQueryPrecise = s10.occlusionQueryPrecise;
-  enable.get<vk::PhysicalDeviceVulkan12Features>().bufferDeviceAddress = s12.bufferDeviceAddress;
+  auto& e12 = enable.get<vk::PhysicalDeviceVulkan12Features>();
+  e12.bufferDeviceAddress = s12.bufferDeviceAddress;
   buffer_device_address_ = s12.bufferDeviceAddress;
+  e12.shaderBufferInt64Atomics = s12.shaderBufferInt64Atomics && s10.shaderInt64;
+  buffer_int64_atomics_ = e12.shaderBufferInt64Atomics;
   enable.get<vk::PhysicalDeviceVulkan13Features>().dynamicRendering = VK_TRUE;
   enable.get<vk::PhysicalDeviceVulkan13Features>().synchronization2 = VK_TRUE;
   // glslang emits LocalSizeId for SPIR-V 1.6 compute shaders, which needs maintenance4.
   enable.get<vk::PhysicalDeviceVulkan13Features>().maintenance4 = s13.maintenance4;
+  // Asked only of a device that has the extension.
+  pixel_interlock_ = interlock_extension &&
+                     physical_.getFeatures2<vk::PhysicalDeviceFeatures2, InterlockFeatures>()
+                         .get<InterlockFeatures>()
+                         .fragmentShaderPixelInterlock;
+  enable.get<InterlockFeatures>().fragmentShaderPixelInterlock = pixel_interlock_;
+  if (!pixel_interlock_) enable.unlink<InterlockFeatures>();
+  std::vector<const char*> device_extensions;
+  if (*surface_) device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+  if (pixel_interlock_)
+    device_extensions.push_back(VK_EXT_FRAGMENT_SHADER_INTERLOCK_EXTENSION_NAME);
 
   const float priority = 1.0f;
   const vk::DeviceQueueCreateInfo queue_info{
       .queueFamilyIndex = queue_family_, .queueCount = 1, .pQueuePriorities = &priority};
-  const char* swapchain = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
   device_ = vk::raii::Device(
       physical_, vk::DeviceCreateInfo{.pNext = &enable.get<vk::PhysicalDeviceFeatures2>(),
                                       .queueCreateInfoCount = 1,
                                       .pQueueCreateInfos = &queue_info,
-                                      .enabledExtensionCount = *surface_ ? 1u : 0u,
-                                      .ppEnabledExtensionNames = &swapchain});
+                                      .enabledExtensionCount = uint32_t(device_extensions.size()),
+                                      .ppEnabledExtensionNames = device_extensions.data()});
   queue_ = device_.getQueue(queue_family_, 0);
   pool_ =
       vk::raii::CommandPool(device_, {.flags = vk::CommandPoolCreateFlagBits::eResetCommandBuffer,

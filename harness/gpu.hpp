@@ -56,6 +56,9 @@ class Gpu {
   const vk::PhysicalDeviceSubgroupProperties& subgroup() const { return subgroup_; }
   uint32_t timestamp_valid_bits() const { return timestamp_valid_bits_; }
   bool buffer_device_address() const { return buffer_device_address_; }
+  // Optional features techniques check for (enabled where the device has them).
+  bool buffer_int64_atomics() const { return buffer_int64_atomics_; }  // 64-bit storage atomics
+  bool pixel_interlock() const { return pixel_interlock_; }  // VK_EXT_fragment_shader_interlock
   const DeviceInfo& info() const { return info_; }
   const vk::raii::SurfaceKHR& surface() const { return surface_; }  // null when headless
   bool validation_enabled() const { return log_ != nullptr; }
@@ -87,6 +90,8 @@ class Gpu {
   uint32_t queue_family_ = 0;
   uint32_t timestamp_valid_bits_ = 0;
   bool buffer_device_address_ = false;
+  bool buffer_int64_atomics_ = false;
+  bool pixel_interlock_ = false;
   vk::PhysicalDeviceProperties properties_;
   vk::PhysicalDeviceSubgroupProperties subgroup_;
   vk::PhysicalDeviceMemoryProperties memory_;

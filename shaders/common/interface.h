@@ -171,6 +171,23 @@ struct WeightedCounters {
   uint pad0, pad1;
 };
 
+// ---- k-buffer by 64-bit atomics, and hybrid transparency
+// ----------------------------------------- Slot i of pixel p is slots[i * pixels + p]: (depth bits
+// << 32) | packed premultiplied RGBA8, all ones when empty. Insertion by atomic min keeps each
+// pixel's k nearest in ascending order.
+#define OIT_BINDING_KBUFFER_SLOTS 0
+#define OIT_BINDING_KBUFFER_COUNTERS 1  // KBufferCounters
+#define OIT_BINDING_KBUFFER_TAIL_ACCUM \
+  2  // sampler2D, hybrid: sum of the tail's premultiplied color
+#define OIT_BINDING_KBUFFER_TAIL_REVEAL 3  // sampler2D, hybrid: product of the tail's (1 - alpha)
+#define OIT_SPEC_KBUFFER_K 0               // slots per pixel
+struct KBufferCounters {
+  uint arrived;     // fragments the build pass shaded
+  uint displaced;   // fragments pushed out of (or never into) a full pixel
+  uint composited;  // slots the resolve composited in order
+  uint pad0;
+};
+
 // ---- Depth peeling ---------------------------------------------------------------------------
 #define OIT_BINDING_PEEL_OPAQUE_DEPTH 0  // sampler2D: the opaque depth
 #define OIT_BINDING_PEEL_PREVIOUS 1      // sampler2D: depth of the layer peeled last
@@ -230,6 +247,7 @@ static_assert(sizeof(PrecalcCounters) == 16);
 static_assert(sizeof(PeelParams) == 16);
 static_assert(sizeof(BlendCounters) == 16);
 static_assert(sizeof(WeightedCounters) == 16);
+static_assert(sizeof(KBufferCounters) == 16);
 static_assert(sizeof(ScanPush) == 8);
 static_assert(sizeof(BucketCounters) == 16);
 static_assert(OIT_BINDING_PRECALC_COUNTS == OIT_BINDING_COMPLEXITY_COUNTS);
