@@ -1,4 +1,5 @@
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <charconv>
@@ -28,10 +29,14 @@ int Knob::parse(const std::string& text, const std::string& technique) const {
   // from_chars leaves `value` at 0 when the number is past int's range: check its error.
   const auto [ptr, ec] = std::from_chars(text.data(), end, value);
   if (ec == std::errc() && ptr == end && accepts(value)) return value;
-  std::string named;
-  for (const auto& [n, v] : names) named += fmt::format(" or {}", n);
-  throw std::invalid_argument(fmt::format("knob {}={} of '{}': expected an integer in [{}, {}]{}",
-                                          name, text, technique, min, max, named));
+  std::vector<std::string> named;
+  for (const auto& [n, v] : names) named.push_back(n);
+  if (min > max)  // no integer range: only the names
+    throw std::invalid_argument(fmt::format("knob {}={} of '{}': expected {}", name, text,
+                                            technique, fmt::join(named, " or ")));
+  throw std::invalid_argument(
+      fmt::format("knob {}={} of '{}': expected an integer in [{}, {}]{}", name, text, technique,
+                  min, max, named.empty() ? "" : fmt::format(" or {}", fmt::join(named, " or "))));
 }
 
 Knobs parse_knobs(const TechniqueInfo& info, const std::vector<std::string>& pairs) {

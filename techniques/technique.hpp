@@ -30,7 +30,8 @@ struct Knob {
   int value, min, max;  // default and inclusive range
   std::string help;
   std::vector<int> sweep = {};  // the values the knobs suite runs, one knob at a time
-  // Named values (e.g. "auto") and the integers that stand for them, outside [min, max].
+  // Named values (e.g. "auto") and the integers that stand for them, outside [min, max]. With
+  // min > max there is no range: the names are the only values (e.g. "4" and "6").
   std::vector<std::pair<std::string, int>> names = {};
   // A value as users write it: its name, or the number.
   std::string text(int value) const;

@@ -74,6 +74,7 @@ TEST(CliTest, BadInputExitsNonZeroWithAMessage) {
       {"render --knob nodes_per_pixel=99999999999", "expected an integer in [0, 256]"},
       {"render --knob nodes_per_pixel=2.5", "expected an integer in [0, 256]"},
       {"render --knob nodes_per_pixel=most", "expected an integer in [0, 256] or auto"},
+      {"render --technique moment-based --knob moments=5", "expected 4 or 6"},
       {"render --scene layers:n=2.5", "not a whole number"},
       {"render --scene teapot:palette=plaid", "is not one of uniform, varied"},
       {"render --width 0", "--width"},

@@ -44,9 +44,13 @@ void setup_list(CLI::App& app) {
       fmt::print("  {:<30} {} ({}; {})\n", t.name, t.summary, to_string(t.kind),
                  fmt::join(t.tags, ", "));
       if (!t.paper.empty()) fmt::print("      paper: {}\n", t.paper);
-      for (const Knob& k : t.knobs)
-        fmt::print("      {}={} [{}..{}{}]  {}\n", k.name, k.text(k.value), k.min, k.max,
-                   k.names.empty() ? "" : fmt::format("|{}", k.names.front().first), k.help);
+      for (const Knob& k : t.knobs) {
+        std::vector<std::string> named;
+        for (const auto& [n, v] : k.names) named.push_back(n);
+        const std::string range = k.min <= k.max ? fmt::format("{}..{}", k.min, k.max) : "";
+        fmt::print("      {}={} [{}{}{}]  {}\n", k.name, k.text(k.value), range,
+                   !range.empty() && !named.empty() ? "|" : "", fmt::join(named, "|"), k.help);
+      }
     }
     fmt::print("\nScenes:\n");
     for (const SceneInfo& s : scene_catalog()) {

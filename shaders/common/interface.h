@@ -171,6 +171,19 @@ struct WeightedCounters {
   uint pad0, pad1;
 };
 
+// ---- Moment-based OIT ---------------------------------------------------------------------------
+#define OIT_BINDING_MOMENTS_COUNTERS 0  // MomentCounters
+#define OIT_BINDING_MOMENTS_B0 1        // sampler2D: the zeroth moment, total absorbance
+#define OIT_BINDING_MOMENTS_LOW 2       // sampler2D: moments 1-4, absorbance-weighted
+#define OIT_BINDING_MOMENTS_HIGH 3      // sampler2D: moments 5-6 (six moments only)
+#define OIT_BINDING_MOMENTS_LIGHT 4     // sampler2D: sum of transmittance-weighted color, alpha
+#define OIT_SPEC_MOMENT_BIAS 0          // the paper's moment bias, as float bits
+struct MomentCounters {
+  uint generated;   // fragments the moment pass added
+  uint composited;  // fragments the resolve pass weighted and added: the stored count
+  uint pad0, pad1;
+};
+
 // ---- k-buffer by 64-bit atomics, and hybrid transparency
 // ----------------------------------------- Slot i of pixel p is slots[i * pixels + p]: (depth bits
 // << 32) | packed premultiplied RGBA8, all ones when empty. Insertion by atomic min keeps each
@@ -248,6 +261,7 @@ static_assert(sizeof(PeelParams) == 16);
 static_assert(sizeof(BlendCounters) == 16);
 static_assert(sizeof(WeightedCounters) == 16);
 static_assert(sizeof(KBufferCounters) == 16);
+static_assert(sizeof(MomentCounters) == 16);
 static_assert(sizeof(ScanPush) == 8);
 static_assert(sizeof(BucketCounters) == 16);
 static_assert(OIT_BINDING_PRECALC_COUNTS == OIT_BINDING_COMPLEXITY_COUNTS);

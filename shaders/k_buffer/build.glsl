@@ -2,8 +2,8 @@
 // packed as (depth << 32) | color, goes down its pixel's k slots by atomic min; each slot keeps
 // the nearer value and the farther one goes on, so the slots hold the k nearest in ascending
 // order whatever the arrival order. What leaves the last slot is displaced: lost and counted,
-// or (hybrid, OIT_KBUFFER_TAIL) accumulated into the tail targets unsorted, as weighted blending does with
-// weight 1. Early fragment tests: every invocation is in front of the opaque depth.
+// or (hybrid, OIT_KBUFFER_TAIL) accumulated into the tail targets unsorted, as weighted blending
+// does with weight 1. Early fragment tests: every invocation is in front of the opaque depth.
 #include "common/oit.glsl"
 #include "common/shading.glsl"
 #include "k_buffer/k_buffer.glsl"

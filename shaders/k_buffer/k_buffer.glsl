@@ -6,8 +6,8 @@
 layout(std430, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_KBUFFER_SLOTS) buffer SlotBlock {
   uint64_t slots[];
 };
-layout(std430, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_KBUFFER_COUNTERS) buffer
-    CounterBlock {
+layout(std430, set = OIT_SET_TECHNIQUE,
+       binding = OIT_BINDING_KBUFFER_COUNTERS) buffer CounterBlock {
   KBufferCounters counters;
 };
 layout(constant_id = OIT_SPEC_KBUFFER_K) const uint kSlots = 8;

@@ -6,10 +6,10 @@
 
 layout(location = 0) out vec4 out_color;
 #ifdef OIT_KBUFFER_TAIL
-layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_KBUFFER_TAIL_ACCUM) uniform sampler2D
-    tail_accum;
-layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_KBUFFER_TAIL_REVEAL) uniform sampler2D
-    tail_reveal;
+layout(set = OIT_SET_TECHNIQUE,
+       binding = OIT_BINDING_KBUFFER_TAIL_ACCUM) uniform sampler2D tail_accum;
+layout(set = OIT_SET_TECHNIQUE,
+       binding = OIT_BINDING_KBUFFER_TAIL_REVEAL) uniform sampler2D tail_reveal;
 #endif
 
 void main() {

@@ -126,7 +126,11 @@ class KBuffer : public Technique {
 };
 
 Knob k_knob() {
-  return {"k", 8, 1, 32, "slots per pixel: the k nearest fragments are kept in order",
+  return {"k",
+          8,
+          1,
+          32,
+          "slots per pixel: the k nearest fragments are kept in order",
           {1, 2, 4, 8, 16, 32}};
 }
 
@@ -153,13 +157,20 @@ OIT_REGISTER_TECHNIQUE(
      // Measured on lavapipe at 160x120 (README), as weighted-blended's: 1.3x the RMSE (0.001 at
      // least) and the fraction seen plus 1%; where k = 8 covers every pixel nothing reaches the
      // tail and it is exact (0.2% of pixels allowed for other rasterizers' edges).
-     .error_bounds = {{"layers:n=1", 1e-3, 0.0},     {"quads", 1e-3, 0.002},
-                      {"teapot:tess=4", 1e-3, 0.002}, {"dragon:res=4", 1e-3, 0.002},
-                      {"layers:n=64", 0.0063, 1.0},   {"intersecting", 1e-3, 0.011},
-                      {"many-draws", 0.0018, 0.015},  {"coplanar", 1e-3, 0.002},
-                      {"faint", 1e-3, 0.002},         {"dense", 1e-3, 0.002},
-                      {"mecha", 1e-3, 0.002},         {"clustered", 1e-3, 0.002},
-                      {"particles", 0.0035, 0.084},   {"foliage", 1e-3, 0.002},
+     .error_bounds = {{"layers:n=1", 1e-3, 0.0},
+                      {"quads", 1e-3, 0.002},
+                      {"teapot:tess=4", 1e-3, 0.002},
+                      {"dragon:res=4", 1e-3, 0.002},
+                      {"layers:n=64", 0.0063, 1.0},
+                      {"intersecting", 1e-3, 0.011},
+                      {"many-draws", 0.0018, 0.015},
+                      {"coplanar", 1e-3, 0.002},
+                      {"faint", 1e-3, 0.002},
+                      {"dense", 1e-3, 0.002},
+                      {"mecha", 1e-3, 0.002},
+                      {"clustered", 1e-3, 0.002},
+                      {"particles", 0.0035, 0.084},
+                      {"foliage", 1e-3, 0.002},
                       {"glass", 1e-3, 0.002}},
      .create = [] { return std::make_unique<KBuffer>(true); }});
 

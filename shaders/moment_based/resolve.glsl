@@ -1,0 +1,124 @@
+// Moment-based OIT, second pass: each fragment's transmittance T from the moments of its pixel
+// (the lower bound of the absorbance in front of it from the canonical representation, biased
+// and overestimated as the paper says), and T * premultiplied color added into the light
+// target. The composite divides by the summed T * alpha and covers 1 - exp(-b0).
+#include "common/oit.glsl"
+#include "common/shading.glsl"
+#include "moment_based/moments.glsl"
+
+layout(early_fragment_tests) in;
+layout(location = 0) in vec3 in_normal;
+layout(location = 1) in vec3 in_world;
+layout(location = 0) out vec4 out_light;
+layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_MOMENTS_B0) uniform sampler2D b0_tex;
+layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_MOMENTS_LOW) uniform sampler2D low_tex;
+#if OIT_MOMENTS == 6
+layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_MOMENTS_HIGH) uniform sampler2D high_tex;
+#endif
+// The paper's bias (its supplementary material's values for 32-bit storage) as float bits.
+layout(constant_id = OIT_SPEC_MOMENT_BIAS) const uint kBiasBits = 0x3506AD01u;  // 5e-7
+
+// The Hankel matrix of moments 0..2n-2 is (n x n); n points carry the canonical representation.
+const int kN = OIT_MOMENTS / 2 + 1;
+const float kOverestimation = 0.25;  // the share of the fragment's own absorbance in front of it
+
+// The paper's bias vectors: the moments of a distribution the estimate is pulled towards.
+#if OIT_MOMENTS == 4
+const float kBiasVector[4] = float[4](0.0, 0.375, 0.0, 0.375);
+#else
+const float kBiasVector[6] = float[6](0.0, 0.48, 0.0, 0.451, 0.0, 0.45);
+#endif
+
+// Real roots of c0 + c1 t + c2 t^2 (two) or + c3 t^3 (three; the moment theory guarantees they
+// are real). The cubic by the trigonometric method.
+#if OIT_MOMENTS == 4
+void roots(float c[kN], out float r[kN - 1]) {
+  const float p = c[1] / c[2], q = c[0] / c[2];
+  const float d = sqrt(max(0.25 * p * p - q, 0.0));
+  r[0] = -0.5 * p - d;
+  r[1] = -0.5 * p + d;
+}
+#else
+void roots(float c[kN], out float r[kN - 1]) {
+  const float a = c[2] / c[3], b = c[1] / c[3], d = c[0] / c[3];
+  // t = s - a/3: s^3 + p s + q = 0
+  const float p = b - a * a / 3.0;
+  const float q = 2.0 * a * a * a / 27.0 - a * b / 3.0 + d;
+  const float m = 2.0 * sqrt(max(-p / 3.0, 0.0));
+  const float arg = m > 0.0 ? clamp(3.0 * q / (p * m), -1.0, 1.0) : 0.0;
+  const float theta = acos(arg) / 3.0;
+  for (int k = 0; k < 3; ++k) r[k] = m * cos(theta - 2.0944 * float(k)) - a / 3.0;
+}
+#endif
+
+float transmittance(float b0, float m[OIT_MOMENTS], float z) {
+  const float kBias = uintBitsToFloat(kBiasBits);
+  float b[2 * kN - 1];  // b[0] = 1, then the biased normalized moments
+  b[0] = 1.0;
+  [[unroll]] for (int k = 0; k < OIT_MOMENTS; ++k) b[k + 1] = mix(m[k], kBiasVector[k], kBias);
+  // LDL^T of the Hankel matrix H[i][j] = b[i + j].
+  float l[kN][kN], d[kN];
+  [[unroll]] for (int j = 0; j < kN; ++j) {
+    float djj = b[2 * j];
+    [[unroll]] for (int k = 0; k < j; ++k) djj -= l[j][k] * l[j][k] * d[k];
+    d[j] = djj;
+    [[unroll]] for (int i = j + 1; i < kN; ++i) {
+      float lij = b[i + j];
+      [[unroll]] for (int k = 0; k < j; ++k) lij -= l[i][k] * l[j][k] * d[k];
+      l[i][j] = lij / djj;
+    }
+  }
+  // Solve H c = (1, z, z^2, ...): the polynomial whose roots with z support the canonical
+  // distribution.
+  float c[kN];
+  float zk = 1.0;
+  [[unroll]] for (int i = 0; i < kN; ++i) {
+    float v = zk;
+    [[unroll]] for (int k = 0; k < i; ++k) v -= l[i][k] * c[k];
+    c[i] = v;
+    zk *= z;
+  }
+  [[unroll]] for (int i = 0; i < kN; ++i) c[i] /= d[i];
+  [[unroll]] for (int i = kN - 1; i >= 0; --i) [[unroll]] for (int k = i + 1; k < kN; ++k) c[i] -=
+      l[k][i] * c[k];
+  float r[kN - 1];
+  roots(c, r);
+  // The polynomial through (z, overestimation) and (root, root < z ? 1 : 0), by Newton's divided
+  // differences; its dot product with the moments is the absorbance in front of z, over b0.
+  float x[kN], f[kN];
+  x[0] = z;
+  f[0] = kOverestimation;
+  [[unroll]] for (int i = 1; i < kN; ++i) {
+    x[i] = r[i - 1];
+    f[i] = r[i - 1] < z ? 1.0 : 0.0;
+  }
+  [[unroll]] for (int j = 1; j < kN; ++j) [[unroll]] for (int i = kN - 1; i >= j; --i) f[i] =
+      (f[i] - f[i - 1]) / (x[i] - x[i - j]);
+  float poly[kN];  // monomial coefficients, from the Newton form by Horner
+  [[unroll]] for (int i = 0; i < kN; ++i) poly[i] = 0.0;
+  [[unroll]] for (int i = kN - 1; i >= 0; --i) {
+    [[unroll]] for (int k = kN - 1; k > 0; --k) poly[k] = poly[k - 1] - x[i] * poly[k];
+    poly[0] = f[i] - x[i] * poly[0];
+  }
+  float absorbance_in_front = 0.0;
+  [[unroll]] for (int k = 0; k < kN; ++k) absorbance_in_front += poly[k] * b[k];
+  return clamp(exp(-b0 * absorbance_in_front), 0.0, 1.0);
+}
+
+void main() {
+  const ivec2 p = ivec2(gl_FragCoord.xy);
+  const float b0 = texelFetch(b0_tex, p, 0).r;
+  const vec4 low = texelFetch(low_tex, p, 0) / b0;
+  float m[OIT_MOMENTS];
+  m[0] = low.x;
+  m[1] = low.y;
+  m[2] = low.z;
+  m[3] = low.w;
+#if OIT_MOMENTS == 6
+  const vec2 high = texelFetch(high_tex, p, 0).rg / b0;
+  m[4] = high.x;
+  m[5] = high.y;
+#endif
+  out_light = shade(in_normal, in_world) * transmittance(b0, m, warped_depth());
+  OIT_TALLY(counters.composited, 1u)
+}
