@@ -184,6 +184,20 @@ struct MomentCounters {
   uint pad0, pad1;
 };
 
+// ---- Stochastic transparency
+// ---------------------------------------------------------------------
+#define OIT_BINDING_STOCHASTIC_COUNTERS 0      // StochasticCounters
+#define OIT_BINDING_STOCHASTIC_OPAQUE_DEPTH 1  // sampler2D: the opaque depth
+#define OIT_BINDING_STOCHASTIC_ACCUM 2         // sampler2DMS: color accumulated where visible
+#define OIT_BINDING_STOCHASTIC_REVEAL 3        // sampler2D: product of (1 - alpha), exact
+#define OIT_SPEC_STOCHASTIC_SAMPLES 0          // samples per pixel of the stochastic buffers
+#define OIT_SPEC_STOCHASTIC_STRATIFIED 1       // 1: each fragment covers round(alpha * S) samples
+struct StochasticCounters {
+  uint shaded;     // fragments the total-alpha pass multiplied in: the stored count
+  uint unsampled;  // fragments whose random mask covered no sample (never in the depth buffer)
+  uint pad0, pad1;
+};
+
 // ---- k-buffer by 64-bit atomics, and hybrid transparency
 // ----------------------------------------- Slot i of pixel p is slots[i * pixels + p]: (depth bits
 // << 32) | packed premultiplied RGBA8, all ones when empty. Insertion by atomic min keeps each
@@ -262,6 +276,7 @@ static_assert(sizeof(BlendCounters) == 16);
 static_assert(sizeof(WeightedCounters) == 16);
 static_assert(sizeof(KBufferCounters) == 16);
 static_assert(sizeof(MomentCounters) == 16);
+static_assert(sizeof(StochasticCounters) == 16);
 static_assert(sizeof(ScanPush) == 8);
 static_assert(sizeof(BucketCounters) == 16);
 static_assert(OIT_BINDING_PRECALC_COUNTS == OIT_BINDING_COMPLEXITY_COUNTS);
