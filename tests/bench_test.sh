@@ -19,6 +19,9 @@ need = {"gpu_ms", "fps", "cpu_ms", "bytes", "bytes_per_fragment", "fragments", "
         "passes", "triangles", "max_depth_complexity", "rmse", "psnr", "max_error", "frac_over_2_255"}
 assert len(j["benchmarks"]) >= 6
 for b in j["benchmarks"]:
+    if b.get("error_occurred"):  # a feature the device lacks is data, said as such
+        assert b["error_message"].startswith("not supported"), (b["name"], b["error_message"])
+        continue
     missing = need - b.keys()
     assert not missing, (b["name"], missing)
     assert any(k.startswith("pass_") for k in b), b["name"]

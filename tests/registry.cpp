@@ -17,13 +17,21 @@ bool pass_matches(const std::string& declared, const std::string& name) {
 }
 
 TEST_F(GpuTest, EveryTechniqueRecordsThePassesItRegistersAndNothingOutside) {
+  size_t ran = 0;
   for (const TechniqueInfo& t : technique_registry()) {
-    const Result r = runner().run({.scene = "quads",
-                                   .technique = t.name,
-                                   .extent = {64, 48},
-                                   .warmup = 0,
-                                   .frames = 1,
-                                   .compare = false});
+    Result r;
+    try {
+      r = runner().run({.scene = "quads",
+                        .technique = t.name,
+                        .extent = {64, 48},
+                        .warmup = 0,
+                        .frames = 1,
+                        .compare = false});
+    } catch (const DeviceError& e) {  // a feature this device lacks (interlock on lavapipe)
+      EXPECT_TRUE(std::string(e.what()).starts_with("not supported")) << t.name << ": " << e.what();
+      continue;
+    }
+    ++ran;
     ASSERT_FALSE(r.passes.empty()) << t.name;
     EXPECT_EQ(r.passes.front().name, "opaque") << t.name;  // the harness's
     // Every command of the frame lies in a pass: the passes split the frame clock.
@@ -42,6 +50,7 @@ TEST_F(GpuTest, EveryTechniqueRecordsThePassesItRegistersAndNothingOutside) {
                   d == "readback wait")  // only when a frame decides midway
           << t.name << " registers '" << d << "' but did not record it";
   }
+  EXPECT_GT(ran, technique_registry().size() / 2) << "most techniques run everywhere";
 }
 
 TEST(Registry, DescribesEveryTechniqueCompletely) {

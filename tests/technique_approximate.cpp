@@ -2,6 +2,8 @@
 // scene at the tests' extent its error against the reference is reported and within the bound.
 // A technique that registers no bound cannot be
 // approximate (registry.cpp refuses it), so none escapes this test.
+#include <iostream>
+
 #include "tests/gpu_test.hpp"
 
 namespace oit::test {
@@ -14,8 +16,16 @@ TEST_F(GpuTest, ApproximateTechniquesStayWithinTheirStatedErrorBounds) {
   for (const TechniqueInfo& t : technique_registry()) {
     if (t.kind != TechniqueKind::kApproximate) continue;
     for (const ErrorBound& b : t.error_bounds) {
-      const Result r = runner().run(
-          {.scene = b.scene, .technique = t.name, .extent = kExtent, .warmup = 0, .frames = 1});
+      Result r;
+      try {
+        r = runner().run(
+            {.scene = b.scene, .technique = t.name, .extent = kExtent, .warmup = 0, .frames = 1});
+      } catch (const DeviceError& e) {  // a feature this device lacks: said, as data
+        ASSERT_TRUE(std::string(e.what()).starts_with("not supported"))
+            << t.name << ": " << e.what();
+        std::cout << t.name << ": " << e.what() << "\n";
+        break;
+      }
       ASSERT_TRUE(r.error.has_value()) << t.name << " on " << b.scene;
       EXPECT_LE(r.error->rms, b.rmse) << t.name << " on " << b.scene;  // NaN fails too
       EXPECT_LE(r.error->fraction_over, b.over) << t.name << " on " << b.scene;

@@ -198,6 +198,19 @@ struct StochasticCounters {
   uint pad0, pad1;
 };
 
+// ---- Multi-layer alpha blending (fragment shader interlock) -------------------------------------
+// Layer i of pixel p is layers[i * pixels + p]: x = premultiplied RGB and transmittance as RGBA8,
+// y = depth bits; y = all ones when empty.
+#define OIT_BINDING_MLAB_LAYERS 0
+#define OIT_BINDING_MLAB_COUNTERS 1  // MlabCounters
+#define OIT_SPEC_MLAB_LAYERS 0       // layers per pixel
+struct MlabCounters {
+  uint arrived;     // fragments blended into the layers
+  uint merged;      // fragments (or layers) merged into the last layer past the k-th
+  uint composited;  // layers the resolve composited
+  uint pad0;
+};
+
 // ---- k-buffer by 64-bit atomics, and hybrid transparency
 // ----------------------------------------- Slot i of pixel p is slots[i * pixels + p]: (depth bits
 // << 32) | packed premultiplied RGBA8, all ones when empty. Insertion by atomic min keeps each
@@ -277,6 +290,7 @@ static_assert(sizeof(WeightedCounters) == 16);
 static_assert(sizeof(KBufferCounters) == 16);
 static_assert(sizeof(MomentCounters) == 16);
 static_assert(sizeof(StochasticCounters) == 16);
+static_assert(sizeof(MlabCounters) == 16);
 static_assert(sizeof(ScanPush) == 8);
 static_assert(sizeof(BucketCounters) == 16);
 static_assert(OIT_BINDING_PRECALC_COUNTS == OIT_BINDING_COMPLEXITY_COUNTS);

@@ -1,0 +1,15 @@
+// Multi-layer alpha blending's bindings, shared by its blend and resolve passes.
+#include "common/frame.glsl"
+
+layout(std430, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_MLAB_LAYERS) buffer LayerBlock {
+  uvec2 layers[];
+};
+layout(std430, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_MLAB_COUNTERS) buffer CounterBlock {
+  MlabCounters counters;
+};
+layout(constant_id = OIT_SPEC_MLAB_LAYERS) const uint kLayers = 4;
+const uint kEmpty = 0xFFFFFFFFu;
+
+uint layer_index(ivec2 pixel, uint i) {
+  return i * frame.extent.w + uint(pixel.y) * frame.extent.x + uint(pixel.x);
+}

@@ -1,0 +1,94 @@
+// mlab: multi-layer alpha blending (Salvi and Vaidyanathan, I3D 2014). Each pixel keeps k
+// layers (premultiplied color and transmittance in RGBA8, a depth), updated by every fragment
+// inside a per-pixel critical section (VK_EXT_fragment_shader_interlock, ordered): the fragment
+// is inserted by depth, and past k the two farthest merge. Bounded memory (8k bytes a pixel), one
+// geometry pass, stable from frame to frame; approximate only where pixels are deeper than k.
+// Without interlock (lavapipe) it says "not supported": a spinlock instead could hang a lane
+// group whose lanes wait on one another.
+#include <algorithm>
+
+#include "harness/sync.hpp"
+#include "shaders/common/interface.h"
+#include "techniques/multisample.hpp"
+#include "techniques/technique.hpp"
+
+namespace oit {
+namespace {
+
+using Usage = vk::BufferUsageFlagBits;
+
+class Mlab : public Technique {
+ public:
+  void allocate(const Gpu& gpu, const TechniqueSetup& s) override {
+    require_single_sample(s, "its layers hold one depth per pixel");
+    if (!gpu.pixel_interlock())
+      throw DeviceError(
+          "not supported: no fragment shader interlock (VK_EXT_fragment_shader_interlock)");
+    k_ = uint32_t(s.knobs.at("layers"));
+    layers_ = s.memory.buffer(uint64_t(s.extent.pixels()) * k_ * 8,
+                              Usage::eStorageBuffer | Usage::eTransferDst, "layers");
+    counters_ = s.memory.buffer(sizeof(shaderio::MlabCounters),
+                                Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
+                                "counters");
+    readback_ = s.memory.buffer(sizeof(shaderio::MlabCounters), Usage::eTransferDst,
+                                "counter readback", MemoryUse::kReadback);
+    const auto frag = vk::ShaderStageFlagBits::eFragment;
+    set_ = std::make_unique<DescriptorSet>(
+        gpu,
+        std::vector{binding(OIT_BINDING_MLAB_LAYERS, vk::DescriptorType::eStorageBuffer, frag),
+                    binding(OIT_BINDING_MLAB_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)});
+    set_->write(OIT_BINDING_MLAB_LAYERS, layers_);
+    set_->write(OIT_BINDING_MLAB_COUNTERS, counters_);
+    const std::vector layouts{s.scene.frame_layout(), set_->layout()};
+    blend_ = make_graphics_pipeline(gpu, {.fragment = "mlab/blend.frag",
+                                          .set_layouts = layouts,
+                                          .depth_format = kDepthFormat,
+                                          .depth_test = true,
+                                          .fragment_constants = {{OIT_SPEC_MLAB_LAYERS, k_}}});
+    resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
+                                            .fragment = "mlab/resolve.frag",
+                                            .set_layouts = layouts,
+                                            .color_formats = {kColorFormat},
+                                            .blends = {blend_over()},
+                                            .fragment_constants = {{OIT_SPEC_MLAB_LAYERS, k_}}});
+  }
+
+  void record(FrameRecorder& frame) override {
+    frame.read_back(counters_, readback_);
+    frame.pass("clear", [&](vk::CommandBuffer cmd) {
+      cmd.fillBuffer(*layers_, 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);  // every layer empty
+      clear_counters(cmd, counters_, vk::PipelineStageFlagBits2::eFragmentShader);
+    });
+    frame.geometry("blend", {.pipeline = &blend_, .set = set_->set()});
+    frame.composite("resolve", resolve_, set_->set());
+  }
+
+  TechniqueStats collect(const Gpu&) override {
+    const auto c = read_mapped<shaderio::MlabCounters>(readback_);
+    // Every fragment is blended into a layer: merged ones lose their order, not their color.
+    TechniqueStats s{.fragments = c.arrived, .stored = c.arrived, .passes = 1};
+    s.unneeded_bytes = layers_.bytes - std::min<uint64_t>(layers_.bytes, c.composited * 8ull);
+    s.counters = {{"layers", k_}, {"merged", c.merged}};
+    return s;
+  }
+
+ private:
+  uint32_t k_ = 4;
+  Buffer layers_, counters_, readback_;
+  std::unique_ptr<DescriptorSet> set_;
+  Pipeline blend_, resolve_;
+};
+
+}  // namespace
+
+OIT_REGISTER_TECHNIQUE(
+    Mlab, {.name = "mlab",
+           .summary = "k blended layers per pixel in a critical section; the farthest two merge",
+           .paper = "Salvi and Vaidyanathan 2014, Multi-Layer Alpha Blending",
+           .kind = TechniqueKind::kApproximate,
+           .tags = {"interlock"},
+           .knobs = {{"layers", 4, 1, 16, "layers per pixel (8 bytes each)", {1, 2, 4, 8, 16}}},
+           .passes = {"clear", "blend", "resolve"},
+           .error_bounds = {{"layers:n=1", 1e-2, 0.0}}});
+
+}  // namespace oit
