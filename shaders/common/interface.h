@@ -211,6 +211,22 @@ struct MlabCounters {
   uint pad0;
 };
 
+// ---- Adaptive transparency (fragment shader interlock)
+// ------------------------------------------- Node i of pixel p is nodes[i * pixels + p]: x = depth
+// bits, y = transmittance behind it (float bits); x = all ones when empty. The nodes step the
+// pixel's visibility function down in depth.
+#define OIT_BINDING_ADAPTIVE_NODES 0
+#define OIT_BINDING_ADAPTIVE_COUNTERS 1  // AdaptiveCounters
+#define OIT_BINDING_ADAPTIVE_LIGHT 2     // sampler2D: sum of visibility-weighted color
+#define OIT_SPEC_ADAPTIVE_NODES 0        // nodes per pixel
+#define OIT_MAX_ADAPTIVE_NODES 16  // the nodes knob's bound (the build keeps n + 1 in registers)
+struct AdaptiveCounters {
+  uint arrived;     // fragments inserted into the visibility functions
+  uint removed;     // nodes removed to keep a function within its nodes (the approximation)
+  uint composited;  // fragments the resolve pass weighted by visibility: the stored count
+  uint pad0;
+};
+
 // ---- k-buffer by 64-bit atomics, and hybrid transparency
 // ----------------------------------------- Slot i of pixel p is slots[i * pixels + p]: (depth bits
 // << 32) | packed premultiplied RGBA8, all ones when empty. Insertion by atomic min keeps each
@@ -291,6 +307,7 @@ static_assert(sizeof(KBufferCounters) == 16);
 static_assert(sizeof(MomentCounters) == 16);
 static_assert(sizeof(StochasticCounters) == 16);
 static_assert(sizeof(MlabCounters) == 16);
+static_assert(sizeof(AdaptiveCounters) == 16);
 static_assert(sizeof(ScanPush) == 8);
 static_assert(sizeof(BucketCounters) == 16);
 static_assert(OIT_BINDING_PRECALC_COUNTS == OIT_BINDING_COMPLEXITY_COUNTS);

@@ -1,0 +1,125 @@
+// adaptive: adaptive transparency (Salvi, Montgomery and Lefohn, HPG 2011). A first geometry
+// pass builds each pixel's visibility function, a step function of `nodes` nodes (depth,
+// transmittance behind it), inserting every fragment inside a per-pixel critical section
+// (VK_EXT_fragment_shader_interlock, ordered) and, past the node count, removing the node whose
+// removal changes the area under the function least. A second pass weights each fragment's
+// color by the visibility in front of it; a composite shows the opaque color through the final
+// transmittance. Approximate where a pixel has more fragments than nodes. Without interlock
+// (lavapipe) it says "not supported".
+#include <algorithm>
+
+#include "harness/sync.hpp"
+#include "shaders/common/interface.h"
+#include "techniques/multisample.hpp"
+#include "techniques/technique.hpp"
+
+namespace oit {
+namespace {
+
+using Usage = vk::BufferUsageFlagBits;
+constexpr auto kLightFormat = vk::Format::eR16G16B16A16Sfloat;
+
+class Adaptive : public Technique {
+ public:
+  void allocate(const Gpu& gpu, const TechniqueSetup& s) override {
+    require_single_sample(s, "its visibility functions are per pixel");
+    if (!gpu.pixel_interlock())
+      throw DeviceError(
+          "not supported: no fragment shader interlock (VK_EXT_fragment_shader_interlock)");
+    nodes_count_ = uint32_t(s.knobs.at("nodes"));
+    nodes_ = s.memory.buffer(uint64_t(s.extent.pixels()) * nodes_count_ * 8,
+                             Usage::eStorageBuffer | Usage::eTransferDst, "visibility nodes");
+    light_ = s.memory.image(kLightFormat, s.extent.size(),
+                            vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled,
+                            "light");
+    counters_ = s.memory.buffer(sizeof(shaderio::AdaptiveCounters),
+                                Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
+                                "counters");
+    readback_ = s.memory.buffer(sizeof(shaderio::AdaptiveCounters), Usage::eTransferDst,
+                                "counter readback", MemoryUse::kReadback);
+    sampler_ = make_nearest_sampler(gpu);
+    const auto frag = vk::ShaderStageFlagBits::eFragment;
+    set_ = std::make_unique<DescriptorSet>(
+        gpu,
+        std::vector{
+            binding(OIT_BINDING_ADAPTIVE_NODES, vk::DescriptorType::eStorageBuffer, frag),
+            binding(OIT_BINDING_ADAPTIVE_COUNTERS, vk::DescriptorType::eStorageBuffer, frag),
+            binding(OIT_BINDING_ADAPTIVE_LIGHT, vk::DescriptorType::eCombinedImageSampler, frag)});
+    set_->write(OIT_BINDING_ADAPTIVE_NODES, nodes_);
+    set_->write(OIT_BINDING_ADAPTIVE_COUNTERS, counters_);
+    set_->write(OIT_BINDING_ADAPTIVE_LIGHT, light_, vk::ImageLayout::eShaderReadOnlyOptimal,
+                *sampler_);
+    const std::vector layouts{s.scene.frame_layout(), set_->layout()};
+    const SpecConstants constants{{OIT_SPEC_ADAPTIVE_NODES, nodes_count_}};
+    build_ = make_graphics_pipeline(gpu, {.fragment = "adaptive/build.frag",
+                                          .set_layouts = layouts,
+                                          .depth_format = kDepthFormat,
+                                          .depth_test = true,
+                                          .fragment_constants = constants});
+    resolve_ = make_graphics_pipeline(
+        gpu,
+        {.fragment = "adaptive/resolve.frag",
+         .set_layouts = layouts,
+         .color_formats = {kLightFormat},
+         .blends = {blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eOne, vk::BlendFactor::eOne)},
+         .depth_format = kDepthFormat,
+         .depth_test = true,
+         .fragment_constants = constants});
+    composite_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
+                                              .fragment = "adaptive/composite.frag",
+                                              .set_layouts = layouts,
+                                              .color_formats = {kColorFormat},
+                                              .blends = {blend_over()},
+                                              .fragment_constants = constants});
+  }
+
+  void record(FrameRecorder& frame) override {
+    frame.read_back(counters_, readback_);
+    frame.pass("clear", [&](vk::CommandBuffer cmd) {
+      cmd.fillBuffer(*nodes_, 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);  // every function empty
+      clear_counters(cmd, counters_, vk::PipelineStageFlagBits2::eFragmentShader);
+    });
+    frame.geometry("visibility", {.pipeline = &build_, .set = set_->set()});
+    const ColorTarget light{.image = &light_, .load = vk::AttachmentLoadOp::eClear};
+    frame.geometry("resolve", {.pipeline = &resolve_, .set = set_->set(), .colors = {light}});
+    frame.composite("composite", composite_, set_->set());
+  }
+
+  TechniqueStats collect(const Gpu&) override {
+    const auto c = read_mapped<shaderio::AdaptiveCounters>(readback_);
+    TechniqueStats s{.fragments = c.arrived,
+                     .stored = std::min(c.arrived, c.composited),
+                     .passes = 2};
+    s.dropped = c.arrived - s.stored;
+    s.counters = {{"nodes", nodes_count_}, {"nodes_removed", c.removed}};
+    return s;
+  }
+
+ private:
+  uint32_t nodes_count_ = 8;
+  Buffer nodes_, counters_, readback_;
+  Image light_;
+  vk::raii::Sampler sampler_{nullptr};
+  std::unique_ptr<DescriptorSet> set_;
+  Pipeline build_, resolve_, composite_;
+};
+
+}  // namespace
+
+OIT_REGISTER_TECHNIQUE(
+    Adaptive,
+    {.name = "adaptive",
+     .summary = "per-pixel visibility functions of k nodes, compressed in a critical section",
+     .paper = "Salvi, Montgomery and Lefohn 2011, Adaptive Transparency",
+     .kind = TechniqueKind::kApproximate,
+     .tags = {"interlock"},
+     .knobs = {{"nodes",
+                8,
+                2,
+                int(OIT_MAX_ADAPTIVE_NODES),
+                "nodes per pixel's visibility function (8 bytes each)",
+                {2, 4, 8, 16}}},
+     .passes = {"clear", "visibility", "resolve", "composite"},
+     .error_bounds = {{"layers:n=1", 1e-2, 0.0}}});
+
+}  // namespace oit
