@@ -7,9 +7,9 @@
 // function, a step function of nodes (depth, transmittance behind it): a node at its depth, and
 // every node behind it attenuated by (1 - alpha). Past kNodes nodes, the node whose removal
 // changes the area under the function least is removed (the method's approximation, counted).
+#include "adaptive/adaptive.glsl"
 #include "common/oit.glsl"
 #include "common/shading.glsl"
-#include "adaptive/adaptive.glsl"
 
 layout(early_fragment_tests) in;
 layout(pixel_interlock_ordered) in;

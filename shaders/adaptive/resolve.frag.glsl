@@ -3,9 +3,9 @@
 // oit-spirv: 1.5
 // Adaptive transparency, second pass: each fragment's color weighted by the visibility just in
 // front of it (the transmittance of the last node nearer than its depth), added into the light.
+#include "adaptive/adaptive.glsl"
 #include "common/oit.glsl"
 #include "common/shading.glsl"
-#include "adaptive/adaptive.glsl"
 
 layout(early_fragment_tests) in;
 layout(location = 0) in vec3 in_normal;

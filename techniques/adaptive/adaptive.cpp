@@ -29,9 +29,9 @@ class Adaptive : public Technique {
     nodes_count_ = uint32_t(s.knobs.at("nodes"));
     nodes_ = s.memory.buffer(uint64_t(s.extent.pixels()) * nodes_count_ * 8,
                              Usage::eStorageBuffer | Usage::eTransferDst, "visibility nodes");
-    light_ = s.memory.image(kLightFormat, s.extent.size(),
-                            vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled,
-                            "light");
+    light_ = s.memory.image(
+        kLightFormat, s.extent.size(),
+        vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled, "light");
     counters_ = s.memory.buffer(sizeof(shaderio::AdaptiveCounters),
                                 Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
                                 "counters");
@@ -57,14 +57,13 @@ class Adaptive : public Technique {
                                           .depth_test = true,
                                           .fragment_constants = constants});
     resolve_ = make_graphics_pipeline(
-        gpu,
-        {.fragment = "adaptive/resolve.frag",
-         .set_layouts = layouts,
-         .color_formats = {kLightFormat},
-         .blends = {blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eOne, vk::BlendFactor::eOne)},
-         .depth_format = kDepthFormat,
-         .depth_test = true,
-         .fragment_constants = constants});
+        gpu, {.fragment = "adaptive/resolve.frag",
+              .set_layouts = layouts,
+              .color_formats = {kLightFormat},
+              .blends = {blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eOne, vk::BlendFactor::eOne)},
+              .depth_format = kDepthFormat,
+              .depth_test = true,
+              .fragment_constants = constants});
     composite_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
                                               .fragment = "adaptive/composite.frag",
                                               .set_layouts = layouts,
@@ -87,9 +86,8 @@ class Adaptive : public Technique {
 
   TechniqueStats collect(const Gpu&) override {
     const auto c = read_mapped<shaderio::AdaptiveCounters>(readback_);
-    TechniqueStats s{.fragments = c.arrived,
-                     .stored = std::min(c.arrived, c.composited),
-                     .passes = 2};
+    TechniqueStats s{
+        .fragments = c.arrived, .stored = std::min(c.arrived, c.composited), .passes = 2};
     s.dropped = c.arrived - s.stored;
     s.counters = {{"nodes", nodes_count_}, {"nodes_removed", c.removed}};
     return s;
@@ -120,6 +118,22 @@ OIT_REGISTER_TECHNIQUE(
                 "nodes per pixel's visibility function (8 bytes each)",
                 {2, 4, 8, 16}}},
      .passes = {"clear", "visibility", "resolve", "composite"},
-     .error_bounds = {{"layers:n=1", 1e-2, 0.0}}});
+     // Measured on the H100 at 160x120 (lavapipe has no interlock; README), as weighted-blended's
+     // on lavapipe: 1.3x the RMSE (0.001 at least) and the fraction seen plus 1% (0.2% where none).
+     .error_bounds = {{"layers:n=1", 1e-3, 0.0},
+                      {"quads", 0.001, 0.002},
+                      {"teapot:tess=4", 0.001, 0.011},
+                      {"dragon:res=4", 0.011, 0.02},
+                      {"layers:n=64", 0.086, 1.0},
+                      {"intersecting", 0.0041, 0.046},
+                      {"many-draws", 0.017, 0.23},
+                      {"coplanar", 0.0078, 0.046},
+                      {"faint", 0.0017, 0.019},
+                      {"dense", 0.001, 0.002},
+                      {"mecha", 0.001, 0.011},
+                      {"clustered", 0.001, 0.002},
+                      {"particles", 0.031, 0.15},
+                      {"foliage", 0.0017, 0.016},
+                      {"glass", 0.0014, 0.002}}});
 
 }  // namespace oit

@@ -82,13 +82,30 @@ class Mlab : public Technique {
 }  // namespace
 
 OIT_REGISTER_TECHNIQUE(
-    Mlab, {.name = "mlab",
-           .summary = "k blended layers per pixel in a critical section; the farthest two merge",
-           .paper = "Salvi and Vaidyanathan 2014, Multi-Layer Alpha Blending",
-           .kind = TechniqueKind::kApproximate,
-           .tags = {"interlock"},
-           .knobs = {{"layers", 4, 1, 16, "layers per pixel (8 bytes each)", {1, 2, 4, 8, 16}}},
-           .passes = {"clear", "blend", "resolve"},
-           .error_bounds = {{"layers:n=1", 1e-2, 0.0}}});
+    Mlab,
+    {.name = "mlab",
+     .summary = "k blended layers per pixel in a critical section; the farthest two merge",
+     .paper = "Salvi and Vaidyanathan 2014, Multi-Layer Alpha Blending",
+     .kind = TechniqueKind::kApproximate,
+     .tags = {"interlock"},
+     .knobs = {{"layers", 4, 1, 16, "layers per pixel (8 bytes each)", {1, 2, 4, 8, 16}}},
+     .passes = {"clear", "blend", "resolve"},
+     // Measured on the H100 at 160x120 (lavapipe has no interlock; README), as weighted-blended's
+     // on lavapipe: 1.3x the RMSE (0.001 at least) and the fraction seen plus 1% (0.2% where none).
+     .error_bounds = {{"layers:n=1", 1e-3, 0.0},
+                      {"quads", 0.001, 0.002},
+                      {"teapot:tess=4", 0.001, 0.002},
+                      {"dragon:res=4", 0.001, 0.011},
+                      {"layers:n=64", 0.025, 1.0},
+                      {"intersecting", 0.0026, 0.039},
+                      {"many-draws", 0.0084, 0.16},
+                      {"coplanar", 0.0043, 0.036},
+                      {"faint", 0.001, 0.011},
+                      {"dense", 0.001, 0.002},
+                      {"mecha", 0.001, 0.011},
+                      {"clustered", 0.0092, 1.0},
+                      {"particles", 0.0089, 0.11},
+                      {"foliage", 0.001, 0.011},
+                      {"glass", 0.0011, 0.011}}});
 
 }  // namespace oit
