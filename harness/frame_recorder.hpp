@@ -72,6 +72,7 @@ class FrameRecorder {
   // Copies `src` (device, written by this frame's shaders) to the host-visible `dst` before each
   // wait and at the end of the technique's last pass: its counters, read in collect().
   void read_back(const Buffer& src, const Buffer& dst);
+  void read_back(const Counters& c) { read_back(c.device, c.host); }
   bool can_wait() const { return bool(wait_); }
   void wait_for_gpu();
 

@@ -151,4 +151,11 @@ void MemoryLedger::count(const std::string& purpose, vk::DeviceSize bytes) {
   report_.items.emplace_back(purpose, bytes);
 }
 
+Counters MemoryLedger::counters(vk::DeviceSize size) {
+  using Usage = vk::BufferUsageFlagBits;
+  return {.device = buffer(size, Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
+                           "counters"),
+          .host = buffer(size, Usage::eTransferDst, "counter readback", MemoryUse::kReadback)};
+}
+
 }  // namespace oit

@@ -63,6 +63,14 @@ std::string format_bytes(vk::DeviceSize bytes);
 // The harness's allocator for one technique. Every buffer and image, readbacks included, is made
 // here and counted by purpose; making one again under a purpose already counted (a pool grown
 // after a frame) replaces its count, as the new resource replaces the old.
+// A technique's counters: the storage buffer its shaders add to (cleared and copied by
+// transfers) and the host-visible copy collect() reads after a frame (FrameRecorder::read_back).
+struct Counters {
+  Buffer device, host;
+  template <class T>
+  T read() const;
+};
+
 class MemoryLedger {
  public:
   explicit MemoryLedger(const Gpu& gpu) : gpu_(gpu) {}
@@ -70,6 +78,8 @@ class MemoryLedger {
                 MemoryUse use = MemoryUse::kDevice);
   Image image(vk::Format format, vk::Extent2D extent, vk::ImageUsageFlags usage,
               std::string purpose, uint32_t array_layers = 0, uint32_t samples = 1);
+  // Counted as "counters" and "counter readback".
+  Counters counters(vk::DeviceSize size);
   const MemoryReport& report() const { return report_; }
 
  private:
@@ -84,6 +94,11 @@ T read_mapped(const Buffer& buffer) {
   T value;
   std::memcpy(&value, buffer.mapped, sizeof(T));
   return value;
+}
+
+template <class T>
+T Counters::read() const {
+  return read_mapped<T>(host);
 }
 
 }  // namespace oit

@@ -28,8 +28,10 @@ for b in j["benchmarks"]:
 PY
 /usr/bin/python3 /usr/share/benchmark/compare.py benchmarks "$work/a.json" "$work/b.json" >/dev/null
 
-"$exe" compare "$work/a.json" "$work/b.json" --time-ratio 3 --time-floor-ms 5 >/dev/null ||
-  { echo "FAIL: two honest runs did not compare clean"; "$exe" compare "$work/a.json" "$work/b.json" --time-ratio 3 --time-floor-ms 5; exit 1; }
+# Two honest runs of a 2-core machine under ctest -j2 differ by up to ~3x on entries of a few ms;
+# the doctored one below is 10x + 10 ms.
+"$exe" compare "$work/a.json" "$work/b.json" --time-ratio 6 --time-floor-ms 5 >/dev/null ||
+  { echo "FAIL: two honest runs did not compare clean"; "$exe" compare "$work/a.json" "$work/b.json" --time-ratio 6 --time-floor-ms 5; exit 1; }
 python3 - "$work/a.json" "$work/error.json" "$work/time.json" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
@@ -39,7 +41,7 @@ for b in t["benchmarks"]: b["real_time"] = b["real_time"] * 10 + 10  # past rati
 json.dump(e, open(sys.argv[2], "w")); json.dump(t, open(sys.argv[3], "w"))
 PY
 for doctored in error time; do
-  if "$exe" compare "$work/a.json" "$work/$doctored.json" --time-ratio 3 --time-floor-ms 5 >/dev/null; then
+  if "$exe" compare "$work/a.json" "$work/$doctored.json" --time-ratio 6 --time-floor-ms 5 >/dev/null; then
     echo "FAIL: compare passed a result whose $doctored got worse"; exit 1
   fi
 done

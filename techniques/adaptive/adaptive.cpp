@@ -32,11 +32,7 @@ class Adaptive : public Technique {
     light_ = s.memory.image(
         kLightFormat, s.extent.size(),
         vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled, "light");
-    counters_ = s.memory.buffer(sizeof(shaderio::AdaptiveCounters),
-                                Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
-                                "counters");
-    readback_ = s.memory.buffer(sizeof(shaderio::AdaptiveCounters), Usage::eTransferDst,
-                                "counter readback", MemoryUse::kReadback);
+    counters_ = s.memory.counters(sizeof(shaderio::AdaptiveCounters));
     sampler_ = make_nearest_sampler(gpu);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
     set_ = std::make_unique<DescriptorSet>(
@@ -46,7 +42,7 @@ class Adaptive : public Technique {
             binding(OIT_BINDING_ADAPTIVE_COUNTERS, vk::DescriptorType::eStorageBuffer, frag),
             binding(OIT_BINDING_ADAPTIVE_LIGHT, vk::DescriptorType::eCombinedImageSampler, frag)});
     set_->write(OIT_BINDING_ADAPTIVE_NODES, nodes_);
-    set_->write(OIT_BINDING_ADAPTIVE_COUNTERS, counters_);
+    set_->write(OIT_BINDING_ADAPTIVE_COUNTERS, counters_.device);
     set_->write(OIT_BINDING_ADAPTIVE_LIGHT, light_, vk::ImageLayout::eShaderReadOnlyOptimal,
                 *sampler_);
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
@@ -73,10 +69,10 @@ class Adaptive : public Technique {
   }
 
   void record(FrameRecorder& frame) override {
-    frame.read_back(counters_, readback_);
+    frame.read_back(counters_);
     frame.pass("clear", [&](vk::CommandBuffer cmd) {
       cmd.fillBuffer(*nodes_, 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);  // every function empty
-      clear_counters(cmd, counters_, vk::PipelineStageFlagBits2::eFragmentShader);
+      clear_counters(cmd, counters_.device, vk::PipelineStageFlagBits2::eFragmentShader);
     });
     frame.geometry("visibility", {.pipeline = &build_, .set = set_->set()});
     const ColorTarget light{.image = &light_, .load = vk::AttachmentLoadOp::eClear};
@@ -85,7 +81,7 @@ class Adaptive : public Technique {
   }
 
   TechniqueStats collect(const Gpu&) override {
-    const auto c = read_mapped<shaderio::AdaptiveCounters>(readback_);
+    const auto c = counters_.read<shaderio::AdaptiveCounters>();
     TechniqueStats s{
         .fragments = c.arrived, .stored = std::min(c.arrived, c.composited), .passes = 2};
     s.dropped = c.arrived - s.stored;
@@ -95,7 +91,8 @@ class Adaptive : public Technique {
 
  private:
   uint32_t nodes_count_ = 8;
-  Buffer nodes_, counters_, readback_;
+  Buffer nodes_;
+  Counters counters_;
   Image light_;
   vk::raii::Sampler sampler_{nullptr};
   std::unique_ptr<DescriptorSet> set_;

@@ -79,12 +79,7 @@ void BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   colors_ = s.memory.image(vk::Format::eR32Uint, s.extent.size(),
                            vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
                            "bucket colors", buckets_);
-  using Usage = vk::BufferUsageFlagBits;
-  counters_ = s.memory.buffer(sizeof(shaderio::BucketCounters),
-                              Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
-                              "counters");
-  readback_ = s.memory.buffer(sizeof(shaderio::BucketCounters), Usage::eTransferDst,
-                              "counter readback", MemoryUse::kReadback);
+  counters_ = s.memory.counters(sizeof(shaderio::BucketCounters));
   sampler_ = make_nearest_sampler(gpu);
 
   const auto frag = vk::ShaderStageFlagBits::eFragment;
@@ -109,7 +104,7 @@ void BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
     set_->write(OIT_BINDING_BUCKET_HISTOGRAM, h, kSampled, *sampler_, i);
   }
   set_->write(OIT_BINDING_BUCKET_COLORS, colors_, vk::ImageLayout::eGeneral);
-  set_->write(OIT_BINDING_BUCKET_COUNTERS, counters_);
+  set_->write(OIT_BINDING_BUCKET_COUNTERS, counters_.device);
 
   const std::vector layouts{s.scene.frame_layout(), set_->layout()};
   const SpecConstants constants{{OIT_BUCKET_CONSTANT_BUCKETS, buckets_},
@@ -160,10 +155,12 @@ void BucketDepthPeeling::record(FrameRecorder& frame) {
                                      .depth = OpaqueDepth::kSampled,
                                      .before = std::move(before)});
   };
-  frame.read_back(counters_, readback_);
+  frame.read_back(counters_);
   geometry("bounds", bounds_pass_,
            {cleared(bounds_, vk::ClearColorValue{std::array{-1.0f, -1.0f, 0.0f, 0.0f}})},
-           [&](vk::CommandBuffer cmd) { clear_counters(cmd, counters_, Stage::eFragmentShader); });
+           [&](vk::CommandBuffer cmd) {
+             clear_counters(cmd, counters_.device, Stage::eFragmentShader);
+           });
   if (adaptive_) {
     std::vector<ColorTarget> bins;
     for (const Image& h : histogram_)
@@ -181,7 +178,7 @@ void BucketDepthPeeling::record(FrameRecorder& frame) {
 }
 
 TechniqueStats BucketDepthPeeling::collect(const Gpu&) {
-  const auto c = read_mapped<shaderio::BucketCounters>(readback_);
+  const auto c = counters_.read<shaderio::BucketCounters>();
   TechniqueStats s;
   s.fragments = c.total;
   s.stored = std::min(c.stored, c.total);

@@ -40,7 +40,7 @@ class BucketDepthPeeling : public Technique {
   uint32_t buckets_ = 0, depth_targets_ = 0, histogram_targets_ = 0;
   Image bounds_, colors_, unused_histogram_;
   std::vector<Image> depths_, histogram_;
-  Buffer counters_, readback_;
+  Counters counters_;
   vk::raii::Sampler sampler_{nullptr};
   std::unique_ptr<DescriptorSet> set_;
   Pipeline bounds_pass_, histogram_pass_, capture_pass_, color_pass_, resolve_pass_;

@@ -53,11 +53,7 @@ class DepthPeeling : public Technique {
     using Usage = vk::BufferUsageFlagBits;
     params_ = s.memory.buffer(sizeof(shaderio::PeelParams),
                               Usage::eUniformBuffer | Usage::eTransferDst, "pass index");
-    counters_ = s.memory.buffer(sizeof(shaderio::PeelCounters),
-                                Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
-                                "counters");
-    readback_ = s.memory.buffer(sizeof(shaderio::PeelCounters), Usage::eTransferDst,
-                                "counter readback", MemoryUse::kReadback);
+    counters_ = s.memory.counters(sizeof(shaderio::PeelCounters));
     const auto frag = vk::ShaderStageFlagBits::eFragment;
     const auto sampler = vk::DescriptorType::eCombinedImageSampler;
     for (int i = 0; i < 2; ++i) {
@@ -77,7 +73,7 @@ class DepthPeeling : public Technique {
       sets_[i]->write(OIT_BINDING_PEEL_LAYER_DEPTH, depth_[i], kSampledDepthLayout, *sampler_);
       sets_[i]->write(OIT_BINDING_PEEL_ACCUMULATION, accumulation_, kSampled, *sampler_);
       sets_[i]->write(OIT_BINDING_PEEL_PARAMS, params_);
-      sets_[i]->write(OIT_BINDING_PEEL_COUNTERS, counters_);
+      sets_[i]->write(OIT_BINDING_PEEL_COUNTERS, counters_.device);
     }
     const std::vector layouts{s.scene.frame_layout(), sets_[0]->layout()};
     peel_ = make_graphics_pipeline(gpu, {.fragment = "depth_peeling/peel.frag",
@@ -108,8 +104,8 @@ class DepthPeeling : public Technique {
   }
 
   void record(FrameRecorder& frame) override {
-    frame.read_back(counters_, readback_);
-    passes_ = record_peels(frame, max_passes_, reuse_, passes_, readback_,
+    frame.read_back(counters_);
+    passes_ = record_peels(frame, max_passes_, reuse_, passes_, counters_.host,
                            [&](uint32_t i, vk::CommandBuffer cmd) {
                              if (i == 0) clear(cmd);
                              record_peel(frame, cmd, i);
@@ -133,7 +129,7 @@ class DepthPeeling : public Technique {
 
   // Clears the counters and the "previous layer" depth to 0 (nothing peeled yet).
   void clear(vk::CommandBuffer cmd) {
-    clear_counters(cmd, counters_, Stage::eFragmentShader);
+    clear_counters(cmd, counters_.device, Stage::eFragmentShader);
     image_barrier(cmd, depth_[1], vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
                   Stage::eFragmentShader | Stage::eLateFragmentTests, {}, Stage::eTransfer,
                   Access::eTransferWrite);
@@ -210,9 +206,7 @@ class DepthPeeling : public Technique {
     total_ = query(0);
   }
 
-  shaderio::PeelCounters read_counters() const {
-    return read_mapped<shaderio::PeelCounters>(readback_);
-  }
+  shaderio::PeelCounters read_counters() const { return counters_.read<shaderio::PeelCounters>(); }
 
   uint64_t query(uint32_t index) const {
     const auto [r, v] = queries_.getResult<uint64_t>(
@@ -225,7 +219,8 @@ class DepthPeeling : public Technique {
   uint64_t total_ = 0;
   vk::Format accumulation_format_ = vk::Format::eUndefined;
   Image depth_[2], layer_, accumulation_;
-  Buffer params_, counters_, readback_;
+  Buffer params_;
+  Counters counters_;
   vk::raii::Sampler sampler_{nullptr};
   vk::raii::QueryPool queries_{nullptr};
   std::unique_ptr<DescriptorSet> sets_[2];

@@ -52,13 +52,9 @@ class DualDepthPeeling : public Technique {
     using Usage = vk::BufferUsageFlagBits;
     params_ = s.memory.buffer(sizeof(shaderio::PeelParams),
                               Usage::eUniformBuffer | Usage::eTransferDst, "pass index");
-    counters_ = s.memory.buffer(sizeof(shaderio::PeelCounters),
-                                Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
-                                "counters");
+    counters_ = s.memory.counters(sizeof(shaderio::PeelCounters));
     ties_ = s.memory.buffer(2 * sizeof(uint32_t) * s.extent.pixels(),
                             Usage::eStorageBuffer | Usage::eTransferDst, "equal-depth counts");
-    readback_ = s.memory.buffer(sizeof(shaderio::PeelCounters), Usage::eTransferDst,
-                                "counter readback", MemoryUse::kReadback);
     sampler_ = make_nearest_sampler(gpu);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
     const auto sampler = vk::DescriptorType::eCombinedImageSampler;
@@ -77,7 +73,7 @@ class DualDepthPeeling : public Technique {
       sets_[i]->write(OIT_BINDING_DUAL_FRONT, front_, kSampled, *sampler_);
       sets_[i]->write(OIT_BINDING_DUAL_BACK, back_, kSampled, *sampler_);
       sets_[i]->write(OIT_BINDING_DUAL_PARAMS, params_);
-      sets_[i]->write(OIT_BINDING_DUAL_COUNTERS, counters_);
+      sets_[i]->write(OIT_BINDING_DUAL_COUNTERS, counters_.device);
       sets_[i]->write(OIT_BINDING_DUAL_TIES, ties_);
     }
     const std::vector layouts{s.scene.frame_layout(), sets_[0]->layout()};
@@ -102,7 +98,7 @@ class DualDepthPeeling : public Technique {
   }
 
   void record(FrameRecorder& frame) override {
-    frame.read_back(counters_, readback_);
+    frame.read_back(counters_);
     const ColorTarget minmax{.image = &minmax_[0],
                              .load = vk::AttachmentLoadOp::eClear,
                              .clear = vk::ClearColorValue{std::array{-1.0f, -1.0f, 0.0f, 0.0f}}};
@@ -111,11 +107,11 @@ class DualDepthPeeling : public Technique {
                             .colors = {minmax},
                             .depth = OpaqueDepth::kSampled,
                             .before = [&](vk::CommandBuffer cmd) {
-                              clear_counters(cmd, counters_, Stage::eFragmentShader);
+                              clear_counters(cmd, counters_.device, Stage::eFragmentShader);
                               // Their pass tags are per frame.
                               clear_counters(cmd, ties_, Stage::eFragmentShader);
                             }});
-    passes_ = record_peels(frame, max_passes_, reuse_, passes_, readback_,
+    passes_ = record_peels(frame, max_passes_, reuse_, passes_, counters_.host,
                            [&](uint32_t i, vk::CommandBuffer cmd) { record_peel(frame, cmd, i); });
     if (passes_ == 0) return;
     frame.composite("composite", final_, sets_[0]->set(), [&](vk::CommandBuffer cmd) {
@@ -168,14 +164,13 @@ class DualDepthPeeling : public Technique {
     to_sampled(cmd, write);
   }
 
-  shaderio::PeelCounters read_counters() const {
-    return read_mapped<shaderio::PeelCounters>(readback_);
-  }
+  shaderio::PeelCounters read_counters() const { return counters_.read<shaderio::PeelCounters>(); }
 
   uint32_t max_passes_ = 64, passes_ = 0;  // passes_: the last frame's
   bool reuse_ = false;
   Image minmax_[2], front_, back_;
-  Buffer params_, counters_, ties_, readback_;
+  Buffer params_, ties_;
+  Counters counters_;
   vk::raii::Sampler sampler_{nullptr};
   std::unique_ptr<DescriptorSet> sets_[2];
   Pipeline init_, peel_, final_;

@@ -32,11 +32,7 @@ class FreePipe : public Technique {
     if (samples > 1)
       coverage_ = s.memory.buffer(s.extent.pixels() * k_ * sizeof(uint32_t), Usage::eStorageBuffer,
                                   "slot coverage");
-    counters_ = s.memory.buffer(sizeof(shaderio::ArrayCounters),
-                                Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
-                                "counters");
-    readback_ = s.memory.buffer(sizeof(shaderio::ArrayCounters), Usage::eTransferDst,
-                                "counter readback", MemoryUse::kReadback);
+    counters_ = s.memory.counters(sizeof(shaderio::ArrayCounters));
     const auto frag = vk::ShaderStageFlagBits::eFragment;
     std::vector bindings{
         binding(OIT_BINDING_ARRAY_COUNTS, vk::DescriptorType::eStorageImage, frag),
@@ -51,7 +47,7 @@ class FreePipe : public Technique {
     set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
     set_->write(OIT_BINDING_ARRAY_COUNTS, counts_, vk::ImageLayout::eGeneral);
     set_->write(OIT_BINDING_ARRAY_SLOTS, slots_);
-    set_->write(OIT_BINDING_ARRAY_COUNTERS, counters_);
+    set_->write(OIT_BINDING_ARRAY_COUNTERS, counters_.device);
     if (samples > 1) {
       set_->write(OIT_BINDING_ARRAY_COVERAGE, coverage_);
       write_opaque_depth(*set_, OIT_BINDING_ARRAY_OPAQUE_DEPTH, s.targets);
@@ -78,17 +74,17 @@ class FreePipe : public Technique {
 
   void record(FrameRecorder& frame) override {
     const auto frag = vk::PipelineStageFlagBits2::eFragmentShader;
-    frame.read_back(counters_, readback_);
+    frame.read_back(counters_);
     frame.pass("clear", [&](vk::CommandBuffer cmd) {
       clear_storage_image(cmd, counts_, 0, frag);
-      clear_counters(cmd, counters_, frag);
+      clear_counters(cmd, counters_.device, frag);
     });
     frame.geometry("build", {.pipeline = &build_, .set = set_->set()});
     frame.composite("resolve", resolve_, set_->set());
   }
 
   TechniqueStats collect(const Gpu&) override {
-    const auto c = read_mapped<shaderio::ArrayCounters>(readback_);
+    const auto c = counters_.read<shaderio::ArrayCounters>();
     // The resolve reads every pixel's counter, so it tallies arrivals and drops.
     TechniqueStats s;
     s.fragments = c.arrived;
@@ -108,7 +104,8 @@ class FreePipe : public Technique {
  private:
   uint32_t k_ = 16;
   Image counts_;
-  Buffer slots_, coverage_, counters_, readback_;
+  Buffer slots_, coverage_;
+  Counters counters_;
   std::unique_ptr<DescriptorSet> set_;
   Pipeline build_, resolve_;
 };

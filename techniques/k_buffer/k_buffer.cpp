@@ -35,11 +35,7 @@ class KBuffer : public Technique {
     k_ = uint32_t(s.knobs.at("k"));
     slots_ = s.memory.buffer(uint64_t(s.extent.pixels()) * k_ * sizeof(uint64_t),
                              Usage::eStorageBuffer | Usage::eTransferDst, "slots");
-    counters_ = s.memory.buffer(sizeof(shaderio::KBufferCounters),
-                                Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
-                                "counters");
-    readback_ = s.memory.buffer(sizeof(shaderio::KBufferCounters), Usage::eTransferDst,
-                                "counter readback", MemoryUse::kReadback);
+    counters_ = s.memory.counters(sizeof(shaderio::KBufferCounters));
     const auto frag = vk::ShaderStageFlagBits::eFragment;
     std::vector bindings{
         binding(OIT_BINDING_KBUFFER_SLOTS, vk::DescriptorType::eStorageBuffer, frag),
@@ -55,7 +51,7 @@ class KBuffer : public Technique {
     }
     set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
     set_->write(OIT_BINDING_KBUFFER_SLOTS, slots_);
-    set_->write(OIT_BINDING_KBUFFER_COUNTERS, counters_);
+    set_->write(OIT_BINDING_KBUFFER_COUNTERS, counters_.device);
     if (hybrid_) {
       set_->write(OIT_BINDING_KBUFFER_TAIL_ACCUM, tail_, kSampled, *sampler_);
       set_->write(OIT_BINDING_KBUFFER_TAIL_REVEAL, reveal_, kSampled, *sampler_);
@@ -84,10 +80,10 @@ class KBuffer : public Technique {
   }
 
   void record(FrameRecorder& frame) override {
-    frame.read_back(counters_, readback_);
+    frame.read_back(counters_);
     frame.pass("clear", [&](vk::CommandBuffer cmd) {
       cmd.fillBuffer(*slots_, 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);  // every slot empty
-      clear_counters(cmd, counters_, vk::PipelineStageFlagBits2::eFragmentShader);
+      clear_counters(cmd, counters_.device, vk::PipelineStageFlagBits2::eFragmentShader);
     });
     std::vector<ColorTarget> tail;
     if (hybrid_) {
@@ -103,7 +99,7 @@ class KBuffer : public Technique {
   }
 
   TechniqueStats collect(const Gpu&) override {
-    const auto c = read_mapped<shaderio::KBufferCounters>(readback_);
+    const auto c = counters_.read<shaderio::KBufferCounters>();
     TechniqueStats s;
     s.fragments = c.arrived;
     // Hybrid composites the displaced too, behind the rest and unsorted among themselves.
@@ -118,7 +114,8 @@ class KBuffer : public Technique {
  private:
   const bool hybrid_;
   uint32_t k_ = 8;
-  Buffer slots_, counters_, readback_;
+  Buffer slots_;
+  Counters counters_;
   Image tail_, reveal_;
   vk::raii::Sampler sampler_{nullptr};
   std::unique_ptr<DescriptorSet> set_;

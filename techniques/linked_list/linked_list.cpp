@@ -57,11 +57,7 @@ void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   params_ = s.memory.buffer(sizeof(shaderio::ListParams), Usage::eUniformBuffer, "list params",
                             MemoryUse::kUpload);
   make_nodes();
-  counters_ = s.memory.buffer(sizeof(shaderio::ListCounters),
-                              Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
-                              "counters");
-  readback_ = s.memory.buffer(sizeof(shaderio::ListCounters), Usage::eTransferDst,
-                              "counter readback", MemoryUse::kReadback);
+  counters_ = s.memory.counters(sizeof(shaderio::ListCounters));
 
   const auto frag = vk::ShaderStageFlagBits::eFragment;
   std::vector bindings{
@@ -77,7 +73,7 @@ void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   if (samples > 1)  // read by the multisampled build's per-sample depth test
     write_opaque_depth(*set_, OIT_BINDING_LIST_OPAQUE_DEPTH, s.targets);
   set_->write(OIT_BINDING_LIST_PARAMS, params_);
-  set_->write(OIT_BINDING_LIST_COUNTERS, counters_);
+  set_->write(OIT_BINDING_LIST_COUNTERS, counters_.device);
 
   const std::vector layouts{s.scene.frame_layout(), set_->layout()};
   // Build: tested against the opaque depth, no depth writes, no color attachments at all
@@ -103,17 +99,17 @@ void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
 
 void LinkedList::record(FrameRecorder& frame) {
   const auto frag = vk::PipelineStageFlagBits2::eFragmentShader;
-  frame.read_back(counters_, readback_);
+  frame.read_back(counters_);
   frame.pass("clear", [&](vk::CommandBuffer cmd) {
     clear_storage_image(cmd, heads_, shaderio::kListEnd, frag);  // every list empty
-    clear_counters(cmd, counters_, frag);
+    clear_counters(cmd, counters_.device, frag);
   });
   frame.geometry("build", {.pipeline = &build_, .set = set_->set()});
   frame.composite("resolve", resolve_, set_->set());
 }
 
 TechniqueStats LinkedList::collect(const Gpu& gpu) {
-  const auto c = read_mapped<shaderio::ListCounters>(readback_);
+  const auto c = counters_.read<shaderio::ListCounters>();
   const uint64_t in_nodes = std::min<uint64_t>(c.allocated, capacity_);
   TechniqueStats s;
   s.fragments = c.allocated;

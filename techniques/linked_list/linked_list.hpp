@@ -34,7 +34,8 @@ class LinkedList : public Technique {
   bool auto_ = false;
   uint64_t max_capacity_ = 0, regrowths_ = 0;
   Image heads_;
-  Buffer nodes_, params_, counters_, readback_;
+  Buffer nodes_, params_;
+  Counters counters_;
   std::unique_ptr<DescriptorSet> set_;
   Pipeline build_, resolve_;
   uint64_t capacity_ = 0;

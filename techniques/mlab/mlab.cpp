@@ -27,18 +27,14 @@ class Mlab : public Technique {
     k_ = uint32_t(s.knobs.at("layers"));
     layers_ = s.memory.buffer(uint64_t(s.extent.pixels()) * k_ * 8,
                               Usage::eStorageBuffer | Usage::eTransferDst, "layers");
-    counters_ = s.memory.buffer(sizeof(shaderio::MlabCounters),
-                                Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
-                                "counters");
-    readback_ = s.memory.buffer(sizeof(shaderio::MlabCounters), Usage::eTransferDst,
-                                "counter readback", MemoryUse::kReadback);
+    counters_ = s.memory.counters(sizeof(shaderio::MlabCounters));
     const auto frag = vk::ShaderStageFlagBits::eFragment;
     set_ = std::make_unique<DescriptorSet>(
         gpu,
         std::vector{binding(OIT_BINDING_MLAB_LAYERS, vk::DescriptorType::eStorageBuffer, frag),
                     binding(OIT_BINDING_MLAB_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)});
     set_->write(OIT_BINDING_MLAB_LAYERS, layers_);
-    set_->write(OIT_BINDING_MLAB_COUNTERS, counters_);
+    set_->write(OIT_BINDING_MLAB_COUNTERS, counters_.device);
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
     blend_ = make_graphics_pipeline(gpu, {.fragment = "mlab/blend.frag",
                                           .set_layouts = layouts,
@@ -54,17 +50,17 @@ class Mlab : public Technique {
   }
 
   void record(FrameRecorder& frame) override {
-    frame.read_back(counters_, readback_);
+    frame.read_back(counters_);
     frame.pass("clear", [&](vk::CommandBuffer cmd) {
       cmd.fillBuffer(*layers_, 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);  // every layer empty
-      clear_counters(cmd, counters_, vk::PipelineStageFlagBits2::eFragmentShader);
+      clear_counters(cmd, counters_.device, vk::PipelineStageFlagBits2::eFragmentShader);
     });
     frame.geometry("blend", {.pipeline = &blend_, .set = set_->set()});
     frame.composite("resolve", resolve_, set_->set());
   }
 
   TechniqueStats collect(const Gpu&) override {
-    const auto c = read_mapped<shaderio::MlabCounters>(readback_);
+    const auto c = counters_.read<shaderio::MlabCounters>();
     // Every fragment is blended into a layer: merged ones lose their order, not their color.
     TechniqueStats s{.fragments = c.arrived, .stored = c.arrived, .passes = 1};
     s.unneeded_bytes = layers_.bytes - std::min<uint64_t>(layers_.bytes, c.composited * 8ull);
@@ -74,7 +70,8 @@ class Mlab : public Technique {
 
  private:
   uint32_t k_ = 4;
-  Buffer layers_, counters_, readback_;
+  Buffer layers_;
+  Counters counters_;
   std::unique_ptr<DescriptorSet> set_;
   Pipeline blend_, resolve_;
 };

@@ -19,7 +19,6 @@
 namespace oit {
 namespace {
 
-using Usage = vk::BufferUsageFlagBits;
 constexpr auto kSampled = vk::ImageLayout::eShaderReadOnlyOptimal;
 constexpr auto kLightFormat = vk::Format::eR16G16B16A16Sfloat;
 
@@ -35,11 +34,7 @@ class MomentBased : public Technique {
     if (six)
       high_ = s.memory.image(vk::Format::eR32G32Sfloat, s.extent.size(), usage, "moments 5-6");
     light_ = s.memory.image(kLightFormat, s.extent.size(), usage, "light");
-    counters_ = s.memory.buffer(sizeof(shaderio::MomentCounters),
-                                Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
-                                "counters");
-    readback_ = s.memory.buffer(sizeof(shaderio::MomentCounters), Usage::eTransferDst,
-                                "counter readback", MemoryUse::kReadback);
+    counters_ = s.memory.counters(sizeof(shaderio::MomentCounters));
     sampler_ = make_nearest_sampler(gpu);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
     const auto sampled = vk::DescriptorType::eCombinedImageSampler;
@@ -50,7 +45,7 @@ class MomentBased : public Technique {
         binding(OIT_BINDING_MOMENTS_LIGHT, sampled, frag)};
     if (six) bindings.push_back(binding(OIT_BINDING_MOMENTS_HIGH, sampled, frag));
     set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
-    set_->write(OIT_BINDING_MOMENTS_COUNTERS, counters_);
+    set_->write(OIT_BINDING_MOMENTS_COUNTERS, counters_.device);
     set_->write(OIT_BINDING_MOMENTS_B0, b0_, kSampled, *sampler_);
     set_->write(OIT_BINDING_MOMENTS_LOW, low_, kSampled, *sampler_);
     set_->write(OIT_BINDING_MOMENTS_LIGHT, light_, kSampled, *sampler_);
@@ -89,7 +84,7 @@ class MomentBased : public Technique {
   }
 
   void record(FrameRecorder& frame) override {
-    frame.read_back(counters_, readback_);
+    frame.read_back(counters_);
     const auto cleared = [](const Image& image) {
       return ColorTarget{.image = &image, .load = vk::AttachmentLoadOp::eClear};
     };
@@ -99,7 +94,7 @@ class MomentBased : public Technique {
                                .set = set_->set(),
                                .colors = moments,
                                .before = [&](vk::CommandBuffer cmd) {
-                                 clear_counters(cmd, counters_,
+                                 clear_counters(cmd, counters_.device,
                                                 vk::PipelineStageFlagBits2::eFragmentShader);
                                }});
     frame.geometry("resolve",
@@ -108,7 +103,7 @@ class MomentBased : public Technique {
   }
 
   TechniqueStats collect(const Gpu&) override {
-    const auto c = read_mapped<shaderio::MomentCounters>(readback_);
+    const auto c = counters_.read<shaderio::MomentCounters>();
     return {.fragments = fragments_,
             .stored = c.composited,
             .dropped = fragments_ - std::min<uint64_t>(fragments_, c.composited),
@@ -119,7 +114,7 @@ class MomentBased : public Technique {
  private:
   int moments_ = 4;
   Image b0_, low_, high_, light_;
-  Buffer counters_, readback_;
+  Counters counters_;
   vk::raii::Sampler sampler_{nullptr};
   std::unique_ptr<DescriptorSet> set_;
   Pipeline generate_, resolve_, composite_;

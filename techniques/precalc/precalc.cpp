@@ -34,11 +34,7 @@ class PreCalc : public Technique {
     fill_ = s.memory.image(vk::Format::eR32Uint, s.extent.size(), image_usage, "fill counters");
     offsets_ = s.memory.buffer(pixels_ * 4ull, Usage::eStorageBuffer, "offsets");
     blocks_ = s.memory.buffer(blocks_count_ * 4ull, Usage::eStorageBuffer, "scan blocks");
-    counters_ = s.memory.buffer(sizeof(shaderio::PrecalcCounters),
-                                Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
-                                "counters");
-    readback_ = s.memory.buffer(sizeof(shaderio::PrecalcCounters), Usage::eTransferDst,
-                                "counter readback", MemoryUse::kReadback);
+    counters_ = s.memory.counters(sizeof(shaderio::PrecalcCounters));
     std::vector bindings{
         binding(OIT_BINDING_PRECALC_COUNTS, vk::DescriptorType::eStorageImage, kAllStages),
         binding(OIT_BINDING_PRECALC_OFFSETS, vk::DescriptorType::eStorageBuffer, kAllStages),
@@ -57,7 +53,7 @@ class PreCalc : public Technique {
     set_->write(OIT_BINDING_PRECALC_OFFSETS, offsets_);
     set_->write(OIT_BINDING_PRECALC_BLOCKS, blocks_);
     set_->write(OIT_BINDING_PRECALC_FILL, fill_, vk::ImageLayout::eGeneral);
-    set_->write(OIT_BINDING_PRECALC_COUNTERS, counters_);
+    set_->write(OIT_BINDING_PRECALC_COUNTERS, counters_.device);
     if (samples_ > 1) {
       write_opaque_depth(*set_, OIT_BINDING_PRECALC_OPAQUE_DEPTH, s.targets);
     }
@@ -95,14 +91,14 @@ class PreCalc : public Technique {
     // Pre-count: the opaque pass, the count pass and the scan, once, to size the array exactly.
     resize_fragments(gpu, 1);
     s.run_frame(gpu, [&](FrameRecorder& frame) {
-      frame.read_back(counters_, readback_);
+      frame.read_back(counters_);
       record_count_and_scan(frame);
     });
     resize_fragments(gpu, read_counters().total);
   }
 
   void record(FrameRecorder& frame) override {
-    frame.read_back(counters_, readback_);
+    frame.read_back(counters_);
     record_count_and_scan(frame);
     frame.geometry("fill", {.pipeline = &fill_pass_, .set = set_->set()});
     frame.composite("resolve", resolve_, set_->set());
@@ -138,7 +134,7 @@ class PreCalc : public Technique {
                    {.pipeline = &count_, .set = set_->set(), .before = [&](vk::CommandBuffer cmd) {
                       for (const Image* image : {&counts_, &fill_})
                         clear_storage_image(cmd, *image, 0, frag | compute);
-                      clear_counters(cmd, counters_, frag | compute);
+                      clear_counters(cmd, counters_.device, frag | compute);
                     }});
     frame.pass("scan", [&](vk::CommandBuffer cmd) {
       cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *scan_);
@@ -171,14 +167,15 @@ class PreCalc : public Technique {
   }
 
   shaderio::PrecalcCounters read_counters() const {
-    return read_mapped<shaderio::PrecalcCounters>(readback_);
+    return counters_.read<shaderio::PrecalcCounters>();
   }
 
   MemoryLedger* memory_ = nullptr;
   uint32_t pixels_ = 0, blocks_count_ = 0, samples_ = 1;
   uint64_t capacity_ = 0, growths_ = 0;
   Image counts_, fill_;
-  Buffer offsets_, blocks_, fragments_, coverage_, counters_, readback_;
+  Buffer offsets_, blocks_, fragments_, coverage_;
+  Counters counters_;
   std::unique_ptr<DescriptorSet> set_;
   Pipeline count_, scan_, fill_pass_, resolve_;
 };

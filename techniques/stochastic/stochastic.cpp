@@ -20,7 +20,6 @@
 namespace oit {
 namespace {
 
-using Usage = vk::BufferUsageFlagBits;
 using Stage = vk::PipelineStageFlagBits2;
 using Access = vk::AccessFlagBits2;
 constexpr auto kSampled = vk::ImageLayout::eShaderReadOnlyOptimal;
@@ -46,11 +45,7 @@ class Stochastic : public Technique {
     depth_ = s.memory.image(kDepthFormat, s.extent.size(),
                             vk::ImageUsageFlagBits::eDepthStencilAttachment, "stochastic depth", 0,
                             samples_);
-    counters_ = s.memory.buffer(sizeof(shaderio::StochasticCounters),
-                                Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
-                                "counters");
-    readback_ = s.memory.buffer(sizeof(shaderio::StochasticCounters), Usage::eTransferDst,
-                                "counter readback", MemoryUse::kReadback);
+    counters_ = s.memory.counters(sizeof(shaderio::StochasticCounters));
     sampler_ = make_nearest_sampler(gpu);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
     const auto sampled = vk::DescriptorType::eCombinedImageSampler;
@@ -60,7 +55,7 @@ class Stochastic : public Technique {
                  binding(OIT_BINDING_STOCHASTIC_OPAQUE_DEPTH, sampled, frag),
                  binding(OIT_BINDING_STOCHASTIC_ACCUM, sampled, frag),
                  binding(OIT_BINDING_STOCHASTIC_REVEAL, sampled, frag)});
-    set_->write(OIT_BINDING_STOCHASTIC_COUNTERS, counters_);
+    set_->write(OIT_BINDING_STOCHASTIC_COUNTERS, counters_.device);
     write_opaque_depth(*set_, OIT_BINDING_STOCHASTIC_OPAQUE_DEPTH, s.targets);
     set_->write(OIT_BINDING_STOCHASTIC_ACCUM, accum_, kSampled, *sampler_);
     set_->write(OIT_BINDING_STOCHASTIC_REVEAL, reveal_, kSampled, *sampler_);
@@ -104,7 +99,7 @@ class Stochastic : public Technique {
   }
 
   void record(FrameRecorder& frame) override {
-    frame.read_back(counters_, readback_);
+    frame.read_back(counters_);
     const ColorTarget reveal{.image = &reveal_,
                              .load = vk::AttachmentLoadOp::eClear,
                              .clear = vk::ClearColorValue{std::array{1.0f, 1.0f, 1.0f, 1.0f}}};
@@ -112,7 +107,7 @@ class Stochastic : public Technique {
                              .set = set_->set(),
                              .colors = {reveal},
                              .before = [&](vk::CommandBuffer cmd) {
-                               clear_counters(cmd, counters_, Stage::eFragmentShader);
+                               clear_counters(cmd, counters_.device, Stage::eFragmentShader);
                              }});
     const auto draw = [&](vk::CommandBuffer cmd, const Pipeline& p) {
       cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *p);
@@ -151,7 +146,7 @@ class Stochastic : public Technique {
   }
 
   TechniqueStats collect(const Gpu&) override {
-    const auto c = read_mapped<shaderio::StochasticCounters>(readback_);
+    const auto c = counters_.read<shaderio::StochasticCounters>();
     // Every fragment is in the total alpha; its color reaches the image through the samples.
     return {.fragments = fragments_,
             .stored = c.shaded,
@@ -163,7 +158,7 @@ class Stochastic : public Technique {
  private:
   uint32_t samples_ = 4;
   Image reveal_, accum_, depth_;
-  Buffer counters_, readback_;
+  Counters counters_;
   vk::raii::Sampler sampler_{nullptr};
   std::unique_ptr<DescriptorSet> set_;
   Pipeline alpha_, depth_pass_, accumulate_, composite_;

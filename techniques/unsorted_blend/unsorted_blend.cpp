@@ -13,17 +13,12 @@ namespace {
 class UnsortedBlend : public Technique {
  public:
   void allocate(const Gpu& gpu, const TechniqueSetup& s) override {
-    using Usage = vk::BufferUsageFlagBits;
     // Draws straight into the shared targets: its only memory is its counter.
-    counters_ = s.memory.buffer(sizeof(shaderio::BlendCounters),
-                                Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
-                                "counters");
-    readback_ = s.memory.buffer(sizeof(shaderio::BlendCounters), Usage::eTransferDst,
-                                "counter readback", MemoryUse::kReadback);
+    counters_ = s.memory.counters(sizeof(shaderio::BlendCounters));
     set_ = std::make_unique<DescriptorSet>(
         gpu, std::vector{binding(OIT_BINDING_BLEND_COUNTERS, vk::DescriptorType::eStorageBuffer,
                                  vk::ShaderStageFlagBits::eFragment)});
-    set_->write(OIT_BINDING_BLEND_COUNTERS, counters_);
+    set_->write(OIT_BINDING_BLEND_COUNTERS, counters_.device);
     blend_ = make_graphics_pipeline(gpu, {.fragment = "unsorted_blend/blend.frag",
                                           .set_layouts = {s.scene.frame_layout(), set_->layout()},
                                           .color_formats = {kColorFormat},
@@ -35,11 +30,11 @@ class UnsortedBlend : public Technique {
   }
 
   void record(FrameRecorder& frame) override {
-    frame.read_back(counters_, readback_);
+    frame.read_back(counters_);
     frame.pass(
         "blend",
         [&](vk::CommandBuffer cmd) {
-          clear_counters(cmd, counters_, vk::PipelineStageFlagBits2::eFragmentShader);
+          clear_counters(cmd, counters_.device, vk::PipelineStageFlagBits2::eFragmentShader);
           const ColorTarget color{.image = &frame.targets().color};
           begin_rendering(cmd, frame.extent().size(), {&color, 1},
                           DepthTarget{.image = &frame.targets().depth});
@@ -53,7 +48,7 @@ class UnsortedBlend : public Technique {
   }
 
   TechniqueStats collect(const Gpu&) override {
-    const auto c = read_mapped<shaderio::BlendCounters>(readback_);
+    const auto c = counters_.read<shaderio::BlendCounters>();
     // Fixed-function blending composites whatever passes the depth test; the count says so.
     return {.fragments = fragments_,
             .stored = c.composited,
@@ -62,7 +57,7 @@ class UnsortedBlend : public Technique {
   }
 
  private:
-  Buffer counters_, readback_;
+  Counters counters_;
   std::unique_ptr<DescriptorSet> set_;
   Pipeline blend_;
   uint64_t fragments_ = 0;

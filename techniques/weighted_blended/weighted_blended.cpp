@@ -12,7 +12,6 @@
 namespace oit {
 namespace {
 
-using Usage = vk::BufferUsageFlagBits;
 constexpr auto kAccumFormat = vk::Format::eR16G16B16A16Sfloat;
 constexpr auto kSampled = vk::ImageLayout::eShaderReadOnlyOptimal;
 
@@ -30,11 +29,7 @@ class WeightedBlended : public Technique {
     const auto usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
     accum_ = s.memory.image(kAccumFormat, s.extent.size(), usage, "accumulation");
     reveal_ = s.memory.image(reveal_format, s.extent.size(), usage, "revealage");
-    counters_ = s.memory.buffer(sizeof(shaderio::WeightedCounters),
-                                Usage::eStorageBuffer | Usage::eTransferDst | Usage::eTransferSrc,
-                                "counters");
-    readback_ = s.memory.buffer(sizeof(shaderio::WeightedCounters), Usage::eTransferDst,
-                                "counter readback", MemoryUse::kReadback);
+    counters_ = s.memory.counters(sizeof(shaderio::WeightedCounters));
     sampler_ = make_nearest_sampler(gpu);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
     const auto sampled = vk::DescriptorType::eCombinedImageSampler;
@@ -43,7 +38,7 @@ class WeightedBlended : public Technique {
                  binding(OIT_BINDING_WEIGHTED_COUNTERS, vk::DescriptorType::eStorageBuffer, frag),
                  binding(OIT_BINDING_WEIGHTED_ACCUM, sampled, frag),
                  binding(OIT_BINDING_WEIGHTED_REVEAL, sampled, frag)});
-    set_->write(OIT_BINDING_WEIGHTED_COUNTERS, counters_);
+    set_->write(OIT_BINDING_WEIGHTED_COUNTERS, counters_.device);
     set_->write(OIT_BINDING_WEIGHTED_ACCUM, accum_, kSampled, *sampler_);
     set_->write(OIT_BINDING_WEIGHTED_REVEAL, reveal_, kSampled, *sampler_);
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
@@ -66,7 +61,7 @@ class WeightedBlended : public Technique {
   }
 
   void record(FrameRecorder& frame) override {
-    frame.read_back(counters_, readback_);
+    frame.read_back(counters_);
     const auto cleared = [](const Image& image, float value) {
       return ColorTarget{.image = &image,
                          .load = vk::AttachmentLoadOp::eClear,
@@ -76,14 +71,14 @@ class WeightedBlended : public Technique {
                                   .set = set_->set(),
                                   .colors = {cleared(accum_, 0.0f), cleared(reveal_, 1.0f)},
                                   .before = [&](vk::CommandBuffer cmd) {
-                                    clear_counters(cmd, counters_,
+                                    clear_counters(cmd, counters_.device,
                                                    vk::PipelineStageFlagBits2::eFragmentShader);
                                   }});
     frame.composite("composite", composite_, set_->set());
   }
 
   TechniqueStats collect(const Gpu&) override {
-    const auto c = read_mapped<shaderio::WeightedCounters>(readback_);
+    const auto c = counters_.read<shaderio::WeightedCounters>();
     // Every fragment is blended, none stored: its error is the weighting's, not a loss.
     return {.fragments = fragments_,
             .stored = c.composited,
@@ -94,7 +89,7 @@ class WeightedBlended : public Technique {
 
  private:
   Image accum_, reveal_;
-  Buffer counters_, readback_;
+  Counters counters_;
   vk::raii::Sampler sampler_{nullptr};
   std::unique_ptr<DescriptorSet> set_;
   Pipeline accumulate_, composite_;
