@@ -118,7 +118,8 @@ struct TechniqueInfo {
   std::string paper;  // where the method comes from
   TechniqueKind kind = TechniqueKind::kExact;
   // Selectable in suites as "tag:NAME": talk (a row of the talk's table), extra, peeling,
-  // arrays, lists; "reference" marks the technique every image is compared with.
+  // arrays, lists, blended, stochastic, interlock; "reference" marks the technique every image
+  // is compared with.
   std::vector<std::string> tags;
   std::vector<Knob> knobs;
   // The knob setting under which it loses nothing, where one exists (exact techniques).
