@@ -75,6 +75,25 @@ vk::PipelineColorBlendAttachmentState blend_op(vk::BlendOp op, vk::BlendFactor s
   return b;
 }
 
+vk::PipelineColorBlendAttachmentState blend_sum() {
+  return blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eOne, vk::BlendFactor::eOne);
+}
+
+vk::PipelineColorBlendAttachmentState blend_revealage() {
+  return blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eZero, vk::BlendFactor::eOneMinusSrcColor);
+}
+
+ColorTarget cleared(const Image& image, float value) {
+  return {.image = &image,
+          .load = vk::AttachmentLoadOp::eClear,
+          .clear = vk::ClearColorValue{std::array{value, value, value, value}}};
+}
+
+bool color_blendable(const Gpu& gpu, vk::Format format) {
+  const auto features = gpu.physical().getFormatProperties(format).optimalTilingFeatures;
+  return bool(features & vk::FormatFeatureFlagBits::eColorAttachmentBlend);
+}
+
 Pipeline make_graphics_pipeline(const Gpu& gpu, const GraphicsPipelineDesc& d) {
   if (d.blends.size() != d.color_formats.size())
     throw std::logic_error("one blend state per color attachment");

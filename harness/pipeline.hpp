@@ -26,6 +26,12 @@ vk::PipelineColorBlendAttachmentState blend_none();
 // One operation and factor pair for color and alpha alike, e.g. MAX (ONE, ONE) for min-max depth.
 vk::PipelineColorBlendAttachmentState blend_op(vk::BlendOp op, vk::BlendFactor src,
                                                vk::BlendFactor dst);
+// The order-independent sums of the blended methods: dst + src, and dst * (1 - src) (a
+// revealage: the product of every fragment's 1 - alpha, written as src).
+vk::PipelineColorBlendAttachmentState blend_sum();
+vk::PipelineColorBlendAttachmentState blend_revealage();
+// Whether the device blends into this format as an optimally tiled color attachment.
+bool color_blendable(const Gpu& gpu, vk::Format format);
 
 struct GraphicsPipelineDesc {
   std::string vertex =
@@ -87,6 +93,8 @@ struct ColorTarget {
   vk::AttachmentLoadOp load = vk::AttachmentLoadOp::eLoad;
   vk::ClearColorValue clear{};
 };
+// A color target cleared to `value` in every channel when rendering begins.
+ColorTarget cleared(const Image& image, float value = 0.0f);
 struct DepthTarget {
   const Image* image;
   vk::ImageLayout layout = vk::ImageLayout::eDepthAttachmentOptimal;

@@ -12,7 +12,3 @@ layout(std430, set = OIT_SET_TECHNIQUE,
 };
 layout(constant_id = OIT_SPEC_ADAPTIVE_NODES) const uint kNodes = 8;
 const uint kEmpty = 0xFFFFFFFFu;
-
-uint node_index(ivec2 pixel, uint i) {
-  return i * frame.extent.w + uint(pixel.y) * frame.extent.x + uint(pixel.x);
-}

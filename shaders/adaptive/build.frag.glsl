@@ -29,7 +29,7 @@ void main() {
   float before = 1.0;
   bool placed = false;
   for (uint i = 0u; i < kNodes; ++i) {
-    const uvec2 node = nodes[node_index(pixel, i)];
+    const uvec2 node = nodes[layered_index(pixel, i)];
     if (node.x == kEmpty) break;
     if (!placed && z < node.x) {
       depth[n] = z;
@@ -65,7 +65,7 @@ void main() {
   uint out_i = 0u;
   for (uint i = 0u; i < n; ++i) {
     if (i == skip) continue;
-    nodes[node_index(pixel, out_i)] = uvec2(depth[i], floatBitsToUint(t[i]));
+    nodes[layered_index(pixel, out_i)] = uvec2(depth[i], floatBitsToUint(t[i]));
     ++out_i;
   }
   endInvocationInterlockARB();

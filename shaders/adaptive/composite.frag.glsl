@@ -11,7 +11,7 @@ void main() {
   const ivec2 pixel = ivec2(gl_FragCoord.xy);
   float transmittance = 1.0;
   for (uint i = 0u; i < kNodes; ++i) {
-    const uvec2 node = nodes[node_index(pixel, i)];
+    const uvec2 node = nodes[layered_index(pixel, i)];
     if (node.x == kEmpty) break;
     transmittance = uintBitsToFloat(node.y);
   }

@@ -17,7 +17,7 @@ void main() {
   const uint z = floatBitsToUint(gl_FragCoord.z);
   float visibility = 1.0;
   for (uint i = 0u; i < kNodes; ++i) {
-    const uvec2 node = nodes[node_index(pixel, i)];
+    const uvec2 node = nodes[layered_index(pixel, i)];
     if (node.x >= z) break;  // at or behind the fragment (empty nodes too)
     visibility = uintBitsToFloat(node.y);
   }

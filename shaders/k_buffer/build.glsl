@@ -21,7 +21,7 @@ void main() {
   const uint color = packUnorm4x8(shade(in_normal, in_world));
   uint64_t value = (uint64_t(floatBitsToUint(gl_FragCoord.z)) << 32) | uint64_t(color);
   for (uint i = 0u; i < kSlots && value != kEmpty; ++i) {
-    const uint64_t old = atomicMin(slots[slot_index(pixel, i)], value);
+    const uint64_t old = atomicMin(slots[layered_index(pixel, i)], value);
     value = max(old, value);  // the farther of the two goes on; empty ends the walk
   }
   const bool displaced = value != kEmpty;

@@ -13,7 +13,3 @@ layout(std430, set = OIT_SET_TECHNIQUE,
 layout(constant_id = OIT_SPEC_KBUFFER_K) const uint kSlots = 8;
 
 const uint64_t kEmpty = 0xFFFFFFFFFFFFFFFFul;
-
-uint slot_index(ivec2 pixel, uint i) {
-  return i * frame.extent.w + uint(pixel.y) * frame.extent.x + uint(pixel.x);
-}

@@ -28,7 +28,7 @@ void main() {
   bool merged = false;
   beginInvocationInterlockARB();
   for (uint i = 0u; i < kLayers; ++i) {
-    const uint at = layer_index(pixel, i);
+    const uint at = layered_index(pixel, i);
     const uvec2 layer = layers[at];
     if (layer.y == kEmpty) {  // the first free layer: the walk ends
       layers[at] = carry;
@@ -41,7 +41,7 @@ void main() {
     }
   }
   if (carry.y != kEmpty) {  // k full layers and one more: the farthest two become one
-    const uint last = layer_index(pixel, kLayers - 1u);
+    const uint last = layered_index(pixel, kLayers - 1u);
     layers[last] = merge(layers[last], carry);
     merged = true;
   }

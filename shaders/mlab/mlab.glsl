@@ -12,7 +12,3 @@ layout(std430, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_MLAB_COUNTERS) buf
 };
 layout(constant_id = OIT_SPEC_MLAB_LAYERS) const uint kLayers = 4;
 const uint kEmpty = 0xFFFFFFFFu;
-
-uint layer_index(ivec2 pixel, uint i) {
-  return i * frame.extent.w + uint(pixel.y) * frame.extent.x + uint(pixel.x);
-}

@@ -14,7 +14,7 @@ void main() {
   float transmittance = 1.0;
   uint composited = 0u;
   for (uint i = 0u; i < kLayers; ++i) {
-    const uvec2 layer = layers[layer_index(pixel, i)];
+    const uvec2 layer = layers[layered_index(pixel, i)];
     if (layer.y == kEmpty) break;
     const vec4 l = unpackUnorm4x8(layer.x);
     color += transmittance * l.rgb;

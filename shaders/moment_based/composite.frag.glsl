@@ -2,6 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 // Moment-based OIT, composite: the light the resolve pass added, normalized by its summed
 // transmittance-weighted alpha, covering 1 - exp(-b0) of the pixel, over the opaque color.
+#include "common/blended.glsl"
 #include "common/interface.h"
 
 layout(location = 0) out vec4 out_color;
@@ -13,6 +14,5 @@ void main() {
   const float b0 = texelFetch(b0_tex, p, 0).r;
   if (b0 <= 0.0) discard;  // no transparent fragment here
   const vec4 light = texelFetch(light_tex, p, 0);
-  const float coverage = 1.0 - exp(-b0);
-  out_color = vec4(light.rgb / max(light.a, 1e-5), 1.0) * coverage;
+  out_color = average_covering(light, 1.0 - exp(-b0));
 }

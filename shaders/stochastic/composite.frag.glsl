@@ -2,6 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 // Stochastic transparency, composite with alpha correction: the accumulated color averaged over
 // the samples and normalized by its own alpha, covering the exact 1 - product(1 - alpha).
+#include "common/blended.glsl"
 #include "common/interface.h"
 
 layout(location = 0) out vec4 out_color;
@@ -15,5 +16,5 @@ void main() {
   if (revealage >= 1.0) discard;  // no transparent fragment here
   vec4 sum = vec4(0.0);
   for (uint i = 0u; i < kSamples; ++i) sum += texelFetch(accum, p, int(i));
-  out_color = vec4(sum.rgb / max(sum.a, 1e-5), 1.0) * (1.0 - revealage);
+  out_color = average_covering(sum, 1.0 - revealage);
 }

@@ -5,6 +5,7 @@
 // pixel, over the opaque color (premultiplied "over": avg * (1 - r) + dst * r). A pixel whose
 // 16-bit accumulation overflowed to infinity takes the paper's remedy (its color replaced by
 // its weight: white at the right coverage) and is counted.
+#include "common/blended.glsl"
 #include "common/oit.glsl"
 
 layout(location = 0) out vec4 out_color;
@@ -22,6 +23,5 @@ void main() {
   const vec4 accum = texelFetch(accum_tex, p, 0);
   const bool overflow = any(isinf(accum));
   OIT_TALLY(counters.overflow, overflow ? 1u : 0u)
-  const vec3 average = overflow ? vec3(1.0) : accum.rgb / max(accum.a, 1e-5);
-  out_color = vec4(average * (1.0 - revealage), 1.0 - revealage);
+  out_color = overflow ? vec4(1.0 - revealage) : average_covering(accum, 1.0 - revealage);
 }

@@ -52,14 +52,13 @@ class Adaptive : public Technique {
                                           .depth_format = kDepthFormat,
                                           .depth_test = true,
                                           .fragment_constants = constants});
-    resolve_ = make_graphics_pipeline(
-        gpu, {.fragment = "adaptive/resolve.frag",
-              .set_layouts = layouts,
-              .color_formats = {kLightFormat},
-              .blends = {blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eOne, vk::BlendFactor::eOne)},
-              .depth_format = kDepthFormat,
-              .depth_test = true,
-              .fragment_constants = constants});
+    resolve_ = make_graphics_pipeline(gpu, {.fragment = "adaptive/resolve.frag",
+                                            .set_layouts = layouts,
+                                            .color_formats = {kLightFormat},
+                                            .blends = {blend_sum()},
+                                            .depth_format = kDepthFormat,
+                                            .depth_test = true,
+                                            .fragment_constants = constants});
     composite_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
                                               .fragment = "adaptive/composite.frag",
                                               .set_layouts = layouts,
@@ -75,8 +74,8 @@ class Adaptive : public Technique {
       clear_counters(cmd, counters_.device, vk::PipelineStageFlagBits2::eFragmentShader);
     });
     frame.geometry("visibility", {.pipeline = &build_, .set = set_->set()});
-    const ColorTarget light{.image = &light_, .load = vk::AttachmentLoadOp::eClear};
-    frame.geometry("resolve", {.pipeline = &resolve_, .set = set_->set(), .colors = {light}});
+    frame.geometry("resolve",
+                   {.pipeline = &resolve_, .set = set_->set(), .colors = {cleared(light_)}});
     frame.composite("composite", composite_, set_->set());
   }
 

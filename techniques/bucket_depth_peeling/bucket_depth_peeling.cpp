@@ -142,7 +142,7 @@ void BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
 }
 
 void BucketDepthPeeling::record(FrameRecorder& frame) {
-  auto cleared = [](const Image& image, vk::ClearColorValue value) {
+  auto clear_to = [](const Image& image, vk::ClearColorValue value) {
     return ColorTarget{.image = &image, .load = vk::AttachmentLoadOp::eClear, .clear = value};
   };
   // Every geometry pass tests the opaque depth in its shader; their targets end shader-readable.
@@ -157,19 +157,19 @@ void BucketDepthPeeling::record(FrameRecorder& frame) {
   };
   frame.read_back(counters_);
   geometry("bounds", bounds_pass_,
-           {cleared(bounds_, vk::ClearColorValue{std::array{-1.0f, -1.0f, 0.0f, 0.0f}})},
+           {clear_to(bounds_, vk::ClearColorValue{std::array{-1.0f, -1.0f, 0.0f, 0.0f}})},
            [&](vk::CommandBuffer cmd) {
              clear_counters(cmd, counters_.device, Stage::eFragmentShader);
            });
   if (adaptive_) {
     std::vector<ColorTarget> bins;
     for (const Image& h : histogram_)
-      bins.push_back(cleared(h, vk::ClearColorValue{std::array{0u, 0u, 0u, 0u}}));
+      bins.push_back(clear_to(h, vk::ClearColorValue{std::array{0u, 0u, 0u, 0u}}));
     geometry("histogram", histogram_pass_, bins);
   }
   std::vector<ColorTarget> buckets;
   for (const Image& d : depths_)
-    buckets.push_back(cleared(d, vk::ClearColorValue{std::array{0.0f, 0.0f, 0.0f, 0.0f}}));
+    buckets.push_back(clear_to(d, vk::ClearColorValue{std::array{0.0f, 0.0f, 0.0f, 0.0f}}));
   geometry("buckets", capture_pass_, buckets);
   geometry("colors", color_pass_, {}, [&](vk::CommandBuffer cmd) {
     clear_storage_image(cmd, colors_, 0, Stage::eFragmentShader);

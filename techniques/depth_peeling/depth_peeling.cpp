@@ -42,7 +42,7 @@ class DepthPeeling : public Technique {
     const auto color_usage =
         vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
     layer_ = s.memory.image(kColorFormat, s.extent.size(), color_usage, "peeled layer");
-    accumulation_format_ = blendable(gpu, vk::Format::eR32G32B32A32Sfloat)
+    accumulation_format_ = color_blendable(gpu, vk::Format::eR32G32B32A32Sfloat)
                                ? vk::Format::eR32G32B32A32Sfloat
                                : vk::Format::eR16G16B16A16Sfloat;
     accumulation_ =
@@ -122,11 +122,6 @@ class DepthPeeling : public Technique {
   }
 
  private:
-  static bool blendable(const Gpu& gpu, vk::Format f) {
-    const auto features = gpu.physical().getFormatProperties(f).optimalTilingFeatures;
-    return bool(features & vk::FormatFeatureFlagBits::eColorAttachmentBlend);
-  }
-
   // Clears the counters and the "previous layer" depth to 0 (nothing peeled yet).
   void clear(vk::CommandBuffer cmd) {
     clear_counters(cmd, counters_.device, Stage::eFragmentShader);

@@ -65,9 +65,7 @@ class KBuffer : public Technique {
         .fragment_constants = {{OIT_SPEC_KBUFFER_K, k_}}};
     if (hybrid_) {
       build.color_formats = {kTailFormat, kRevealFormat};
-      build.blends = {
-          blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eOne, vk::BlendFactor::eOne),
-          blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eZero, vk::BlendFactor::eOneMinusSrcColor)};
+      build.blends = {blend_sum(), blend_revealage()};
     }
     build_ = make_graphics_pipeline(gpu, build);
     resolve_ = make_graphics_pipeline(
@@ -87,11 +85,6 @@ class KBuffer : public Technique {
     });
     std::vector<ColorTarget> tail;
     if (hybrid_) {
-      const auto cleared = [](const Image& image, float value) {
-        return ColorTarget{.image = &image,
-                           .load = vk::AttachmentLoadOp::eClear,
-                           .clear = vk::ClearColorValue{std::array{value, value, value, value}}};
-      };
       tail = {cleared(tail_, 0.0f), cleared(reveal_, 1.0f)};
     }
     frame.geometry("build", {.pipeline = &build_, .set = set_->set(), .colors = tail});

@@ -52,7 +52,7 @@ class MomentBased : public Technique {
     if (six) set_->write(OIT_BINDING_MOMENTS_HIGH, high_, kSampled, *sampler_);
 
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
-    const auto add = blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eOne, vk::BlendFactor::eOne);
+    const auto add = blend_sum();
     GraphicsPipelineDesc generate{
         .fragment = six ? "moment_based/generate6.frag" : "moment_based/generate4.frag",
         .set_layouts = layouts,
@@ -85,9 +85,6 @@ class MomentBased : public Technique {
 
   void record(FrameRecorder& frame) override {
     frame.read_back(counters_);
-    const auto cleared = [](const Image& image) {
-      return ColorTarget{.image = &image, .load = vk::AttachmentLoadOp::eClear};
-    };
     std::vector<ColorTarget> moments{cleared(b0_), cleared(low_)};
     if (moments_ == 6) moments.push_back(cleared(high_));
     frame.geometry("moments", {.pipeline = &generate_,

@@ -63,15 +63,13 @@ class Stochastic : public Technique {
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
     const SpecConstants constants{{OIT_SPEC_STOCHASTIC_SAMPLES, samples_},
                                   {OIT_SPEC_STOCHASTIC_STRATIFIED, stratified}};
-    alpha_ =
-        make_graphics_pipeline(gpu, {.fragment = "stochastic/alpha.frag",
-                                     .set_layouts = layouts,
-                                     .color_formats = {kRevealFormat},
-                                     .blends = {blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eZero,
-                                                         vk::BlendFactor::eOneMinusSrcColor)},
-                                     .depth_format = kDepthFormat,
-                                     .depth_test = true,
-                                     .fragment_constants = constants});
+    alpha_ = make_graphics_pipeline(gpu, {.fragment = "stochastic/alpha.frag",
+                                          .set_layouts = layouts,
+                                          .color_formats = {kRevealFormat},
+                                          .blends = {blend_revealage()},
+                                          .depth_format = kDepthFormat,
+                                          .depth_test = true,
+                                          .fragment_constants = constants});
     depth_pass_ = make_graphics_pipeline(gpu, {.fragment = "stochastic/depth.frag",
                                                .set_layouts = layouts,
                                                .depth_format = kDepthFormat,
@@ -79,16 +77,15 @@ class Stochastic : public Technique {
                                                .depth_write = true,
                                                .fragment_constants = constants,
                                                .samples = samples_});
-    accumulate_ = make_graphics_pipeline(
-        gpu, {.fragment = "stochastic/accumulate.frag",
-              .set_layouts = layouts,
-              .color_formats = {kAccumFormat},
-              .blends = {blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eOne, vk::BlendFactor::eOne)},
-              .depth_format = kDepthFormat,
-              .depth_test = true,
-              .depth_compare = vk::CompareOp::eLessOrEqual,
-              .fragment_constants = constants,
-              .samples = samples_});
+    accumulate_ = make_graphics_pipeline(gpu, {.fragment = "stochastic/accumulate.frag",
+                                               .set_layouts = layouts,
+                                               .color_formats = {kAccumFormat},
+                                               .blends = {blend_sum()},
+                                               .depth_format = kDepthFormat,
+                                               .depth_test = true,
+                                               .depth_compare = vk::CompareOp::eLessOrEqual,
+                                               .fragment_constants = constants,
+                                               .samples = samples_});
     composite_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
                                               .fragment = "stochastic/composite.frag",
                                               .set_layouts = layouts,
@@ -100,12 +97,9 @@ class Stochastic : public Technique {
 
   void record(FrameRecorder& frame) override {
     frame.read_back(counters_);
-    const ColorTarget reveal{.image = &reveal_,
-                             .load = vk::AttachmentLoadOp::eClear,
-                             .clear = vk::ClearColorValue{std::array{1.0f, 1.0f, 1.0f, 1.0f}}};
     frame.geometry("alpha", {.pipeline = &alpha_,
                              .set = set_->set(),
-                             .colors = {reveal},
+                             .colors = {cleared(reveal_, 1.0f)},
                              .before = [&](vk::CommandBuffer cmd) {
                                clear_counters(cmd, counters_.device, Stage::eFragmentShader);
                              }});
@@ -135,7 +129,7 @@ class Stochastic : public Technique {
                     vk::ImageLayout::eColorAttachmentOptimal, Stage::eFragmentShader, {},
                     Stage::eColorAttachmentOutput,
                     Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
-      const ColorTarget accum{.image = &accum_, .load = vk::AttachmentLoadOp::eClear};
+      const ColorTarget accum = cleared(accum_);
       begin_rendering(cmd, frame.extent().size(), {&accum, 1}, DepthTarget{.image = &depth_});
       draw(cmd, accumulate_);
       image_barrier(cmd, accum_, vk::ImageLayout::eColorAttachmentOptimal, kSampled,

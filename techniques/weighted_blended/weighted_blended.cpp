@@ -21,11 +21,9 @@ class WeightedBlended : public Technique {
     require_single_sample(s, "its accumulation targets are single-sampled");
     const vk::Format reveal_format =
         s.knobs.at("r8_revealage") ? vk::Format::eR8Unorm : vk::Format::eR16Unorm;
-    for (vk::Format f : {kAccumFormat, reveal_format}) {
-      const auto features = gpu.physical().getFormatProperties(f).optimalTilingFeatures;
-      if (!(features & vk::FormatFeatureFlagBits::eColorAttachmentBlend))
+    for (vk::Format f : {kAccumFormat, reveal_format})
+      if (!color_blendable(gpu, f))
         throw DeviceError(vk::to_string(f) + " is not a blendable color attachment here");
-    }
     const auto usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
     accum_ = s.memory.image(kAccumFormat, s.extent.size(), usage, "accumulation");
     reveal_ = s.memory.image(reveal_format, s.extent.size(), usage, "revealage");
@@ -46,9 +44,7 @@ class WeightedBlended : public Technique {
         gpu, {.fragment = "weighted_blended/accumulate.frag",
               .set_layouts = layouts,
               .color_formats = {kAccumFormat, reveal_format},
-              .blends = {blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eOne, vk::BlendFactor::eOne),
-                         blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eZero,
-                                  vk::BlendFactor::eOneMinusSrcColor)},
+              .blends = {blend_sum(), blend_revealage()},
               .depth_format = kDepthFormat,
               .depth_test = true,
               .fragment_constants = {{OIT_SPEC_WEIGHT, uint32_t(s.knobs.at("weight"))}}});
@@ -62,11 +58,6 @@ class WeightedBlended : public Technique {
 
   void record(FrameRecorder& frame) override {
     frame.read_back(counters_);
-    const auto cleared = [](const Image& image, float value) {
-      return ColorTarget{.image = &image,
-                         .load = vk::AttachmentLoadOp::eClear,
-                         .clear = vk::ClearColorValue{std::array{value, value, value, value}}};
-    };
     frame.geometry("accumulate", {.pipeline = &accumulate_,
                                   .set = set_->set(),
                                   .colors = {cleared(accum_, 0.0f), cleared(reveal_, 1.0f)},
