@@ -119,7 +119,10 @@ nlohmann::json to_json(const TechniqueInfo& t) {
                      {"sweep", k.sweep}});
   nlohmann::json bounds = nlohmann::json::array();
   for (const ErrorBound& b : t.error_bounds)
-    bounds.push_back({{"scene", b.scene}, {"rmse", b.rmse}, {"over", b.over}});
+    bounds.push_back({{"scene", b.scene},
+                      {"rmse", b.rmse},
+                      {"over", b.over},
+                      {"knobs", knobs_json(t.name, resolve_knobs(t, b.knobs))}});
   return {{"name", t.name},
           {"summary", t.summary},
           {"paper", t.paper},

@@ -122,6 +122,7 @@ std::vector<std::string> select_techniques(const std::string& selector) {
 bool register_technique(TechniqueInfo info) {
   auto& r = registry();
   if (info.lossless) resolve_knobs(info, *info.lossless);  // a registration error fails loudly
+  for (const ErrorBound& b : info.error_bounds) resolve_knobs(info, b.knobs);
   if ((info.kind == TechniqueKind::kApproximate) == info.error_bounds.empty())
     throw std::logic_error(fmt::format(
         "technique '{}': approximate techniques state error bounds, and only they", info.name));

@@ -103,12 +103,14 @@ struct UnsupportedError : DeviceError {
 enum class TechniqueKind { kExact, kApproximate, kBaseline };
 std::string to_string(TechniqueKind kind);
 
-// An approximate technique's stated accuracy on one scene at its default knobs, at the tests'
-// extent (tests/technique_approximate.cpp holds it to this; the report judges stability by it).
+// An approximate technique's stated accuracy on one scene, at its default knobs or those given,
+// at the tests' extent (tests/technique_approximate.cpp holds it to this; the report judges
+// entries of that scene and knobs by it).
 struct ErrorBound {
   std::string scene;  // a scene spec
   double rmse;        // at most
   double over;        // fraction of pixels off by more than 2/255, at most
+  Knobs knobs = {};   // knobs set otherwise than the defaults
 };
 
 // The registration: everything the CLI, suites, reports and tests know of a technique.

@@ -108,11 +108,24 @@ class Row(dict):
         return self.registration.get("kind") == "approximate"
 
     def error_bound(self):
-        """The registration's stated bound for this entry's scene ({"rmse", "over"}), or None."""
+        """The registration's stated bound for this entry's scene and knobs ({"rmse", "over"}),
+        or None. A bound without knobs (files before bounds named them) holds at the defaults."""
         for b in self.registration.get("error_bounds") or []:
-            if isinstance(b, dict) and b.get("scene") == self["scene"]:
+            if not isinstance(b, dict) or b.get("scene") != self["scene"]:
+                continue
+            if b.get("knobs", self.default_knobs()) == self["knobs"]:
                 return b
         return None
+
+    def default_knobs(self):
+        """The registration's knobs at their defaults, as results write them (names for the
+        values that have one)."""
+        out = {}
+        for k in self.registration.get("knobs") or []:
+            names = {v: n for n, v in (k.get("names") or {}).items()}
+            d = k["default"]
+            out[k["name"]] = names[d] if names.get(d, str(d)) != str(d) else d
+        return out
 
     def passes_ms(self):
         """GPU ms per pass in frame order, peel passes summed into one. (Google Benchmark

@@ -15,12 +15,20 @@ class Run:
     context = {"oitbench_techniques": [
         {"name": "weighted-blended", "kind": "approximate",
          "error_bounds": [{"scene": "glass", "rmse": 0.02, "over": 0.2}]},
+        {"name": "moment-based", "kind": "approximate",
+         "knobs": [{"name": "moments", "default": 4, "names": {"4": 4, "8": 8}},
+                   {"name": "basis", "default": 0, "names": {"power": 0, "trigonometric": 1}}],
+         "error_bounds": [
+             {"scene": "glass", "rmse": 0.02, "over": 0.2,
+              "knobs": {"moments": 4, "basis": "power"}},
+             {"scene": "glass", "rmse": 0.05, "over": 0.5,
+              "knobs": {"moments": 8, "basis": "trigonometric"}}]},
         {"name": "linked-list", "kind": "exact", "error_bounds": []}]}
 
 
-def row(technique, scene, frac, rmse):
+def row(technique, scene, frac, rmse, knobs=None):
     r = data.Row({"technique": technique, "scene": scene, "frac_over_2_255": frac,
-                  "rmse": rmse, "knobs": {}})
+                  "rmse": rmse, "knobs": knobs or {}})
     r.run = Run()
     return r
 
@@ -36,6 +44,26 @@ class BoundTest(unittest.TestCase):
 
     def test_no_stated_bound_is_not_judged(self):
         self.assertFalse(tables.fails(row("weighted-blended", "dense", 0.9, 0.5)))
+
+    def test_a_bound_holds_for_its_knobs_only(self):
+        power4 = {"moments": 4, "basis": "power"}
+        trig8 = {"moments": 8, "basis": "trigonometric"}
+        self.assertTrue(tables.fails(row("moment-based", "glass", 0.3, 0.01, power4)))
+        self.assertFalse(tables.fails(row("moment-based", "glass", 0.3, 0.01, trig8)))
+        # Knobs no bound names are not judged.
+        self.assertFalse(tables.fails(row("moment-based", "glass", 0.9, 0.5,
+                                          {"moments": 6, "basis": "power"})))
+
+    def test_a_bound_without_knobs_holds_at_the_defaults(self):
+        r = row("weighted-blended", "glass", 0.25, 0.01, {"weight": 7})
+        r.run.context["oitbench_techniques"][0]["knobs"] = [
+            {"name": "weight", "default": 7, "names": {"constant": 0}}]
+        try:
+            self.assertTrue(tables.fails(r))
+            self.assertFalse(tables.fails(row("weighted-blended", "glass", 0.25, 0.01,
+                                              {"weight": "constant"})))
+        finally:
+            del r.run.context["oitbench_techniques"][0]["knobs"]
 
     def test_cell_says_fails_past_the_bound(self):
         self.assertIn("FAILS", tables.stability_cell(row("weighted-blended", "glass", 0.25, 0.01)))

@@ -12,25 +12,53 @@ layout(location = 1) in vec3 in_world;
 layout(location = 0) out vec4 out_light;
 layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_MOMENTS_B0) uniform sampler2D b0_tex;
 layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_MOMENTS_LOW) uniform sampler2D low_tex;
-#if OIT_MOMENTS == 6
+#if OIT_MOMENTS > 4
 layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_MOMENTS_HIGH) uniform sampler2D high_tex;
 #endif
 // The paper's bias (its supplementary material's values for 32-bit storage) as float bits.
 layout(constant_id = OIT_SPEC_MOMENT_BIAS) const uint kBiasBits = 0x3506AD01u;  // 5e-7
 
-// The Hankel matrix of moments 0..2n-2 is (n x n); n points carry the canonical representation.
+// The Hankel (power) or Toeplitz (trigonometric) matrix is n x n; n points carry the canonical
+// representation.
 const int kN = OIT_MOMENTS / 2 + 1;
 const float kOverestimation = 0.25;  // the share of the fragment's own absorbance in front of it
 
+// The roots of the complex polynomial c0 + c1 t + ... + c_{kN-1} t^(kN-1), by Durand-Kerner's
+// simultaneous iteration from points spread around the unit circle (where trigonometric
+// moments' roots lie; power moments' roots are real and converge from there too).
+void durand_kerner(vec2 c[kN], out vec2 r[kN - 1]) {
+  vec2 a[kN];  // monic
+  [[unroll]] for (int i = 0; i < kN; ++i) a[i] = cdiv(c[i], c[kN - 1]);
+  vec2 start = vec2(1.0, 0.0);
+  [[unroll]] for (int i = 0; i < kN - 1; ++i) {
+    start = cmul(start, vec2(0.4, 0.9));
+    r[i] = start;
+  }
+  for (int it = 0; it < 32; ++it) {
+    [[unroll]] for (int i = 0; i < kN - 1; ++i) {
+      vec2 v = a[kN - 1];  // Horner
+      [[unroll]] for (int k = kN - 2; k >= 0; --k) v = cmul(v, r[i]) + a[k];
+      vec2 den = vec2(1.0, 0.0);
+      [[unroll]] for (int j = 0; j < kN - 1; ++j) if (j != i) den = cmul(den, r[i] - r[j]);
+      if (dot(den, den) > 0.0) r[i] -= cdiv(v, den);
+    }
+  }
+}
+
+#ifdef OIT_TRIGONOMETRIC
+#include "moment_based/trigonometric.glsl"
+#else
 // The paper's bias vectors: the moments of a distribution the estimate is pulled towards.
 #if OIT_MOMENTS == 4
 const float kBiasVector[4] = float[4](0.0, 0.375, 0.0, 0.375);
-#else
+#elif OIT_MOMENTS == 6
 const float kBiasVector[6] = float[6](0.0, 0.48, 0.0, 0.451, 0.0, 0.45);
+#else
+const float kBiasVector[8] = float[8](0.0, 0.75, 0.0, 0.67666667, 0.0, 0.63, 0.0, 0.60030303);
 #endif
 
-// Real roots of c0 + c1 t + c2 t^2 (two) or + c3 t^3 (three; the moment theory guarantees they
-// are real). The cubic by the trigonometric method.
+// Real roots of c0 + c1 t + c2 t^2 (two), + c3 t^3 (three) or + c4 t^4 (four; the moment theory
+// guarantees they are real). The cubic by the trigonometric method, the quartic by Durand-Kerner.
 #if OIT_MOMENTS == 4
 void roots(float c[kN], out float r[kN - 1]) {
   const float p = c[1] / c[2], q = c[0] / c[2];
@@ -38,7 +66,7 @@ void roots(float c[kN], out float r[kN - 1]) {
   r[0] = -0.5 * p - d;
   r[1] = -0.5 * p + d;
 }
-#else
+#elif OIT_MOMENTS == 6
 void roots(float c[kN], out float r[kN - 1]) {
   const float a = c[2] / c[3], b = c[1] / c[3], d = c[0] / c[3];
   // t = s - a/3: s^3 + p s + q = 0
@@ -48,6 +76,13 @@ void roots(float c[kN], out float r[kN - 1]) {
   const float arg = m > 0.0 ? clamp(3.0 * q / (p * m), -1.0, 1.0) : 0.0;
   const float theta = acos(arg) / 3.0;
   for (int k = 0; k < 3; ++k) r[k] = m * cos(theta - 2.0944 * float(k)) - a / 3.0;
+}
+#elif OIT_MOMENTS == 8
+void roots(float c[kN], out float r[kN - 1]) {
+  vec2 cc[kN], z[kN - 1];
+  [[unroll]] for (int i = 0; i < kN; ++i) cc[i] = vec2(c[i], 0.0);
+  durand_kerner(cc, z);
+  [[unroll]] for (int i = 0; i < kN - 1; ++i) r[i] = z[i].x;
 }
 #endif
 
@@ -105,19 +140,39 @@ float transmittance(float b0, float m[OIT_MOMENTS], float z) {
   return clamp(exp(-b0 * absorbance_in_front), 0.0, 1.0);
 }
 
+#endif
+
 void main() {
   const ivec2 p = ivec2(gl_FragCoord.xy);
   const float b0 = texelFetch(b0_tex, p, 0).r;
   const vec4 low = texelFetch(low_tex, p, 0) / b0;
+#if OIT_MOMENTS > 4
+  const vec4 high = texelFetch(high_tex, p, 0) / b0;
+#endif
+#ifdef OIT_TRIGONOMETRIC
+  vec2 m[OIT_MOMENTS / 2];
+  m[0] = low.xy;
+  m[1] = low.zw;
+#if OIT_MOMENTS > 4
+  m[2] = high.xy;
+#endif
+#if OIT_MOMENTS > 6
+  m[3] = high.zw;
+#endif
+#else
   float m[OIT_MOMENTS];
   m[0] = low.x;
   m[1] = low.y;
   m[2] = low.z;
   m[3] = low.w;
-#if OIT_MOMENTS == 6
-  const vec2 high = texelFetch(high_tex, p, 0).rg / b0;
+#if OIT_MOMENTS > 4
   m[4] = high.x;
   m[5] = high.y;
+#endif
+#if OIT_MOMENTS > 6
+  m[6] = high.z;
+  m[7] = high.w;
+#endif
 #endif
   out_light = shade(in_normal, in_world) * transmittance(b0, m, warped_depth());
   OIT_TALLY(counters.composited, 1u)

@@ -1,15 +1,22 @@
-// moment-based: moment-based OIT (Münstermann, Krumpen, Klein and Peters, I3D 2018) with 4 or 6
-// power moments in 32-bit float targets. A first geometry pass adds each fragment's absorbance
-// and its absorbance-weighted powers of depth; a second renders the geometry again and weights
-// each fragment by the transmittance in front of it, estimated from the moments (the bound of
-// the Hamburger moment problem, with the paper's bias and overestimation); a composite
+// moment-based: moment-based OIT (Münstermann, Krumpen, Klein and Peters, I3D 2018) with 4, 6
+// or 8 power moments, or 2, 3 or 4 trigonometric moments, in 32-bit float targets. A first
+// geometry pass adds each fragment's absorbance and its absorbance-weighted moments of depth;
+// a second renders the geometry again and weights each fragment by the transmittance in front
+// of it, estimated from the moments (the bound of the Hamburger or, on the circle, the
+// trigonometric moment problem, with the paper's bias and overestimation); a composite
 // normalizes. Bounded memory, two geometry passes, no sort: approximate, and biased (the
 // estimate errs towards more light from the far layers where moments cannot resolve depth).
 //
 // Where this differs from the paper: depth is the window depth mapped to [-1, 1] (the paper
-// warps the view depth logarithmically between near and far planes); the 16-bit storage, the
-// trigonometric moments and 8 power moments (a quartic per fragment) are not built yet.
+// warps the view depth logarithmically between near and far planes); the roots of the cubic
+// and quartic kernels of 3 and 4 trigonometric and 8 power moments come from Durand-Kerner's
+// iteration, not the paper's closed forms; the 16-bit storage (which the paper builds on
+// rasterizer-ordered views, renormalizing in place) is not built.
+#include <fmt/format.h>
+
 #include <bit>
+#include <cmath>
+#include <numbers>
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
@@ -21,18 +28,48 @@ namespace {
 
 constexpr auto kSampled = vk::ImageLayout::eShaderReadOnlyOptimal;
 constexpr auto kLightFormat = vk::Format::eR16G16B16A16Sfloat;
+constexpr int kTrigonometric = 1;  // the basis knob's value for trigonometric moments
+
+// The paper's moment bias for 32-bit storage (its supplementary material), by real moments kept.
+float moment_bias(int moments, bool trigonometric) {
+  if (trigonometric) return moments == 4 ? 4e-7f : moments == 6 ? 8e-7f : 1.5e-6f;
+  return moments == 4 ? 5e-7f : moments == 6 ? 5e-6f : 5e-5f;
+}
+
+// The shader's circle_to_parameter (trigonometric.glsl), for an angle in [0, 2 pi).
+float circle_to_parameter(float angle) {
+  const float x = std::cos(angle), y = std::sin(angle);
+  float r = std::abs(y) - std::abs(x);
+  r = x < 0 ? 2 - r : r;
+  return y < 0 ? 6 - r : r;
+}
+
+// The paper's wrapping zone of 0.1 pi: depth -1..1 spans the circle but for that angle, and the
+// roots in the zone are weighted by a ramp (its wrapping_zone_parameters y, z and w).
+SpecConstants wrapping_zone() {
+  constexpr float pi = std::numbers::pi_v<float>, angle = 0.1f * pi;
+  constexpr float end = 7.0f;  // circle_to_parameter's largest value
+  const float scale = 1.0f / (end - circle_to_parameter(2.0f * pi - angle));
+  return {{OIT_SPEC_MOMENT_PHASE, std::bit_cast<uint32_t>(pi - 0.5f * angle)},
+          {OIT_SPEC_MOMENT_ZONE_SCALE, std::bit_cast<uint32_t>(scale)},
+          {OIT_SPEC_MOMENT_ZONE_OFFSET, std::bit_cast<uint32_t>(1.0f - end * scale)}};
+}
 
 class MomentBased : public Technique {
  public:
   void allocate(const Gpu& gpu, const TechniqueSetup& s) override {
     require_single_sample(s, "its moment targets are single-sampled");
     moments_ = s.knobs.at("moments");
-    const bool six = moments_ == 6;
+    trigonometric_ = s.knobs.at("basis") == kTrigonometric;
+    const bool high = moments_ > 4;
+    const auto high_format =
+        moments_ == 6 ? vk::Format::eR32G32Sfloat : vk::Format::eR32G32B32A32Sfloat;
     const auto usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
     b0_ = s.memory.image(vk::Format::eR32Sfloat, s.extent.size(), usage, "zeroth moment");
     low_ = s.memory.image(vk::Format::eR32G32B32A32Sfloat, s.extent.size(), usage, "moments 1-4");
-    if (six)
-      high_ = s.memory.image(vk::Format::eR32G32Sfloat, s.extent.size(), usage, "moments 5-6");
+    if (high)
+      high_ = s.memory.image(high_format, s.extent.size(), usage,
+                             fmt::format("moments 5-{}", moments_));
     light_ = s.memory.image(kLightFormat, s.extent.size(), usage, "light");
     counters_ = s.memory.counters(sizeof(shaderio::MomentCounters));
     sampler_ = make_nearest_sampler(gpu);
@@ -43,38 +80,40 @@ class MomentBased : public Technique {
         binding(OIT_BINDING_MOMENTS_B0, sampled, frag),
         binding(OIT_BINDING_MOMENTS_LOW, sampled, frag),
         binding(OIT_BINDING_MOMENTS_LIGHT, sampled, frag)};
-    if (six) bindings.push_back(binding(OIT_BINDING_MOMENTS_HIGH, sampled, frag));
+    if (high) bindings.push_back(binding(OIT_BINDING_MOMENTS_HIGH, sampled, frag));
     set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
     set_->write(OIT_BINDING_MOMENTS_COUNTERS, counters_.device);
     set_->write(OIT_BINDING_MOMENTS_B0, b0_, kSampled, *sampler_);
     set_->write(OIT_BINDING_MOMENTS_LOW, low_, kSampled, *sampler_);
     set_->write(OIT_BINDING_MOMENTS_LIGHT, light_, kSampled, *sampler_);
-    if (six) set_->write(OIT_BINDING_MOMENTS_HIGH, high_, kSampled, *sampler_);
+    if (high) set_->write(OIT_BINDING_MOMENTS_HIGH, high_, kSampled, *sampler_);
 
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
     const auto add = blend_sum();
+    const std::string variant = fmt::format("{}{}", trigonometric_ ? "trig" : "power", moments_);
+    SpecConstants constants = trigonometric_ ? wrapping_zone() : SpecConstants{};
     GraphicsPipelineDesc generate{
-        .fragment = six ? "moment_based/generate6.frag" : "moment_based/generate4.frag",
+        .fragment = "moment_based/generate_" + variant + ".frag",
         .set_layouts = layouts,
         .color_formats = {vk::Format::eR32Sfloat, vk::Format::eR32G32B32A32Sfloat},
         .blends = {add, add},
         .depth_format = kDepthFormat,
-        .depth_test = true};
-    if (six) {
-      generate.color_formats.push_back(vk::Format::eR32G32Sfloat);
+        .depth_test = true,
+        .fragment_constants = constants};
+    if (high) {
+      generate.color_formats.push_back(high_format);
       generate.blends.push_back(add);
     }
     generate_ = make_graphics_pipeline(gpu, generate);
-    // The paper's recommended bias for 32-bit storage (its supplementary material).
-    const float bias = six ? 5e-6f : 5e-7f;
-    resolve_ = make_graphics_pipeline(
-        gpu, {.fragment = six ? "moment_based/resolve6.frag" : "moment_based/resolve4.frag",
-              .set_layouts = layouts,
-              .color_formats = {kLightFormat},
-              .blends = {add},
-              .depth_format = kDepthFormat,
-              .depth_test = true,
-              .fragment_constants = {{OIT_SPEC_MOMENT_BIAS, std::bit_cast<uint32_t>(bias)}}});
+    const float bias = moment_bias(moments_, trigonometric_);
+    constants.push_back({OIT_SPEC_MOMENT_BIAS, std::bit_cast<uint32_t>(bias)});
+    resolve_ = make_graphics_pipeline(gpu, {.fragment = "moment_based/resolve_" + variant + ".frag",
+                                            .set_layouts = layouts,
+                                            .color_formats = {kLightFormat},
+                                            .blends = {add},
+                                            .depth_format = kDepthFormat,
+                                            .depth_test = true,
+                                            .fragment_constants = constants});
     composite_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
                                               .fragment = "moment_based/composite.frag",
                                               .set_layouts = layouts,
@@ -86,7 +125,7 @@ class MomentBased : public Technique {
   void record(FrameRecorder& frame) override {
     frame.read_back(counters_);
     std::vector<ColorTarget> moments{cleared(b0_), cleared(low_)};
-    if (moments_ == 6) moments.push_back(cleared(high_));
+    if (moments_ > 4) moments.push_back(cleared(high_));
     frame.geometry("moments", {.pipeline = &generate_,
                                .set = set_->set(),
                                .colors = moments,
@@ -105,11 +144,14 @@ class MomentBased : public Technique {
             .stored = c.composited,
             .dropped = fragments_ - std::min<uint64_t>(fragments_, c.composited),
             .passes = 2,
-            .counters = {{"moments", uint64_t(moments_)}, {"moment_fragments", c.generated}}};
+            .counters = {{"moments", uint64_t(moments_)},
+                         {"trigonometric", trigonometric_ ? 1u : 0u},
+                         {"moment_fragments", c.generated}}};
   }
 
  private:
   int moments_ = 4;
+  bool trigonometric_ = false;
   Image b0_, low_, high_, light_;
   Counters counters_;
   vk::raii::Sampler sampler_{nullptr};
@@ -123,7 +165,8 @@ class MomentBased : public Technique {
 OIT_REGISTER_TECHNIQUE(
     MomentBased,
     {.name = "moment-based",
-     .summary = "power moments of absorbance over depth, two additive passes, a composite",
+     .summary = "power or trigonometric moments of absorbance over depth, two additive passes, "
+                "a composite",
      .paper = "Münstermann et al. 2018, Moment-Based Order-Independent Transparency",
      .kind = TechniqueKind::kApproximate,
      .tags = {"blended"},
@@ -131,12 +174,20 @@ OIT_REGISTER_TECHNIQUE(
                 4,
                 1,
                 0,
-                "power moments kept per pixel (32-bit floats): 4 (20 bytes a pixel) or 6 (28)",
-                {4, 6},
-                {{"4", 4}, {"6", 6}}}},
+                "real moments kept per pixel beside b0 (32-bit floats): 4 (20 bytes a pixel), 6 "
+                "(28) or 8 (36); trigonometric: 2, 3 or 4 complex moments",
+                {4, 6, 8},
+                {{"4", 4}, {"6", 6}, {"8", 8}}},
+               {"basis",
+                0,
+                1,
+                0,
+                "power (z^k) or trigonometric (exp(i k phase(z))) moments",
+                {0, kTrigonometric},
+                {{"power", 0}, {"trigonometric", kTrigonometric}}}},
      .passes = {"moments", "resolve", "composite"},
-     // Measured on lavapipe at 160x120 with 4 moments (README), as weighted-blended's: 1.3x the
-     // RMSE and the fraction seen plus 1%; one layer is exact (its own absorbance is all there
+     // Measured on lavapipe at 160x120 with 4 power moments (README), as weighted-blended's: 1.3x
+     // the RMSE and the fraction seen plus 1%; one layer is exact (its own absorbance is all there
      // is, and the composite divides it out).
      .error_bounds = {{"layers:n=1", 1e-3, 0.0},
                       {"quads", 0.0084, 0.11},
@@ -152,6 +203,37 @@ OIT_REGISTER_TECHNIQUE(
                       {"clustered", 0.0085, 1},
                       {"particles", 0.012, 0.14},
                       {"foliage", 0.0083, 0.094},
-                      {"glass", 0.013, 0.099}}});
+                      {"glass", 0.013, 0.099},
+                      // The other moment sets, measured the same way on a few scenes each.
+                      {"layers:n=1", 0.001, 0.0, {{"moments", 6}, {"basis", 0}}},
+                      {"layers:n=1", 0.001, 0.0, {{"moments", 8}, {"basis", 0}}},
+                      {"layers:n=1", 0.001, 0.0, {{"moments", 4}, {"basis", kTrigonometric}}},
+                      {"layers:n=1", 0.001, 0.0, {{"moments", 6}, {"basis", kTrigonometric}}},
+                      {"layers:n=1", 0.001, 0.0, {{"moments", 8}, {"basis", kTrigonometric}}},
+                      {"teapot:tess=4", 0.0019, 0.027, {{"moments", 6}, {"basis", 0}}},
+                      {"teapot:tess=4", 0.002, 0.027, {{"moments", 8}, {"basis", 0}}},
+                      {"teapot:tess=4", 0.0018, 0.026, {{"moments", 4}, {"basis", kTrigonometric}}},
+                      {"teapot:tess=4", 0.0018, 0.026, {{"moments", 6}, {"basis", kTrigonometric}}},
+                      {"teapot:tess=4", 0.0018, 0.026, {{"moments", 8}, {"basis", kTrigonometric}}},
+                      {"dragon:res=4", 0.0026, 0.023, {{"moments", 6}, {"basis", 0}}},
+                      {"dragon:res=4", 0.0027, 0.024, {{"moments", 8}, {"basis", 0}}},
+                      {"dragon:res=4", 0.0023, 0.021, {{"moments", 4}, {"basis", kTrigonometric}}},
+                      {"dragon:res=4", 0.0022, 0.02, {{"moments", 6}, {"basis", kTrigonometric}}},
+                      {"dragon:res=4", 0.002, 0.019, {{"moments", 8}, {"basis", kTrigonometric}}},
+                      {"layers:n=64", 0.0095, 1.0, {{"moments", 6}, {"basis", 0}}},
+                      {"layers:n=64", 0.0095, 1.0, {{"moments", 8}, {"basis", 0}}},
+                      {"layers:n=64", 0.026, 1.0, {{"moments", 4}, {"basis", kTrigonometric}}},
+                      {"layers:n=64", 0.0057, 1.0, {{"moments", 6}, {"basis", kTrigonometric}}},
+                      {"layers:n=64", 0.0076, 1.0, {{"moments", 8}, {"basis", kTrigonometric}}},
+                      {"dense", 0.018, 0.058, {{"moments", 6}, {"basis", 0}}},
+                      {"dense", 0.017, 0.057, {{"moments", 8}, {"basis", 0}}},
+                      {"dense", 0.017, 0.055, {{"moments", 4}, {"basis", kTrigonometric}}},
+                      {"dense", 0.014, 0.042, {{"moments", 6}, {"basis", kTrigonometric}}},
+                      {"dense", 0.013, 0.039, {{"moments", 8}, {"basis", kTrigonometric}}},
+                      {"glass", 0.012, 0.077, {{"moments", 6}, {"basis", 0}}},
+                      {"glass", 0.012, 0.078, {{"moments", 8}, {"basis", 0}}},
+                      {"glass", 0.012, 0.078, {{"moments", 4}, {"basis", kTrigonometric}}},
+                      {"glass", 0.0081, 0.072, {{"moments", 6}, {"basis", kTrigonometric}}},
+                      {"glass", 0.0078, 0.068, {{"moments", 8}, {"basis", kTrigonometric}}}}});
 
 }  // namespace oit
