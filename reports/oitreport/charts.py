@@ -106,6 +106,60 @@ def speed_accuracy(runs, out_dir):
     return charts
 
 
+def tail_capacity(runs, out_dir):
+    """Per knobs results file: for each technique with a "tail" knob, RMSE against its capacity
+    (the knob the tail=1 entries sweep), with the excess dropped (tail 0) and blended into the
+    tail (tail 1), one line per scene and tail setting."""
+    charts = []
+    for run in runs:
+        if run.suite != "knobs":
+            continue
+        by_tech = {}
+        for r in run.rows:
+            knobs = r["knobs"] or {}
+            if "tail" in knobs and measured(r) and r.value("rmse") is not None:
+                by_tech.setdefault(r["technique"], []).append(r)
+        for tech, rows in sorted(by_tech.items()):
+            blended = [r for r in rows if r["knobs"]["tail"] == 1]
+            # The capacity: the knob that varies among the tail=1 entries.
+            varying = [k for k in (blended[0]["knobs"] if blended else {})
+                       if k != "tail" and len({str(r["knobs"][k]) for r in blended}) > 1]
+            if len(varying) != 1:
+                continue
+            cap = varying[0]
+            others = {k: v for k, v in blended[0]["knobs"].items() if k not in (cap, "tail")}
+            chart = Chart(f"tail-{run.tag}-{slug(tech)}",
+                          f"Tail blending: {tech}, error against {cap}, {run.device}{of_run(run)}",
+                          "Solid: what does not fit is dropped (tail=0); dashed: it is blended "
+                          "unsorted behind the rest (tail=1). RMSE against the reference, per "
+                          "scene." + from_run(run))
+            fig, ax = plt.subplots(figsize=(7, 4.5))
+            scenes = sorted({r["scene"] for r in rows})
+            col = colors(scenes)
+            for scene in scenes:
+                for tail, style in ((0, "-"), (1, "--")):
+                    pts = sorted((int(r["knobs"][cap]), r.value("rmse")) for r in rows
+                                 if r["scene"] == scene and r["knobs"]["tail"] == tail
+                                 and isinstance(r["knobs"][cap], int)
+                                 and all(r["knobs"].get(k) == v for k, v in others.items()))
+                    if len(pts) < 2:
+                        continue
+                    ax.plot([p[0] for p in pts], [p[1] for p in pts], style, marker="o",
+                            ms=3, color=col[scene], label=f"{scene}, tail={tail}")
+            if not ax.lines:
+                plt.close(fig)
+                continue
+            ax.set_xscale("log", base=2)
+            ax.set_yscale("symlog", linthresh=1e-4)
+            ax.set_ylim(bottom=0)
+            ax.set_xlabel(f"{cap} (log2)")
+            ax.set_ylabel("RMSE against the reference, symlog")
+            ax.legend(fontsize=6, loc="best", ncol=2)
+            fig.suptitle(chart.title, fontsize=9)
+            charts.append(save(fig, out_dir, chart))
+    return charts
+
+
 def mib(n):
     return None if n is None else n / 2**20
 

@@ -29,6 +29,7 @@ def build(runs, out_dir):
         "aa": tables.aa_table(runs),
         "aa_charts": images.aa_edges(runs, out_dir),
         "pareto": charts.speed_accuracy(runs, out_dir),
+        "tail": charts.tail_capacity(runs, out_dir),
         "layers": images.layers(runs, out_dir),
         "scaling": charts.scaling(runs, out_dir),
         "stability": [(f"{r.device}, {provenance.source(r)}", tables.stability_table(r))
@@ -68,6 +69,8 @@ def markdown(s):
             out.append(f"![{c.title}]({c.png})\n\n{c.caption} ([SVG]({c.svg}))\n")
 
     chart_section("Speed against accuracy", s["pareto"], "No `knobs` suite results given.")
+    chart_section("Tail blending against capacity", s["tail"],
+                  "No `knobs` suite results with tail blending given.")
     chart_section("Layers", s["layers"], "No results with `--artifacts` images given.")
     chart_section("Scaling", s["scaling"], "No `scaling` suite results given.")
     out.append("## Stability\n")

@@ -60,7 +60,7 @@ struct ListCounters {
   uint allocated;         // fragments that asked for a node (may exceed capacity)
   uint resolve_overflow;  // fragments the resolve walked past and left out (array_size)
   uint composited;        // fragments the resolve composited: the stored count
-  uint pad0;
+  uint tail_blended;      // tail=1: fragments past the capacity, blended into the tail
 };
 
 // The node buffer is reached through its device address (ListParams), not a descriptor: a
@@ -102,10 +102,10 @@ struct FragmentSlot {
   uint depth;
 };
 struct ArrayCounters {
-  uint dropped;     // fragments past a pixel's k slots
-  uint arrived;     // fragments that asked for a slot
-  uint composited;  // fragments the resolve composited: the stored count
-  uint pad0;
+  uint dropped;       // fragments past a pixel's k slots
+  uint arrived;       // fragments that asked for a slot
+  uint composited;    // fragments the resolve composited: the stored count
+  uint tail_blended;  // tail=1: fragments past k, blended into the tail
 };
 #define OIT_BINDING_ARRAY_COUNTS 0  // r32ui: fragments that arrived at each pixel
 #define OIT_BINDING_ARRAY_SLOTS 1   // FragmentSlot[pixels * k], pixel-major
@@ -232,16 +232,18 @@ struct AdaptiveCounters {
   uint pad0;
 };
 
+// ---- Tail blending (techniques/tail.hpp), in the set of the technique that uses it
+// ----------------
+#define OIT_BINDING_TAIL_ACCUM 8   // sampler2D: sum of the tail's premultiplied color
+#define OIT_BINDING_TAIL_REVEAL 9  // sampler2D: product of the tail's (1 - alpha), the revealage
+
 // ---- k-buffer by 64-bit atomics, and hybrid transparency
 // ----------------------------------------- Slot i of pixel p is slots[i * pixels + p]: (depth bits
 // << 32) | packed premultiplied RGBA8, all ones when empty. Insertion by atomic min keeps each
 // pixel's k nearest in ascending order.
 #define OIT_BINDING_KBUFFER_SLOTS 0
 #define OIT_BINDING_KBUFFER_COUNTERS 1  // KBufferCounters
-#define OIT_BINDING_KBUFFER_TAIL_ACCUM \
-  2  // sampler2D, hybrid: sum of the tail's premultiplied color
-#define OIT_BINDING_KBUFFER_TAIL_REVEAL 3  // sampler2D, hybrid: product of the tail's (1 - alpha)
-#define OIT_SPEC_KBUFFER_K 0               // slots per pixel
+#define OIT_SPEC_KBUFFER_K 0            // slots per pixel
 struct KBufferCounters {
   uint arrived;     // fragments the build pass shaded
   uint displaced;   // fragments pushed out of (or never into) a full pixel

@@ -4,6 +4,11 @@
 // front beside the slot.
 #include "common/shading.glsl"
 #include "freepipe/freepipe.glsl"
+#ifdef OIT_TAIL
+#define OIT_TAIL_BUILD
+#include "common/oit.glsl"
+#include "common/tail.glsl"
+#endif
 #ifdef OIT_MSAA
 #include "common/msaa.glsl"
 #endif
@@ -19,9 +24,15 @@ void main() {
   if (mask == 0u) return;  // every sample hidden
 #endif
   const uint slot = imageAtomicAdd(counts, pixel, 1u);
+  const uint color = packUnorm4x8(shade(in_normal, in_world));
+#ifdef OIT_TAIL
+  // tail=1: past k the fragment goes to the tail (its color as a slot would hold it), counted.
+  const bool fits = slot < kSlots;
+  tail_blend(fits ? vec4(0.0) : unpackUnorm4x8(color));
+  OIT_TALLY(counters.tail_blended, fits ? 0u : 1u)
+#endif
   if (slot >= kSlots) return;
-  slots[first_slot(pixel) + slot] =
-      FragmentSlot(packUnorm4x8(shade(in_normal, in_world)), floatBitsToUint(gl_FragCoord.z));
+  slots[first_slot(pixel) + slot] = FragmentSlot(color, floatBitsToUint(gl_FragCoord.z));
 #ifdef OIT_MSAA
   coverage[first_slot(pixel) + slot] = mask;
 #endif

@@ -7,6 +7,9 @@
 #include "common/oit.glsl"
 #endif
 #include "freepipe/freepipe.glsl"
+#ifdef OIT_TAIL
+#include "common/tail.glsl"  // tail=1: what did not fit the k slots, behind them
+#endif
 
 layout(location = 0) out vec4 out_color;
 
@@ -27,5 +30,8 @@ void main() {
   OIT_TALLY(counters.arrived, oit_tallies() ? arrived : 0u)
   OIT_TALLY(counters.dropped, oit_tallies() ? arrived - stored : 0u)
   OIT_TALLY(counters.composited, oit_tallies() ? composited : 0u)
+#ifdef OIT_TAIL
+  acc = with_tail(acc, pixel);
+#endif
   out_color = oit_output(acc);
 }

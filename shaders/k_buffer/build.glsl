@@ -7,14 +7,14 @@
 #include "common/oit.glsl"
 #include "common/shading.glsl"
 #include "k_buffer/k_buffer.glsl"
+#ifdef OIT_KBUFFER_TAIL
+#define OIT_TAIL_BUILD
+#include "common/tail.glsl"
+#endif
 
 layout(early_fragment_tests) in;
 layout(location = 0) in vec3 in_normal;
 layout(location = 1) in vec3 in_world;
-#ifdef OIT_KBUFFER_TAIL
-layout(location = 0) out vec4 out_tail_accum;
-layout(location = 1) out vec4 out_tail_reveal;
-#endif
 
 void main() {
   const ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -26,9 +26,7 @@ void main() {
   }
   const bool displaced = value != kEmpty;
 #ifdef OIT_KBUFFER_TAIL
-  const vec4 c = displaced ? unpackUnorm4x8(uint(value)) : vec4(0.0);  // premultiplied
-  out_tail_accum = c;
-  out_tail_reveal = vec4(c.a);
+  tail_blend(displaced ? unpackUnorm4x8(uint(value)) : vec4(0.0));  // premultiplied
 #endif
   OIT_TALLY(counters.arrived, 1u)
   OIT_TALLY(counters.displaced, displaced ? 1u : 0u)

@@ -1,16 +1,12 @@
 // k-buffer resolve: the slots are already in depth order; composite them front to back until
 // the first empty one, then (hybrid) the tail behind them all: its average color covering
 // 1 - revealage, as weighted blending composites. Premultiplied out, blended "over" the opaque.
-#include "common/blended.glsl"
 #include "common/oit.glsl"
 #include "k_buffer/k_buffer.glsl"
 
 layout(location = 0) out vec4 out_color;
 #ifdef OIT_KBUFFER_TAIL
-layout(set = OIT_SET_TECHNIQUE,
-       binding = OIT_BINDING_KBUFFER_TAIL_ACCUM) uniform sampler2D tail_accum;
-layout(set = OIT_SET_TECHNIQUE,
-       binding = OIT_BINDING_KBUFFER_TAIL_REVEAL) uniform sampler2D tail_reveal;
+#include "common/tail.glsl"
 #endif
 
 void main() {
@@ -24,9 +20,7 @@ void main() {
     ++composited;
   }
 #ifdef OIT_KBUFFER_TAIL
-  const float revealage = texelFetch(tail_reveal, pixel, 0).r;
-  const vec4 sum = texelFetch(tail_accum, pixel, 0);
-  if (revealage < 1.0) acc = composite_front_to_back(acc, average_covering(sum, 1.0 - revealage));
+  acc = with_tail(acc, pixel);
 #endif
   OIT_TALLY(counters.composited, composited)
   out_color = acc;

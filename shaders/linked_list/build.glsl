@@ -4,6 +4,11 @@
 // atomic per subgroup, OIT_AGGREGATED_COUNTER).
 #include "common/shading.glsl"
 #include "linked_list/list.glsl"
+#ifdef OIT_TAIL
+#define OIT_TAIL_BUILD
+#include "common/oit.glsl"
+#include "common/tail.glsl"
+#endif
 
 // The opaque depth test runs before this shader, so hidden fragments never take a node.
 // Multisampled (OIT_MSAA), there is no depth attachment: the shader tests each sample itself
@@ -46,12 +51,22 @@ void main() {
   if (coverage == 0u) return;  // every sample hidden: no node
 #endif
   const uint node = take_node();
+#ifdef OIT_TAIL
+  // tail=1: past the capacity the fragment goes to the tail (its color as a node would hold it),
+  // counted there.
+  const uint color = packUnorm4x8(shade(in_normal, in_world));
+  const bool fits = node < list.capacity;
+  tail_blend(fits ? vec4(0.0) : unpackUnorm4x8(color));
+  OIT_TALLY(counters.tail_blended, fits ? 0u : 1u)
+  if (!fits) return;
+#else
   // The talk's FRAGMENT_LIST_NULL check: past the capacity the fragment is dropped. The drop is
   // counted after the frame as allocated - capacity, so no second atomic is needed here.
   if (node >= list.capacity) {
     return;
   }
   const uint color = packUnorm4x8(shade(in_normal, in_world));
+#endif
   // Note that this is thread-safe: the order in which invocations reach this exchange decides
   // the order of the list; the resolve sorts, so the image does not depend on it.
   const uint next = imageAtomicExchange(heads, ivec2(gl_FragCoord.xy), node);

@@ -8,6 +8,9 @@
 #include "common/oit.glsl"
 #endif
 #include "linked_list/list.glsl"
+#ifdef OIT_TAIL
+#include "common/tail.glsl"  // tail=1: what the build could not store, behind the list
+#endif
 
 // Most fragments composited per pixel (the array_size knob); 0: all of them (the reference).
 layout(constant_id = OIT_SPEC_RESOLVE_ARRAY) const uint kArraySize = 64u;
@@ -42,5 +45,8 @@ void main() {
   // What reached the image: stored. Past the walk's bound a list's tail is never seen, so only
   // this count, not nodes minus overflow, says what was kept.
   OIT_TALLY(counters.composited, oit_tallies() ? composited : 0u)
+#ifdef OIT_TAIL
+  acc = with_tail(acc, ivec2(gl_FragCoord.xy));
+#endif
   out_color = oit_output(acc);
 }

@@ -1,7 +1,8 @@
 // freepipe: FreePipe's fixed per-pixel arrays (Liu, Huang, Liu, Wu; I3D 2010). k slots per pixel
 // and a per-pixel atomic counter; a fragment past k is dropped and counted. Memory is
 // k x 8 bytes x pixels whatever the scene. The paper keeps fragments in arrival order and sorts
-// at the end, as here; it stores (color, depth) per slot, as here, with no next pointer.
+// at the end, as here; it stores (color, depth) per slot, as here, with no next pointer. With
+// tail=1 what finds no slot is blended unsorted behind the sorted slots (techniques/tail.hpp).
 // Multisampled, each slot's coverage goes in a parallel array (+4 bytes per slot).
 #include <fmt/format.h>
 
@@ -11,6 +12,7 @@
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
 #include "techniques/multisample.hpp"
+#include "techniques/tail.hpp"
 #include "techniques/technique.hpp"
 
 namespace oit {
@@ -20,6 +22,8 @@ class FreePipe : public Technique {
  public:
   void allocate(const Gpu& gpu, const TechniqueSetup& s) override {
     k_ = uint32_t(s.knobs.at("k"));
+    tail_ = s.knobs.at("tail") == 1;
+    if (tail_) require_single_sample(s, "tail=1: the tail targets are single-sampled");
     const uint32_t samples = s.extent.samples;
     using Usage = vk::BufferUsageFlagBits;
     counts_ =
@@ -44,8 +48,13 @@ class FreePipe : public Technique {
       bindings.push_back(
           binding(OIT_BINDING_ARRAY_OPAQUE_DEPTH, vk::DescriptorType::eCombinedImageSampler, frag));
     }
+    if (tail_) {
+      tail_targets_.allocate(gpu, s);
+      TailTargets::add_bindings(bindings);
+    }
     set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
     set_->write(OIT_BINDING_ARRAY_COUNTS, counts_, vk::ImageLayout::eGeneral);
+    if (tail_) tail_targets_.write(*set_);
     set_->write(OIT_BINDING_ARRAY_SLOTS, slots_);
     set_->write(OIT_BINDING_ARRAY_COUNTERS, counters_.device);
     if (samples > 1) {
@@ -55,14 +64,18 @@ class FreePipe : public Technique {
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
     const SpecConstants k{{OIT_SPEC_ARRAY_K, k_}, {OIT_SPEC_SAMPLES, samples}};
     // Multisampled: no depth attachment; the build tests each sample (common/msaa.glsl).
-    build_ = make_graphics_pipeline(
-        gpu, {.fragment = samples > 1 ? "freepipe/build_ms.frag" : "freepipe/build.frag",
-              .set_layouts = layouts,
-              .depth_format = samples > 1 ? vk::Format::eUndefined : kDepthFormat,
-              .depth_test = samples == 1,
-              .fragment_constants = k,
-              .samples = samples});
-    const std::string resolve = resolve_shader(gpu, s, "freepipe");
+    GraphicsPipelineDesc build{.fragment = samples > 1 ? "freepipe/build_ms.frag"
+                                           : tail_     ? "freepipe/build_tail.frag"
+                                                       : "freepipe/build.frag",
+                               .set_layouts = layouts,
+                               .depth_format = samples > 1 ? vk::Format::eUndefined : kDepthFormat,
+                               .depth_test = samples == 1,
+                               .fragment_constants = k,
+                               .samples = samples};
+    if (tail_) tail_targets_.add_attachments(build);
+    build_ = make_graphics_pipeline(gpu, build);
+    const std::string resolve =
+        tail_ ? "freepipe/resolve_tail.frag" : resolve_shader(gpu, s, "freepipe");
     resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
                                             .fragment = resolve,
                                             .set_layouts = layouts,
@@ -79,7 +92,10 @@ class FreePipe : public Technique {
       clear_storage_image(cmd, counts_, 0, frag);
       clear_counters(cmd, counters_.device, frag);
     });
-    frame.geometry("build", {.pipeline = &build_, .set = set_->set()});
+    frame.geometry("build",
+                   {.pipeline = &build_,
+                    .set = set_->set(),
+                    .colors = tail_ ? tail_targets_.targets() : std::vector<ColorTarget>{}});
     frame.composite("resolve", resolve_, set_->set());
   }
 
@@ -88,8 +104,9 @@ class FreePipe : public Technique {
     // The resolve reads every pixel's counter, so it tallies arrivals and drops.
     TechniqueStats s;
     s.fragments = c.arrived;
-    s.stored = c.composited;  // what the resolve composited, observed
-    s.dropped = c.arrived - std::min(c.arrived, c.composited);
+    // What the resolve composited and (tail=1) what the build blended into the tail, observed.
+    s.stored = uint64_t(c.composited) + c.tail_blended;
+    s.dropped = c.arrived - std::min<uint64_t>(c.arrived, s.stored);
     s.passes = 1;
     const uint64_t in_slots = c.arrived - std::min(c.arrived, c.dropped);
     s.unneeded_bytes =
@@ -97,12 +114,16 @@ class FreePipe : public Technique {
     if (coverage_.bytes > 0)
       s.unneeded_bytes +=
           coverage_.bytes - std::min<uint64_t>(coverage_.bytes, in_slots * sizeof(uint32_t));
-    s.counters = {{"slots_per_pixel", k_}, {"dropped_past_k", c.dropped}};
+    s.counters = {{"slots_per_pixel", k_},
+                  {"dropped_past_k", c.dropped - std::min(c.dropped, c.tail_blended)},
+                  {"tail_blended", c.tail_blended}};
     return s;
   }
 
  private:
   uint32_t k_ = 16;
+  bool tail_ = false;
+  TailTargets tail_targets_;
   Image counts_;
   Buffer slots_, coverage_;
   Counters counters_;
@@ -123,7 +144,8 @@ OIT_REGISTER_TECHNIQUE(
                           64,
                           "slots per pixel; fragments past k are dropped",
                           {1, 2, 4, 8, 16, 32, 64}},
-                         per_pixel_resolve_knob()},
+                         per_pixel_resolve_knob(),
+                         tail_knob()},
                .lossless = Knobs{{"k", 64}},  // for scenes at most 64 deep
                .passes = {"clear", "build", "resolve"},
                .samples = {1, 2, 4, 8}});

@@ -6,7 +6,8 @@
 //
 // hybrid: hybrid transparency (Maule et al., I3D 2013), the same class with a tail: what the
 // k-buffer displaces is accumulated unsorted (a weight-1 weighted blend into RGBA16F and an R16
-// revealage) and composited behind the k nearest, so nothing is lost but the tail's order.
+// revealage: techniques/tail.hpp) and composited behind the k nearest, so nothing is lost but
+// the tail's order.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -14,15 +15,13 @@
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
 #include "techniques/multisample.hpp"
+#include "techniques/tail.hpp"
 #include "techniques/technique.hpp"
 
 namespace oit {
 namespace {
 
 using Usage = vk::BufferUsageFlagBits;
-constexpr auto kSampled = vk::ImageLayout::eShaderReadOnlyOptimal;
-constexpr auto kTailFormat = vk::Format::eR16G16B16A16Sfloat;
-constexpr auto kRevealFormat = vk::Format::eR16Unorm;
 
 class KBuffer : public Technique {
  public:
@@ -41,21 +40,13 @@ class KBuffer : public Technique {
         binding(OIT_BINDING_KBUFFER_SLOTS, vk::DescriptorType::eStorageBuffer, frag),
         binding(OIT_BINDING_KBUFFER_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)};
     if (hybrid_) {
-      const auto usage =
-          vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
-      tail_ = s.memory.image(kTailFormat, s.extent.size(), usage, "tail accumulation");
-      reveal_ = s.memory.image(kRevealFormat, s.extent.size(), usage, "tail revealage");
-      sampler_ = make_nearest_sampler(gpu);
-      for (uint32_t b : {OIT_BINDING_KBUFFER_TAIL_ACCUM, OIT_BINDING_KBUFFER_TAIL_REVEAL})
-        bindings.push_back(binding(b, vk::DescriptorType::eCombinedImageSampler, frag));
+      tail_.allocate(gpu, s);
+      TailTargets::add_bindings(bindings);
     }
     set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
     set_->write(OIT_BINDING_KBUFFER_SLOTS, slots_);
     set_->write(OIT_BINDING_KBUFFER_COUNTERS, counters_.device);
-    if (hybrid_) {
-      set_->write(OIT_BINDING_KBUFFER_TAIL_ACCUM, tail_, kSampled, *sampler_);
-      set_->write(OIT_BINDING_KBUFFER_TAIL_REVEAL, reveal_, kSampled, *sampler_);
-    }
+    if (hybrid_) tail_.write(*set_);
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
     GraphicsPipelineDesc build{
         .fragment = hybrid_ ? "k_buffer/build_tail.frag" : "k_buffer/build.frag",
@@ -63,10 +54,7 @@ class KBuffer : public Technique {
         .depth_format = kDepthFormat,
         .depth_test = true,
         .fragment_constants = {{OIT_SPEC_KBUFFER_K, k_}}};
-    if (hybrid_) {
-      build.color_formats = {kTailFormat, kRevealFormat};
-      build.blends = {blend_sum(), blend_revealage()};
-    }
+    if (hybrid_) tail_.add_attachments(build);
     build_ = make_graphics_pipeline(gpu, build);
     resolve_ = make_graphics_pipeline(
         gpu, {.vertex = "common/fullscreen.vert",
@@ -83,11 +71,9 @@ class KBuffer : public Technique {
       cmd.fillBuffer(*slots_, 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);  // every slot empty
       clear_counters(cmd, counters_.device, vk::PipelineStageFlagBits2::eFragmentShader);
     });
-    std::vector<ColorTarget> tail;
-    if (hybrid_) {
-      tail = {cleared(tail_, 0.0f), cleared(reveal_, 1.0f)};
-    }
-    frame.geometry("build", {.pipeline = &build_, .set = set_->set(), .colors = tail});
+    frame.geometry("build", {.pipeline = &build_,
+                             .set = set_->set(),
+                             .colors = hybrid_ ? tail_.targets() : std::vector<ColorTarget>{}});
     frame.composite("resolve", resolve_, set_->set());
   }
 
@@ -109,8 +95,7 @@ class KBuffer : public Technique {
   uint32_t k_ = 8;
   Buffer slots_;
   Counters counters_;
-  Image tail_, reveal_;
-  vk::raii::Sampler sampler_{nullptr};
+  TailTargets tail_;
   std::unique_ptr<DescriptorSet> set_;
   Pipeline build_, resolve_;
 };

@@ -50,6 +50,8 @@ void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
                     "the top 8 bits of each node's next)",
                     capacity_, samples, shaderio::kNodeIndexEnd - 1));
   const uint32_t array_size = uint32_t(s.knobs.at("array_size"));  // 0: composite all
+  tail_ = s.knobs.at("tail") == 1;
+  if (tail_) require_single_sample(s, "tail=1: the tail targets are single-sampled");
 
   heads_ = s.memory.image(vk::Format::eR32Uint, s.extent.size(),
                           vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
@@ -68,24 +70,31 @@ void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   if (samples > 1)
     bindings.push_back(
         binding(OIT_BINDING_LIST_OPAQUE_DEPTH, vk::DescriptorType::eCombinedImageSampler, frag));
+  if (tail_) {
+    tail_targets_.allocate(gpu, s);
+    TailTargets::add_bindings(bindings);
+  }
   set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
   set_->write(OIT_BINDING_LIST_HEADS, heads_, vk::ImageLayout::eGeneral);
+  if (tail_) tail_targets_.write(*set_);
   if (samples > 1)  // read by the multisampled build's per-sample depth test
     write_opaque_depth(*set_, OIT_BINDING_LIST_OPAQUE_DEPTH, s.targets);
   set_->write(OIT_BINDING_LIST_PARAMS, params_);
   set_->write(OIT_BINDING_LIST_COUNTERS, counters_.device);
 
   const std::vector layouts{s.scene.frame_layout(), set_->layout()};
-  // Build: tested against the opaque depth, no depth writes, no color attachments at all
-  // (multisampled: no depth attachment either; the shader tests each sample).
-  build_ = make_graphics_pipeline(
-      gpu, {.fragment = build_shader(samples > 1),
-            .set_layouts = layouts,
-            .depth_format = samples > 1 ? vk::Format::eUndefined : kDepthFormat,
-            .depth_test = samples == 1,
-            .fragment_constants = {{OIT_SPEC_SAMPLES, samples}},
-            .samples = samples});
-  const std::string resolve = resolve_shader(gpu, s, "linked_list");
+  // Build: tested against the opaque depth, no depth writes, no color attachments but the
+  // tail's (multisampled: no depth attachment either; the shader tests each sample).
+  GraphicsPipelineDesc build{.fragment = build_shader(samples > 1, tail_),
+                             .set_layouts = layouts,
+                             .depth_format = samples > 1 ? vk::Format::eUndefined : kDepthFormat,
+                             .depth_test = samples == 1,
+                             .fragment_constants = {{OIT_SPEC_SAMPLES, samples}},
+                             .samples = samples};
+  if (tail_) tail_targets_.add_attachments(build);
+  build_ = make_graphics_pipeline(gpu, build);
+  const std::string resolve =
+      tail_ ? "linked_list/resolve_tail.frag" : resolve_shader(gpu, s, "linked_list");
   resolve_ = make_graphics_pipeline(
       gpu,
       {.vertex = "common/fullscreen.vert",
@@ -104,7 +113,9 @@ void LinkedList::record(FrameRecorder& frame) {
     clear_storage_image(cmd, heads_, shaderio::kListEnd, frag);  // every list empty
     clear_counters(cmd, counters_.device, frag);
   });
-  frame.geometry("build", {.pipeline = &build_, .set = set_->set()});
+  frame.geometry("build", {.pipeline = &build_,
+                           .set = set_->set(),
+                           .colors = tail_ ? tail_targets_.targets() : std::vector<ColorTarget>{}});
   frame.composite("resolve", resolve_, set_->set());
 }
 
@@ -113,8 +124,9 @@ TechniqueStats LinkedList::collect(const Gpu& gpu) {
   const uint64_t in_nodes = std::min<uint64_t>(c.allocated, capacity_);
   TechniqueStats s;
   s.fragments = c.allocated;
-  s.stored = c.composited;  // what the resolve composited, observed
-  s.dropped = c.allocated - std::min<uint64_t>(c.allocated, c.composited);
+  // What the resolve composited and (tail=1) what the build blended into the tail, observed.
+  s.stored = uint64_t(c.composited) + c.tail_blended;
+  s.dropped = c.allocated - std::min<uint64_t>(c.allocated, s.stored);
   s.passes = 1;
   if (auto_) {
     // Sized to what the GPU counted, with headroom: grown when the frame overflowed (and then
@@ -134,11 +146,14 @@ TechniqueStats LinkedList::collect(const Gpu& gpu) {
       nodes_.bytes - std::min<uint64_t>(nodes_.bytes, in_nodes * sizeof(shaderio::ListNode));
   // Lost in the resolve: past array_size (counted as the walk left them) or past the walk's
   // bound of kMaxResolveWalk nodes (never seen: the rest of in_nodes - composited).
-  s.counters = {{"node_capacity", capacity_},
-                {"pool_regrowths", regrowths_},
-                {"dropped_node_capacity", c.allocated - in_nodes},
-                {"dropped_resolve_array", c.resolve_overflow},
-                {"dropped_resolve", in_nodes - std::min<uint64_t>(in_nodes, c.composited)}};
+  s.counters = {
+      {"node_capacity", capacity_},
+      {"pool_regrowths", regrowths_},
+      {"dropped_node_capacity",
+       c.allocated - in_nodes - std::min<uint64_t>(c.allocated - in_nodes, c.tail_blended)},
+      {"tail_blended", c.tail_blended},
+      {"dropped_resolve_array", c.resolve_overflow},
+      {"dropped_resolve", in_nodes - std::min<uint64_t>(in_nodes, c.composited)}};
   return s;
 }
 
@@ -159,11 +174,12 @@ std::vector<Knob> linked_list_knobs() {
        int(shaderio::kMaxResolveArray),
        "most fragments the resolve composites per pixel; 0 = all (reference mode)",
        {1, 2, 4, 8, 16}},
-      per_pixel_resolve_knob()};
+      per_pixel_resolve_knob(),
+      tail_knob()};
 }
 
 Knobs linked_list_lossless() {
-  return {{"nodes_per_pixel", 0}, {"node_capacity", 0}, {"array_size", 0}};
+  return {{"nodes_per_pixel", 0}, {"node_capacity", 0}, {"array_size", 0}, {"tail", 0}};
 }
 
 OIT_REGISTER_TECHNIQUE(

@@ -1,14 +1,16 @@
 // linked-list: the talk's per-pixel linked lists (McKee, AMD 2011). A head-pointer image cleared
 // to end-of-list, a node buffer of {color, depth, next}, one global atomic counter; a resolve
 // that walks, sorts and composites each pixel's list. With nodes_per_pixel=0 and array_size=0 it
-// is oitbench's reference: sized from the exact fragment count, nothing dropped.
+// is oitbench's reference: sized from the exact fragment count, nothing dropped. With tail=1
+// what finds no node is blended unsorted behind the list (techniques/tail.hpp).
 #pragma once
 
+#include "techniques/tail.hpp"
 #include "techniques/technique.hpp"
 
 namespace oit {
 
-// The knobs of the list family: node capacity and the resolve's per-pixel limit.
+// The knobs of the list family: node capacity, the resolve's per-pixel limit, tail blending.
 std::vector<Knob> linked_list_knobs();
 // nodes_per_pixel=auto: the pool follows the GPU's count of the last frame.
 inline constexpr int kAutoNodes = -1;
@@ -23,15 +25,18 @@ class LinkedList : public Technique {
 
  protected:
   // The build shader; linked-list-aggregated swaps in its subgroup-aggregated counter.
-  virtual std::string build_shader(bool multisampled) const {
-    return multisampled ? "linked_list/build_ms.frag" : "linked_list/build.frag";
+  virtual std::string build_shader(bool multisampled, bool tail) const {
+    return multisampled ? "linked_list/build_ms.frag"
+           : tail       ? "linked_list/build_tail.frag"
+                        : "linked_list/build.frag";
   }
   virtual void check_device(const Gpu&) const {}
 
  private:
   void make_nodes();  // the node pool at capacity_, and its address in the params
   MemoryLedger* memory_ = nullptr;
-  bool auto_ = false;
+  bool auto_ = false, tail_ = false;
+  TailTargets tail_targets_;
   uint64_t max_capacity_ = 0, regrowths_ = 0;
   Image heads_;
   Buffer nodes_, params_;

@@ -11,8 +11,9 @@ namespace {
 
 class LinkedListAggregated : public LinkedList {
  protected:
-  std::string build_shader(bool multisampled) const override {
+  std::string build_shader(bool multisampled, bool tail) const override {
     return multisampled ? "linked_list/build_aggregated_ms.frag"
+           : tail       ? "linked_list/build_aggregated_tail.frag"
                         : "linked_list/build_aggregated.frag";
   }
   void check_device(const Gpu& gpu) const override {

@@ -1,0 +1,44 @@
+#include "techniques/tail.hpp"
+
+#include "shaders/common/interface.h"
+
+namespace oit {
+namespace {
+constexpr auto kAccumFormat = vk::Format::eR16G16B16A16Sfloat;
+constexpr auto kRevealFormat = vk::Format::eR16Unorm;
+constexpr auto kSampled = vk::ImageLayout::eShaderReadOnlyOptimal;
+}  // namespace
+
+Knob tail_knob() {
+  return {"tail", 0, 0, 1,
+          "1: what does not fit is blended unsorted behind the rest (tail blending), not dropped"};
+}
+
+void TailTargets::allocate(const Gpu& gpu, const TechniqueSetup& s) {
+  const auto usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
+  accum_ = s.memory.image(kAccumFormat, s.extent.size(), usage, "tail accumulation");
+  reveal_ = s.memory.image(kRevealFormat, s.extent.size(), usage, "tail revealage");
+  sampler_ = make_nearest_sampler(gpu);
+}
+
+void TailTargets::add_bindings(std::vector<vk::DescriptorSetLayoutBinding>& bindings) {
+  for (uint32_t b : {OIT_BINDING_TAIL_ACCUM, OIT_BINDING_TAIL_REVEAL})
+    bindings.push_back(
+        binding(b, vk::DescriptorType::eCombinedImageSampler, vk::ShaderStageFlagBits::eFragment));
+}
+
+void TailTargets::write(DescriptorSet& set) const {
+  set.write(OIT_BINDING_TAIL_ACCUM, accum_, kSampled, *sampler_);
+  set.write(OIT_BINDING_TAIL_REVEAL, reveal_, kSampled, *sampler_);
+}
+
+void TailTargets::add_attachments(GraphicsPipelineDesc& build) const {
+  build.color_formats.insert(build.color_formats.end(), {kAccumFormat, kRevealFormat});
+  build.blends.insert(build.blends.end(), {blend_sum(), blend_revealage()});
+}
+
+std::vector<ColorTarget> TailTargets::targets() const {
+  return {cleared(accum_, 0.0f), cleared(reveal_, 1.0f)};
+}
+
+}  // namespace oit
