@@ -8,7 +8,7 @@ packages=(
   libopenimageio-dev openimageio-tools   # the tools: Debian's OpenImageIO CMake config needs them
   nlohmann-json3-dev libcli11-dev libfmt-dev libtinygltf-dev
   libbenchmark-dev libbenchmark-tools libgtest-dev
-  libglfw3-dev xvfb xauth                    # the viewer, and its test under Xvfb
+  libglfw3-dev libimgui-dev xvfb xauth      # the viewer (its panel: Dear ImGui), its test under Xvfb
   python3 python3-matplotlib python3-jinja2   # the report (reports/report.py)
   chromium                                   # tests open report.html headless
   clang-format flake8                        # scripts/lint.sh: the format and lint checks

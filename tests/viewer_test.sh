@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# oitbench-view under Xvfb on lavapipe: its screenshot after 30 frames matches `oitbench render`
-# of the same view within 1/255, and cycling through every technique with validation on ends
-# with no validation message (none at exit: nothing leaked). Usage: viewer_test.sh VIEW OITBENCH
+# oitbench-view under Xvfb on lavapipe: its screenshot after 30 frames without the panel
+# (--no-overlay) matches `oitbench render` of the same view within 1/255, with the panel it
+# differs, settings made through the panel's controls (--control) render what `oitbench render`
+# does with them, and cycling through every technique with the panel shown and validation on
+# ends with no validation message (none at exit: nothing leaked).
+# Usage: viewer_test.sh VIEW OITBENCH
 set -euo pipefail
 view="$1"
 oitbench="$2"
@@ -9,7 +12,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 xvfb() { xvfb-run -a -s "-screen 0 1280x1024x24" "$@"; }
 
-xvfb "$view" --scene quads --technique linked-list --width 320 --height 240 \
+xvfb "$view" --scene quads --technique linked-list --width 320 --height 240 --no-overlay \
   --screenshot "$work/v.png" --frames 30 --validate 2>"$work/view.log" ||
   { cat "$work/view.log"; exit 1; }
 "$oitbench" render --scene quads --technique linked-list --width 320 --height 240 \
@@ -27,8 +30,47 @@ assert (r[..., :3].max() > 0), "blank render"
 PY
 if grep -q "^validation:" "$work/view.log"; then cat "$work/view.log"; exit 1; fi
 
+# The panel is drawn over the presented image (and so into the screenshot), validation on.
+xvfb "$view" --scene quads --technique linked-list --width 320 --height 240 \
+  --screenshot "$work/p.png" --frames 3 --validate 2>"$work/panel.log" ||
+  { cat "$work/panel.log"; exit 1; }
+if grep -q "^validation:" "$work/panel.log"; then cat "$work/panel.log"; exit 1; fi
+/usr/bin/python3 - "$work/p.png" "$work/v.png" <<'PY'
+import sys
+import numpy as np
+from PIL import Image
+p, v = (np.asarray(Image.open(f).convert("RGBA"), dtype=np.int16) for f in sys.argv[1:])
+changed = float((np.abs(p - v).max(axis=2) > 8).mean())
+print(f"viewer: the panel covers {100 * changed:.1f}% of the window")
+assert 0.02 < changed < 0.95, changed
+PY
+
+# Settings made through the panel's controls: the image is what render makes of them.
+xvfb "$view" --scene quads --technique linked-list --width 320 --height 240 --no-overlay \
+  --control technique=freepipe --control knob:k=2 --control scene=layers:n=8 \
+  --screenshot "$work/c.png" --frames 3 --validate 2>"$work/control.log" ||
+  { cat "$work/control.log"; exit 1; }
+if grep -q "^validation:" "$work/control.log"; then cat "$work/control.log"; exit 1; fi
+"$oitbench" render --scene layers:n=8 --technique freepipe --knob k=2 --width 320 --height 240 \
+  --out "$work/rc.png" >/dev/null
+"$oitbench" render --scene layers:n=8 --technique freepipe --width 320 --height 240 \
+  --out "$work/rd.png" >/dev/null
+/usr/bin/python3 - "$work/c.png" "$work/rc.png" "$work/rd.png" <<'PY'
+import sys
+import numpy as np
+from PIL import Image
+c, r, d = (np.asarray(Image.open(f).convert("RGBA"), dtype=np.int16) for f in sys.argv[1:])
+assert int(np.abs(c - r).max()) <= 1, int(np.abs(c - r).max())
+assert int(np.abs(c - d).max()) > 8, "k=2 must differ from the default k on 8 layers"
+print("viewer: --control technique, knob and scene render what render renders")
+PY
+if "$view" --control knob:nope=1 --frames 1 2>"$work/badcontrol.log"; then
+  echo "FAIL: an unknown knob was accepted"; exit 1
+fi
+grep -q "nope" "$work/badcontrol.log" || { echo "FAIL: no clear error"; cat "$work/badcontrol.log"; exit 1; }
+
 # Multisampled: the resolved image, as render writes it.
-xvfb "$view" --scene teapot --technique linked-list --samples 4 --width 160 --height 120 \
+xvfb "$view" --scene teapot --technique linked-list --samples 4 --width 160 --height 120 --no-overlay \
   --screenshot "$work/v4.png" --frames 3 --validate 2>"$work/view4.log" ||
   { cat "$work/view4.log"; exit 1; }
 "$oitbench" render --scene teapot --technique linked-list --samples 4 --width 160 --height 120 \

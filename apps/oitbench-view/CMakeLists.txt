@@ -1,6 +1,9 @@
-# The interactive viewer: the harness's images in a GLFW window.
+# The interactive viewer: the harness's images in a GLFW window, with a Dear ImGui panel (Debian's
+# libimgui-dev: a static library with the GLFW and Vulkan backends built in).
 find_package(glfw3 3.3 REQUIRED)
-add_executable(oitbench-view main.cpp heatmap.cpp swapchain.cpp)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_executable(oitbench-view main.cpp heatmap.cpp panel.cpp swapchain.cpp)
 target_link_libraries(oitbench-view PRIVATE oit_cli_options oit_run oit_techniques oit_scenes
-                      CLI11::CLI11 glfw)
+                      CLI11::CLI11 glfw PkgConfig::IMGUI Vulkan::Vulkan)
 set_target_properties(oitbench-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,7 +1,8 @@
 // oitbench-view: a window on the harness. Renders a scene with one technique through the same
 // Runner as the suite, shows the final image (or its difference from the reference, or the
 // depth complexity), orbits the camera, flips techniques and scenes, turns knobs, and shows
-// GPU ms per pass, memory, drops and error in the window title twice a second.
+// GPU ms per pass, memory, fragments and error in a panel over the image (panel.hpp) and in
+// the window title, measured twice a second.
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 #include <fmt/format.h>
@@ -10,12 +11,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <iostream>
 #include <memory>
 #include <optional>
 
 #include "apps/cli/options.hpp"
 #include "apps/oitbench-view/heatmap.hpp"
+#include "apps/oitbench-view/panel.hpp"
 #include "apps/oitbench-view/swapchain.hpp"
 #include "harness/run.hpp"
 #include "scenes/catalog.hpp"
@@ -29,11 +32,14 @@ constexpr const char* kKeys = R"(Keys and mouse:
   K                select the next knob      up / down    the selected knob up / down
   D                difference from the reference (heat map; again: the image)
   C                depth complexity (heat map; again: the image)
-  R                reset the camera          Q / escape   quit)";
+  H                hide / show the panel
+  R                reset the camera          Q / escape   quit
+The panel's pickers, sliders and view buttons do what the keys do.)";
 
 std::string glfw_error;
 
-enum class View { kImage, kDifference, kComplexity };
+// The frame clock history the panel plots.
+constexpr size_t kHistory = 120;
 
 struct Orbit {
   Vec3 target;
@@ -63,9 +69,11 @@ struct Options {
   std::string screenshot;
   int frames = 0;
   bool cycle = false;
+  bool no_overlay = false;
+  std::vector<std::string> controls;  // --control settings, applied before the first frame
 };
 
-class Viewer {
+class Viewer : public Controls {
  public:
   Viewer(const Options& o, GLFWwindow* window, const Gpu& gpu)
       : o_(o), window_(window), gpu_(gpu), runner_(gpu) {
@@ -82,10 +90,34 @@ class Viewer {
     });
     glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) {
       auto* v = static_cast<Viewer*>(glfwGetWindowUserPointer(w));
+      if (v->overlay_ && v->overlay_->wants_mouse()) return;
       if (v->orbit_) v->orbit_->distance *= float(std::pow(0.9, dy));
       v->moved_ = true;
     });
+    show_panel_ = !o.no_overlay;
+    for (const std::string& c : o.controls) apply_control(c, techniques_[technique_], *this);
   }
+
+  // Controls: what the panel's widgets (and --control) change.
+  void select_technique(const std::string& name) override {
+    select_technique(index_of(techniques_, name, "technique"));
+  }
+  void select_scene(const std::string& spec) override {
+    if (spec == scene_) return;
+    scene_ = spec;
+    orbit_.reset();
+    dirty_ = true;
+  }
+  void set_knob(const std::string& name, int value) override {
+    const TechniqueInfo& info = find_technique(techniques_[technique_]);
+    Knobs& k = knobs();
+    Knobs next = k;
+    next[name] = value;
+    if (resolve_knobs(info, next) == resolve_knobs(info, k)) return;  // throws on a bad value
+    k = std::move(next);
+    dirty_ = true;
+  }
+  void set_view(View v) override { view_ = v; }
 
   // Returns the process exit code.
   int run() {
@@ -101,8 +133,13 @@ class Viewer {
         continue;
       }
       if (!swapchain_ || swapchain_->extent() != vk::Extent2D{uint32_t(w), uint32_t(h)}) {
+        if (overlay_) overlay_->forget_images();
         swapchain_.reset();  // the old one goes first: one swapchain per surface at a time
         swapchain_ = std::make_unique<Swapchain>(gpu_, vk::Extent2D{uint32_t(w), uint32_t(h)});
+        // The panel is made once, when the first swapchain names the format it draws in.
+        if (!overlay_)
+          overlay_ = std::make_unique<Overlay>(gpu_, window_, swapchain_->format(),
+                                               swapchain_->image_count());
         dirty_ = true;  // a new extent: every buffer of the technique is reallocated
       }
       if (moved_ && orbit_) dirty_ = true;
@@ -111,8 +148,19 @@ class Viewer {
       ++frame;
       ++technique_frames;
       const bool last = o_.frames > 0 && !o_.cycle && frame >= o_.frames;
+      // The panel: built from the last measurement after this frame was rendered and read
+      // back, drawn into the presented image only.
+      Swapchain::Overdraw over;
+      if (show_panel_) {
+        overlay_->build(panel_state(), *this);
+        over = [this](vk::CommandBuffer cmd, vk::Image image, vk::Extent2D e) {
+          overlay_->record(cmd, image, e);
+        };
+      }
       ImageRGBA8 presented;
-      if (!swapchain_->present(shown, last && !o_.screenshot.empty() ? &presented : nullptr)) {
+      if (!swapchain_->present(shown, last && !o_.screenshot.empty() ? &presented : nullptr,
+                               over)) {
+        if (overlay_) overlay_->forget_images();
         swapchain_.reset();
         continue;
       }
@@ -136,6 +184,7 @@ class Viewer {
       }
     }
     session_.reset();
+    overlay_.reset();
     swapchain_.reset();
     gpu_.check_validation();  // main() turns it into an error line and exit 1
     return 0;
@@ -155,9 +204,24 @@ class Viewer {
     return knobs_[t];
   }
 
+  PanelState panel_state() {
+    PanelState p{.technique = techniques_[technique_],
+                 .knobs = resolve_knobs(find_technique(techniques_[technique_]), knobs()),
+                 .view = view_,
+                 .result = last_,
+                 .error = error_,
+                 .gpu_ms = gpu_history_,
+                 .cpu_ms = cpu_history_};
+    p.scene = session_ ? runner_.scene(scene_).name : scene_;
+    return p;
+  }
+
   void open() {
     dirty_ = moved_ = false;
     frames_.clear();
+    last_.reset();
+    gpu_history_.clear();
+    cpu_history_.clear();
     session_.reset();
     complexity_image_ = {};
     error_.clear();
@@ -185,6 +249,10 @@ class Viewer {
     }
     frames_.push_back(session_->render(true));
     if (frames_.size() > 16) frames_.erase(frames_.begin());
+    gpu_history_.push_back(float(frames_.back().gpu_ms()));
+    cpu_history_.push_back(float(frames_.back().cpu_ms));
+    if (gpu_history_.size() > kHistory) gpu_history_.pop_front();
+    if (cpu_history_.size() > kHistory) cpu_history_.pop_front();
     if (view_ == View::kDifference && session_->reference()) {
       view_image_ = difference_heatmap(session_->image(), *session_->reference());
       return view_image_;
@@ -206,13 +274,15 @@ class Viewer {
       int i = 0;
       for (const auto& [name, value] : k)
         parts.push_back(
-            fmt::format("{}{}={}", i++ == knob_ % int(k.size()) ? "*" : "", name, value));
+            fmt::format("{}{}={}", i++ == knob_ % int(k.size()) ? "*" : "", name,
+                        knob_text(find_technique(techniques_[technique_]), name, value)));
       title += " [" + fmt::format("{}", fmt::join(parts, " ")) + "]";
     }
     if (!error_.empty()) {
       title += " | " + error_;
     } else if (session_ && !frames_.empty()) {
       const Result r = session_->finish(frames_);
+      last_ = r;
       std::vector<std::string> passes;
       for (const PassTime& p : r.passes) passes.push_back(fmt::format("{} {:.2f}", p.name, p.ms));
       title += fmt::format(" | {:.2f} ms ({}) | {} | dropped {}", r.gpu_ms, fmt::join(passes, ", "),
@@ -235,8 +305,12 @@ class Viewer {
   }
 
   void on_key(int key, int mods) {
+    if (overlay_ && show_panel_ && overlay_->wants_keyboard()) return;
     const bool shift = mods & GLFW_MOD_SHIFT;
     switch (key) {
+      case GLFW_KEY_H:
+        show_panel_ = !show_panel_;
+        break;
       case GLFW_KEY_T:
         select_technique(technique_ + (shift ? -1 : 1));
         break;
@@ -292,7 +366,9 @@ class Viewer {
   void track_mouse() {
     double x = 0, y = 0;
     glfwGetCursorPos(window_, &x, &y);
-    if (glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && dragging_) {
+    const bool on_panel = overlay_ && show_panel_ && overlay_->wants_mouse();
+    if (glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && dragging_ &&
+        !on_panel) {
       if (x != mouse_x_ || y != mouse_y_) {
         if (!orbit_) orbit_ = Orbit::from(runner_.scene(scene_).camera);
         orbit_->yaw -= float(x - mouse_x_) * 0.01f;
@@ -310,7 +386,11 @@ class Viewer {
   const Gpu& gpu_;
   Runner runner_;
   std::unique_ptr<Swapchain> swapchain_;
+  std::unique_ptr<Overlay> overlay_;
   std::unique_ptr<Runner::Session> session_;
+  std::optional<Result> last_;  // the last measurement, for the panel
+  std::deque<float> gpu_history_, cpu_history_;
+  bool show_panel_ = true;
   std::vector<Runner::Frame> frames_;
   ImageRGBA8 view_image_, complexity_image_;
   std::vector<std::string> scenes_, techniques_;
@@ -322,6 +402,20 @@ class Viewer {
   bool dirty_ = true, moved_ = false, dragging_ = false;
   double mouse_x_ = 0, mouse_y_ = 0;
 };
+
+// Applies the --control settings to a stand-in that only follows the technique, so that an
+// unknown name or value is an error before the window opens.
+void check_controls(const Options& o) {
+  struct Check : Controls {
+    std::string technique;
+    void select_technique(const std::string& name) override { technique = name; }
+    void select_scene(const std::string&) override {}
+    void set_knob(const std::string&, int) override {}
+    void set_view(View) override {}
+  } check;
+  check.technique = o.selection.technique;
+  for (const std::string& c : o.controls) apply_control(c, check.technique, check);
+}
 
 int run(const Options& o) {
   glfwSetErrorCallback([](int, const char* message) { glfw_error = message; });
@@ -376,11 +470,18 @@ int main(int argc, char** argv) {
                  "frames to render, then exit (0: until closed); with --cycle, per technique")
       ->check(CLI::Range(0, 100000));
   app.add_flag("--cycle", o.cycle, "render every technique in turn (from the first), then exit");
+  app.add_flag("--no-overlay", o.no_overlay,
+               "start with the panel hidden (H shows it); screenshots are then the frame alone");
+  app.add_option("--control", o.controls,
+                 "before the first frame, set what a panel widget sets: technique=NAME, "
+                 "scene=SPEC, knob:NAME=VALUE (of the technique then selected), "
+                 "view=image|difference|complexity; repeatable, applied in order");
   oit::cli::add_device_options(app, o.device);
   app.footer(oit::view::kKeys);
   try {
     app.parse(argc, argv);
     if (!o.screenshot.empty() && o.frames == 0) o.frames = 1;
+    oit::view::check_controls(o);  // bad settings are said before a window opens
     return oit::view::run(o);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);

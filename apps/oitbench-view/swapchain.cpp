@@ -15,10 +15,11 @@ using Access = vk::AccessFlagBits2;
 Swapchain::Swapchain(const Gpu& gpu, vk::Extent2D size) : gpu_(gpu) {
   const auto& surface = gpu.surface();
   const auto caps = gpu.physical().getSurfaceCapabilitiesKHR(*surface);
-  const auto usage = vk::ImageUsageFlagBits::eTransferDst | vk::ImageUsageFlagBits::eTransferSrc;
+  const auto usage = vk::ImageUsageFlagBits::eTransferDst | vk::ImageUsageFlagBits::eTransferSrc |
+                     vk::ImageUsageFlagBits::eColorAttachment;
   if ((caps.supportedUsageFlags & usage) != usage)
-    throw DeviceError(
-        fmt::format("{} cannot copy to and from this window's images", gpu.info().name));
+    throw DeviceError(fmt::format(
+        "{} cannot copy to and from this window's images and draw into them", gpu.info().name));
   for (const auto& f : gpu.physical().getSurfaceFormatsKHR(*surface))
     if (f.format == vk::Format::eB8G8R8A8Unorm || f.format == vk::Format::eR8G8B8A8Unorm) {
       format_ = f.format;
@@ -78,7 +79,7 @@ void swizzle_copy(uint8_t* dst, const uint8_t* src, size_t bytes, bool swap_red_
 }
 }  // namespace
 
-bool Swapchain::present(const ImageRGBA8& image, ImageRGBA8* presented) {
+bool Swapchain::present(const ImageRGBA8& image, ImageRGBA8* presented, const Overdraw& over) {
   if (image.width != extent_.width || image.height != extent_.height)
     throw std::logic_error("image and swapchain differ in size");
   uint32_t index = 0;
@@ -116,18 +117,28 @@ bool Swapchain::present(const ImageRGBA8& image, ImageRGBA8* presented) {
           Stage::eCopy, Access::eTransferWrite);
   cmd_.copyBufferToImage(*upload_, target, vk::ImageLayout::eTransferDstOptimal, region);
   vk::ImageLayout layout = vk::ImageLayout::eTransferDstOptimal;
+  // What last wrote the image: the copy, or the panel's draw over it.
+  vk::PipelineStageFlags2 written = Stage::eCopy;
+  vk::AccessFlags2 write = Access::eTransferWrite;
+  if (over) {
+    over(*cmd_, target, extent_);
+    layout = vk::ImageLayout::eColorAttachmentOptimal;
+    written = Stage::eColorAttachmentOutput;
+    write = Access::eColorAttachmentWrite;
+  }
   if (presented) {
-    barrier(layout, vk::ImageLayout::eTransferSrcOptimal, Stage::eCopy, Access::eTransferWrite,
-            Stage::eCopy, Access::eTransferRead);
+    barrier(layout, vk::ImageLayout::eTransferSrcOptimal, written, write, Stage::eCopy,
+            Access::eTransferRead);
     layout = vk::ImageLayout::eTransferSrcOptimal;
     cmd_.copyImageToBuffer(target, layout, *readback_, region);
     memory_barrier(*cmd_, Stage::eCopy, Access::eTransferWrite, Stage::eHost, Access::eHostRead);
   }
-  barrier(layout, vk::ImageLayout::ePresentSrcKHR, Stage::eCopy,
-          presented ? Access::eNone : Access::eTransferWrite, Stage::eNone, {});
+  barrier(layout, vk::ImageLayout::ePresentSrcKHR, presented ? Stage::eCopy : written,
+          presented ? Access::eNone : write, Stage::eNone, {});
   cmd_.end();
   const vk::SemaphoreSubmitInfo wait{.semaphore = *acquired_, .stageMask = Stage::eCopy};
-  const vk::SemaphoreSubmitInfo signal{.semaphore = *rendered_[index], .stageMask = Stage::eCopy};
+  const vk::SemaphoreSubmitInfo signal{.semaphore = *rendered_[index],
+                                       .stageMask = Stage::eAllCommands};
   const vk::CommandBufferSubmitInfo cb{.commandBuffer = *cmd_};
   gpu_.queue().submit2(vk::SubmitInfo2{.waitSemaphoreInfoCount = 1,
                                        .pWaitSemaphoreInfos = &wait,

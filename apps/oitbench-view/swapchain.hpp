@@ -1,7 +1,9 @@
 // The viewer's window surface: a swapchain that shows the harness's images as they are (a
-// UNORM format, no color conversion), and can read back the image it is about to present.
+// UNORM format, no color conversion), with the panel drawn over them, and can read back the
+// image it is about to present.
 #pragma once
 
+#include <functional>
 #include <vector>
 #include <vulkan/vulkan_raii.hpp>
 
@@ -17,9 +19,15 @@ class Swapchain {
   Swapchain(const Gpu& gpu, vk::Extent2D size);
   ~Swapchain();
   vk::Extent2D extent() const { return extent_; }
-  // Copies `image` (of extent()) into the next swapchain image and presents it; with
-  // `presented`, also reads that swapchain image back first. False: out of date, recreate.
-  bool present(const ImageRGBA8& image, ImageRGBA8* presented);
+  vk::Format format() const { return format_; }
+  uint32_t image_count() const { return uint32_t(images_.size()); }
+  // Draws over a swapchain image the frame was copied into (TRANSFER_DST_OPTIMAL), leaving it
+  // COLOR_ATTACHMENT_OPTIMAL: the viewer's panel.
+  using Overdraw = std::function<void(vk::CommandBuffer, vk::Image, vk::Extent2D)>;
+  // Copies `image` (of extent()) into the next swapchain image, draws `over` it where given,
+  // and presents it; with `presented`, also reads that swapchain image back first (the panel
+  // included). False: out of date, recreate.
+  bool present(const ImageRGBA8& image, ImageRGBA8* presented, const Overdraw& over = {});
 
  private:
   const Gpu& gpu_;
