@@ -114,34 +114,34 @@ def tail_capacity(runs, out_dir):
     for run in runs:
         if run.suite != "knobs":
             continue
-        by_tech = {}
+        by_tech = {}  # (row, its knobs with the defaults filled in)
         for r in run.rows:
-            knobs = r["knobs"] or {}
+            knobs = r.full_knobs()
             if "tail" in knobs and measured(r) and r.value("rmse") is not None:
-                by_tech.setdefault(r["technique"], []).append(r)
-        for tech, rows in sorted(by_tech.items()):
-            blended = [r for r in rows if r["knobs"]["tail"] == 1]
+                by_tech.setdefault(r["technique"], []).append((r, knobs))
+        for tech, entries in sorted(by_tech.items()):
+            blended = [k for _, k in entries if k["tail"] == 1]
             # The capacity: the knob that varies among the tail=1 entries.
-            varying = [k for k in (blended[0]["knobs"] if blended else {})
-                       if k != "tail" and len({str(r["knobs"][k]) for r in blended}) > 1]
+            varying = [k for k in (blended[0] if blended else {})
+                       if k != "tail" and len({str(b[k]) for b in blended}) > 1]
             if len(varying) != 1:
                 continue
             cap = varying[0]
-            others = {k: v for k, v in blended[0]["knobs"].items() if k not in (cap, "tail")}
+            others = {k: v for k, v in blended[0].items() if k not in (cap, "tail")}
             chart = Chart(f"tail-{run.tag}-{slug(tech)}",
                           f"Tail blending: {tech}, error against {cap}, {run.device}{of_run(run)}",
                           "Solid: what does not fit is dropped (tail=0); dashed: it is blended "
                           "unsorted behind the rest (tail=1). RMSE against the reference, per "
                           "scene." + from_run(run))
             fig, ax = plt.subplots(figsize=(7, 4.5))
-            scenes = sorted({r["scene"] for r in rows})
+            scenes = sorted({r["scene"] for r, _ in entries})
             col = colors(scenes)
             for scene in scenes:
                 for tail, style in ((0, "-"), (1, "--")):
-                    pts = sorted((int(r["knobs"][cap]), r.value("rmse")) for r in rows
-                                 if r["scene"] == scene and r["knobs"]["tail"] == tail
-                                 and isinstance(r["knobs"][cap], int)
-                                 and all(r["knobs"].get(k) == v for k, v in others.items()))
+                    pts = sorted((k[cap], r.value("rmse")) for r, k in entries
+                                 if r["scene"] == scene and k["tail"] == tail
+                                 and isinstance(k[cap], int) and k[cap] > 0
+                                 and all(k.get(n) == v for n, v in others.items()))
                     if len(pts) < 2:
                         continue
                     ax.plot([p[0] for p in pts], [p[1] for p in pts], style, marker="o",

@@ -109,13 +109,21 @@ class Row(dict):
 
     def error_bound(self):
         """The registration's stated bound for this entry's scene and knobs ({"rmse", "over"}),
-        or None. A bound without knobs (files before bounds named them) holds at the defaults."""
+        or None. A bound without knobs (files before bounds named them) holds at the defaults;
+        both sides are compared with every knob filled in."""
         for b in self.registration.get("error_bounds") or []:
             if not isinstance(b, dict) or b.get("scene") != self["scene"]:
                 continue
-            if b.get("knobs", self.default_knobs()) == self["knobs"]:
+            if self.full_knobs(b.get("knobs") or {}) == self.full_knobs():
                 return b
         return None
+
+    def full_knobs(self, knobs=None):
+        """Every knob of the registration: the defaults, with `knobs` (an entry's, which names
+        only those it sets; this entry's when None) over them."""
+        out = self.default_knobs()
+        out.update(self["knobs"] if knobs is None else knobs)
+        return out
 
     def default_knobs(self):
         """The registration's knobs at their defaults, as results write them (names for the

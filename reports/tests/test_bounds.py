@@ -54,6 +54,12 @@ class BoundTest(unittest.TestCase):
         self.assertFalse(tables.fails(row("moment-based", "glass", 0.9, 0.5,
                                           {"moments": 6, "basis": "power"})))
 
+    def test_an_entry_at_the_defaults_names_no_knobs(self):
+        self.assertTrue(tables.fails(row("moment-based", "glass", 0.3, 0.01, {})))
+        self.assertFalse(tables.fails(row("moment-based", "glass", 0.1, 0.01, {})))
+        self.assertFalse(tables.fails(row("moment-based", "glass", 0.3, 0.01,
+                                          {"moments": 8, "basis": "trigonometric"})))
+
     def test_a_bound_without_knobs_holds_at_the_defaults(self):
         r = row("weighted-blended", "glass", 0.25, 0.01, {"weight": 7})
         r.run.context["oitbench_techniques"][0]["knobs"] = [
