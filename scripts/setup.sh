@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages oitbench needs, and only those that are missing.
+# Installs the Debian 12 packages oitbench needs, and only those that are missing, then the
+# Python packages Debian lacks into build/venv.
 set -euo pipefail
+cd "$(dirname "$0")/.."
 
 packages=(
   cmake ninja-build g++ pkg-config git
@@ -10,6 +12,7 @@ packages=(
   libbenchmark-dev libbenchmark-tools libgtest-dev
   libglfw3-dev libimgui-dev xvfb xauth      # the viewer (its panel: Dear ImGui), its test under Xvfb
   python3 python3-matplotlib python3-jinja2   # the report (reports/report.py)
+  python3-venv python3-pip                   # build/venv: what Debian lacks (FLIP), from PyPI
   chromium                                   # tests open report.html headless
   clang-format flake8                        # scripts/lint.sh: the format and lint checks
 )
@@ -22,10 +25,23 @@ done
 command -v npm >/dev/null || missing+=(npm)
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages and npm are installed"
-  exit 0
+else
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-echo "setup: installing ${missing[*]}"
-sudo=""
-[ "$(id -u)" -eq 0 ] || sudo="sudo"
-$sudo apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+
+# What Debian does not package, pinned, in a virtual environment that sees Debian's own Python
+# packages (matplotlib, jinja2): NVlabs' FLIP for the report's perceptual error. `oitbench
+# report` runs this interpreter when it exists.
+venv=build/venv
+flip=flip-evaluator==1.7
+if ! "$venv/bin/python3" -c "import flip_evaluator, matplotlib, jinja2" 2>/dev/null; then
+  echo "setup: making $venv with $flip"
+  rm -rf "$venv"
+  /usr/bin/python3 -m venv --system-site-packages "$venv"
+  "$venv/bin/pip" install -q --disable-pip-version-check "$flip"
+  "$venv/bin/python3" -c "import flip_evaluator, matplotlib, jinja2"
+fi

@@ -10,10 +10,20 @@ trap 'rm -rf "$work"' EXIT
 "$exe" bench --suite smoke --benchmark_filter='^quads/' --artifacts "$work/quads.artifacts" \
   --benchmark_out="$work/quads.json" --benchmark_out_format=json >/dev/null 2>"$work/log" ||
   { cat "$work/log"; exit 1; }
-/usr/bin/python3 -m unittest discover -s "$src/reports/tests" 2>"$work/log" || { cat "$work/log"; exit 1; }
+# The interpreter `oitbench report` runs: scripts/setup.sh's build/venv (with FLIP), which the
+# tests then require.
+python=/usr/bin/python3
+if [ -x "$src/build/venv/bin/python3" ]; then
+  python="$src/build/venv/bin/python3"
+  export OITBENCH_REQUIRE_FLIP=1
+fi
+"$python" -m unittest discover -s "$src/reports/tests" 2>"$work/log" || { cat "$work/log"; exit 1; }
 "$exe" report "$work/quads.json" "$src"/reports/tests/fixtures/*.json --out "$work/report"
+flipped=()
+[ "${OITBENCH_REQUIRE_FLIP:-0}" = 1 ] && flipped=(gallery/quads-linked_list-160x120.flip.png)
 for f in report.md report.html charts/layers-quads.png charts/layers-quads.svg \
-         gallery/quads-160x120.reference.png gallery/quads-linked_list-160x120.diff.png; do
+         gallery/quads-160x120.reference.png gallery/quads-linked_list-160x120.diff.png \
+         "${flipped[@]}"; do
   [ -s "$work/report/$f" ] || { echo "FAIL: report lacks $f"; ls -R "$work/report"; exit 1; }
 done
 grep -q "^| Linked List | 743 fps (x1.00) |" "$work/report/report.md" ||

@@ -42,9 +42,12 @@ void setup_report(CLI::App& app) {
     if (!std::filesystem::exists(script))
       throw std::runtime_error(
           fmt::format("report script {} not found (set OITBENCH_REPORT_SCRIPT)", script));
-    // Debian's interpreter, where python3-matplotlib and python3-jinja2 are installed.
-    const std::string python =
-        std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    // scripts/setup.sh's virtual environment (Debian's interpreter with Debian's matplotlib and
+    // jinja2, and FLIP from PyPI), else Debian's interpreter (the report says FLIP is missing).
+    const std::string venv = OITBENCH_SOURCE_DIR "/build/venv/bin/python3";
+    const std::string python = std::filesystem::exists(venv)                 ? venv
+                               : std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3"
+                                                                             : "python3";
     std::vector<std::string> args{python, script};
     args.insert(args.end(), o->results.begin(), o->results.end());
     args.insert(args.end(), {"--out", o->out});

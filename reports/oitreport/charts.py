@@ -59,10 +59,11 @@ def spans_decades(values):
 
 def speed_accuracy(runs, out_dir):
     """Per results file and scene: frame time against error, one point per technique and knob
-    value, the Pareto front drawn (fraction of pixels over 2/255, and RMSE). An entry without
-    an error measured is left out (never at error 0), and named in the caption."""
+    value, the Pareto front drawn (fraction of pixels over 2/255, RMSE, and mean FLIP where the
+    file has images). An entry without an error measured is left out (never at error 0), and
+    named in the caption."""
     charts = []
-    axes_keys = (("frac_over_2_255", "pixels off by over 2/255 (fraction)"),
+    base_keys = (("frac_over_2_255", "pixels off by over 2/255 (fraction)"),
                  ("rmse", "RMSE against the reference (0..1)"))
     for run in runs:
         if run.suite != "knobs":
@@ -71,6 +72,9 @@ def speed_accuracy(runs, out_dir):
             rows = [r for r in run.rows if r["scene"] == scene and measured(r)]
             if len(rows) < 2:
                 continue
+            # FLIP, the third axis, where the file has images to compute it from.
+            axes_keys = base_keys + ((("flip", "mean FLIP against the reference (0..1)"),)
+                                     if any(r.value("flip") is not None for r in rows) else ())
             unmeasured = sorted({r.label for r in rows for key, _ in axes_keys
                                  if r.value(key) is None})
             chart = Chart(f"pareto-{run.tag}-{slug(scene)}",
@@ -79,7 +83,7 @@ def speed_accuracy(runs, out_dir):
                           "front (nothing else is both faster and more exact)." +
                           (" Left out, their error not measured: " + ", ".join(unmeasured) + "."
                            if unmeasured else "") + from_run(run))
-            fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))
+            fig, axes = plt.subplots(1, len(axes_keys), figsize=(6 * len(axes_keys), 4.8))
             col = colors({r["technique"] for r in rows})
             for ax, (key, label) in zip(axes, axes_keys):
                 shown = speed_error(rows, key)

@@ -67,6 +67,9 @@ class Row(dict):
     def value(self, key):
         """A measured number, or None where it is missing: the entry failed, or has no such
         counter, or it is not a number. Never a default: missing is not zero."""
+        if key == "flip":  # computed from the artifacts, not a counter
+            from . import perceptual
+            return None if self.failed else perceptual.mean_flip(self)
         v = None if self.failed else self.get(key)
         if isinstance(v, bool) or not isinstance(v, (int, float)) or math.isnan(v):
             return None

@@ -6,6 +6,7 @@ import numpy as np
 from matplotlib.colors import LogNorm
 from PIL import Image
 
+from . import perceptual
 from .charts import METADATA, Chart, from_run, of_run, plt, save
 from .data import TALK_SCENES, slug
 
@@ -51,9 +52,10 @@ def layers(runs, out_dir):
 
 
 def gallery(runs, out_dir):
-    """Per scene of the first run with images: each technique's image and its difference from
-    the reference as a heat map. Returns (the run, [(scene, reference, [(entry, image, diff,
-    max difference)])]), or (None, []) when no run has images."""
+    """Per scene of the first run with images: each technique's image, its difference from the
+    reference as a heat map and its FLIP map (perceptual.py). Returns (the run, [(scene,
+    reference, [(entry, image, diff, max difference, FLIP map or None, mean FLIP or None)])]),
+    or (None, []) when no run has images."""
     for run in runs:
         if not run.artifacts or not run.artifacts["manifest"]["entries"]:
             continue
@@ -77,7 +79,16 @@ def gallery(runs, out_dir):
                 # Fixed scale: 0 black, 16/255 or more white-hot; the same in every heat map.
                 plt.imsave(os.path.join(out_dir, diff_file), np.clip(diff * 255 / 16, 0, 1),
                            cmap="inferno", vmin=0, vmax=1, metadata=METADATA["png"])
-                items.append((name, img_file, diff_file, float(diff.max())))
+                flip_file, flip_mean = None, None
+                row = next((r for r in run.rows if r["name"] == name), None)
+                f = perceptual.flip(row) if row is not None else None
+                if f is not None:
+                    flip_mean, flip_map = f
+                    flip_file = img_file[:-4] + ".flip.png"
+                    Image.fromarray((flip_map[..., :3] * 255).astype(np.uint8)).save(
+                        os.path.join(out_dir, flip_file))
+                items.append((name, img_file, diff_file, float(diff.max()), flip_file,
+                              flip_mean))
             out.append((scene_key, ref_file, items))
         return run, out
     return None, []

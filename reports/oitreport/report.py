@@ -5,7 +5,7 @@ import re
 import jinja2
 import markupsafe
 
-from . import charts, images, provenance, tables
+from . import charts, images, perceptual, provenance, tables
 from .cells import OLDER
 from .data import devices
 
@@ -37,6 +37,7 @@ def build(runs, out_dir):
         "stability_charts": charts.stability(runs, out_dir),
         "passes": charts.per_pass(runs, out_dir),
         "gallery": gallery,
+        "flip_note": perceptual.note(),
         "gallery_source": (f"{gallery_run.device}, {provenance.source(gallery_run)}"
                            if gallery_run else None),
         "entries": [(f"{r.device}, {r.suite} suite, {provenance.source(r)}",
@@ -86,11 +87,14 @@ def markdown(s):
         out.append("No results with `--artifacts` images given.\n")
     else:
         out.append(f"Images from {s['gallery_source']}; beside each, its difference from the "
-                   "reference (heat map, 16/255 or more at full scale).\n")
+                   "reference (heat map, 16/255 or more at full scale) and its FLIP map "
+                   f"(magma). {s['flip_note']}\n")
     for scene, ref, items in s["gallery"]:
         out += [f"### {scene}\n", f"reference (linked list, exact): ![reference]({ref})\n"]
-        out += [f"- `{name}` (max difference {255 * mx:.0f}/255): ![{name}]({img}) "
-                f"![difference]({diff})" for name, img, diff, mx in items]
+        out += [f"- `{name}` (max difference {255 * mx:.0f}/255"
+                + (f", mean FLIP {fmean:.4f}" if fmean is not None else "") + f"): ![{name}]({img}) "
+                f"![difference]({diff})" + (f" ![FLIP]({flip})" if flip else "")
+                for name, img, diff, mx, flip, fmean in items]
         out.append("")
     out.append("## Every entry\n")
     for title, t in s["entries"]:

@@ -290,12 +290,13 @@ def stability_table(run):
 
 def entries_table(run):
     header = ["entry", "GPU ms per pass", "frame ms", "fps", "memory MiB", "B/fragment",
-              "needed B/fragment", "dropped", "unordered", "RMSE", "max error", "pixels > 2/255"]
+              "needed B/fragment", "dropped", "unordered", "RMSE", "max error", "pixels > 2/255",
+              "mean FLIP"]
     rows = []
     for r in sorted(run.rows, key=lambda r: r["name"]):
         if r.failed:
             rows.append([mark(r["name"], r), "failed: " + str(r.get("error_message") or "")] +
-                        [MISSING] * 10)
+                        [MISSING] * 11)
             continue
         passes = ", ".join(f"{k} {v:.2f}" for k, v in r.passes_ms().items()) or MISSING
         v = r.value
@@ -305,5 +306,5 @@ def entries_table(run):
                      num(v("needed_bytes_per_fragment"), ".1f"), num(v("dropped"), ".0f"),
                      num(v("unordered"), ".0f"), num(v("rmse"), ".5f"),
                      num(v("max_error"), ".0f", 255, "/255"),
-                     num(v("frac_over_2_255"), ".3f", 100, "%")])
-    return Table(header, rows, align=["left", "left"] + ["right"] * 10)
+                     num(v("frac_over_2_255"), ".3f", 100, "%"), num(v("flip"), ".4f")])
+    return Table(header, rows, align=["left", "left"] + ["right"] * 11)

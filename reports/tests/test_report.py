@@ -184,7 +184,7 @@ class WholeReportTest(unittest.TestCase):
             # Gallery: the images copied beside the report, the difference measured.
             (scene, ref, items), = s["gallery"]
             self.assertEqual(scene, "teapot/1024x768")
-            diffs = {name: mx for name, _, _, mx in items}
+            diffs = {name: mx for name, _, _, mx, _, _ in items}
             self.assertEqual(diffs["teapot/linked-list/1024x768"], 0.0)
             self.assertAlmostEqual(diffs["teapot/precalc/1024x768"], 100 / 255, places=5)
             # Self-contained: every referenced file exists beside it, nothing from a network.
