@@ -31,6 +31,9 @@ std::string counter_name(std::string s) {
   return s;
 }
 
+// The reshuffled entries' sequence of draw orders: frame i is shuffled with seed kShuffleSeed+i.
+constexpr uint64_t kShuffleSeed = 0x5EED0001;
+
 void set_counters(benchmark::State& state, const Result& r) {
   auto& c = state.counters;
   c["gpu_ms"] = r.gpu_ms;
@@ -264,13 +267,26 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
                 {.scene = e.scene, .technique = e.technique, .knobs = e.knobs, .extent = e.extent});
             for (int i = 0; i < suite.warmup; ++i) session->render(false);
             std::vector<Runner::Frame> frames;
+            std::vector<ImageRGBA8> images;  // reshuffled entries: every frame's image
             for (auto _ : state) {
-              frames.push_back(session->render(false));
+              if (e.reshuffle) {
+                session->reshuffle(kShuffleSeed + frames.size());  // untimed, between frames
+                frames.push_back(session->render(true));
+                images.push_back(session->image());
+              } else {
+                frames.push_back(session->render(false));
+              }
               state.SetIterationTime(frames.back().gpu_ms() * 1e-3);
             }
-            session->render(true);  // read back once, untimed, for the error
+            if (!e.reshuffle) session->render(true);  // read back once, untimed, for the error
             const Result r = session->finish(frames);
             set_counters(state, r);
+            if (e.reshuffle) {
+              const Flicker f = measure_flicker(images);
+              state.counters["flicker_frames"] = double(images.size());
+              state.counters["flicker_fraction"] = f.fraction;
+              state.counters["flicker_max"] = f.max;
+            }
             if (artifacts) artifacts->add(runner, e, r);
           } catch (const std::exception& ex) {
             // The device cannot run it (feature, limit) or the entry is bad: data, and the suite

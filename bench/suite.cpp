@@ -95,6 +95,9 @@ Suite load_suite(const std::string& spec) {
         }
       }
       const auto extents = strings(g, "extents", where);
+      if (g.contains("reshuffle") && !g["reshuffle"].is_boolean())
+        throw std::invalid_argument(fmt::format("{}: \"reshuffle\" is true or false", where));
+      const bool reshuffle = g.value("reshuffle", false);
       std::vector<nlohmann::json> knob_sets{nlohmann::json::object()};
       // "knobs": "sweep": each technique's registered sweep, one knob at a time (its defaults
       // where it registers none).
@@ -147,7 +150,8 @@ Suite load_suite(const std::string& spec) {
           throw std::invalid_argument(fmt::format("{}: unknown scene '{}'", where, s));
         for (const auto& e : extents)
           for (const auto& t : techniques)
-            for (const Knobs& k : sets[t]) suite.entries.push_back({s, t, k, parse_extent(e)});
+            for (const Knobs& k : sets[t])
+              suite.entries.push_back({s, t, k, parse_extent(e), reshuffle});
       }
     }
   } catch (const nlohmann::json::exception& e) {

@@ -14,6 +14,9 @@ struct BenchEntry {
   std::string scene, technique;
   Knobs knobs;  // as the suite gives them; the rest take their defaults
   Extent extent;
+  // Every timed frame in another submission order (Session::reshuffle, untimed, before it),
+  // each read back: the entry measures flicker (its group's "reshuffle": true).
+  bool reshuffle = false;
   // scene/technique[/knob:value...]/WIDTHxHEIGHT, e.g. teapot/freepipe/k:8/1024x768
   std::string name() const;
 };

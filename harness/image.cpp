@@ -74,6 +74,34 @@ ImageRGBA8 read_image(const std::string& path) {
   return img;
 }
 
+Flicker measure_flicker(const std::vector<ImageRGBA8>& frames) {
+  Flicker f;
+  if (frames.empty()) return f;
+  const ImageRGBA8& first = frames.front();
+  for (const ImageRGBA8& im : frames)
+    if (im.width != first.width || im.height != first.height)
+      throw std::invalid_argument("flicker: frames differ in size");
+  const size_t pixels = size_t(first.width) * first.height;
+  int widest = 0;
+  for (size_t p = 0; p < pixels; ++p) {
+    int span = 0;
+    for (int c = 0; c < 4; ++c) {
+      uint8_t lo = 255, hi = 0;
+      for (const ImageRGBA8& im : frames) {
+        const uint8_t v = im.pixels[4 * p + c];
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+      span = std::max(span, int(hi) - int(lo));
+    }
+    f.pixels += span > 0;
+    widest = std::max(widest, span);
+  }
+  f.fraction = pixels ? double(f.pixels) / double(pixels) : 0.0;
+  f.max = widest / 255.0;
+  return f;
+}
+
 ImageError compare_images(const ImageRGBA8& image, const ImageRGBA8& reference, double threshold) {
   if (image.width != reference.width || image.height != reference.height)
     throw std::invalid_argument(fmt::format("image {}x{} compared with reference {}x{}",

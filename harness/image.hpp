@@ -35,6 +35,15 @@ struct ImageError {
 ImageError compare_images(const ImageRGBA8& image, const ImageRGBA8& reference,
                           double threshold = 2.0 / 255.0);
 
+// How frames of one still view change from one to the next (the order fragments arrive in, not
+// the scene, changed): pixels whose value differs between any two frames, and the largest
+// change of a channel over the frames, in [0, 1]. Frames of different sizes: std::invalid_argument.
+struct Flicker {
+  uint64_t pixels = 0;
+  double fraction = 0, max = 0;
+};
+Flicker measure_flicker(const std::vector<ImageRGBA8>& frames);
+
 // Per-pixel absolute difference, scaled to full range, as a heat map for galleries.
 ImageRGBA8 difference_heatmap(const ImageRGBA8& image, const ImageRGBA8& reference);
 

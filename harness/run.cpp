@@ -19,6 +19,7 @@ struct Runner::Prepared {
   std::string spec;
   Extent extent;
   bool reverse;
+  bool shuffled = false;  // a session reordered the draws: the next prepare() starts afresh
   std::optional<Camera> camera;
   Scene scene;
   SceneGpu gpu;
@@ -64,7 +65,7 @@ const Scene& Runner::scene(const std::string& spec) {
 Runner::Prepared& Runner::prepare(const std::string& spec, Extent extent, bool reverse,
                                   const std::optional<Camera>& camera) {
   if (!current_ || current_->spec != spec || current_->extent != extent ||
-      current_->reverse != reverse || current_->camera != camera) {
+      current_->reverse != reverse || current_->camera != camera || current_->shuffled) {
     current_.reset();  // free the previous scene's GPU memory first
     Scene scene = this->scene(spec);
     if (reverse) scene.reverse_draw_order();
@@ -164,6 +165,12 @@ Runner::Session::Session(const Gpu& gpu, Prepared& p, const RunRequest& req,
 Runner::Session::~Session() = default;
 
 const DepthComplexity& Runner::Session::complexity() const { return prepared_.complexity; }
+
+void Runner::Session::reshuffle(uint64_t seed) {
+  prepared_.scene.shuffle_draw_order(seed);
+  prepared_.gpu.upload_geometry(gpu_, prepared_.scene);
+  prepared_.shuffled = true;
+}
 
 Runner::Frame Runner::Session::render(bool read_back) {
   // A technique whose pool overflowed grows it and asks for the frame again (stats.redo): the

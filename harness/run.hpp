@@ -88,6 +88,9 @@ class Runner {
    public:
     ~Session();
     Frame render(bool read_back);
+    // Reorders the scene's transparent draws and triangles (Scene::shuffle_draw_order) and
+    // uploads them again, outside any frame: the next frame sees another submission order.
+    void reshuffle(uint64_t seed);
     // The last frame read back, the reference it is compared with (null when not compared),
     // and the scene's exact depth complexity: what the viewer shows.
     const ImageRGBA8& image() const { return result_.image; }

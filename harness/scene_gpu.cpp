@@ -44,29 +44,7 @@ SceneGpu::SceneGpu(const Gpu& gpu, const Scene& scene, Extent extent)
                  {binding(OIT_BINDING_FRAME_DATA, vk::DescriptorType::eUniformBuffer,
                           vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment |
                               vk::ShaderStageFlagBits::eCompute)}) {
-  std::vector<Vertex> vertices;
-  std::vector<uint32_t> indices;
-  // Opaque draws first, then transparent ones in scene order (the submission order).
-  for (bool transparent : {false, true})
-    for (const Mesh& m : scene.meshes) {
-      if (scene.is_transparent(m) != transparent) continue;
-      const Material& mat = scene.materials[m.material];
-      draws_.push_back({.first_index = uint32_t(indices.size()),
-                        .index_count = uint32_t(m.indices.size()),
-                        .vertex_offset = int32_t(vertices.size()),
-                        .push = {.color = {mat.color.x, mat.color.y, mat.color.z,
-                                           transparent ? mat.alpha : 1.0f},
-                                 .space = {mat.center.x, mat.center.y, mat.center.z,
-                                           transparent ? mat.inv_half_size : 0.0f},
-                                 .variation = {mat.hue, mat.hue_turns, mat.alpha_swing, 0.0f}},
-                        .transparent = transparent});
-      vertices.insert(vertices.end(), m.vertices.begin(), m.vertices.end());
-      indices.insert(indices.end(), m.indices.begin(), m.indices.end());
-    }
-  vertices_ = upload(gpu, vertices.data(), vertices.size() * sizeof(Vertex),
-                     vk::BufferUsageFlagBits::eVertexBuffer, "scene vertices");
-  indices_ = upload(gpu, indices.data(), indices.size() * sizeof(uint32_t),
-                    vk::BufferUsageFlagBits::eIndexBuffer, "scene indices");
+  upload_geometry(gpu, scene);
 
   const Vec3 l = scene.light.direction;
   data_.view_proj = to_shader(scene.camera.view_proj(float(extent.width) / float(extent.height)));
@@ -102,6 +80,33 @@ MemoryReport SceneGpu::memory() const {
   r.add(indices_);
   r.add(frame_);
   return r;
+}
+
+void SceneGpu::upload_geometry(const Gpu& gpu, const Scene& scene) {
+  draws_.clear();
+  std::vector<Vertex> vertices;
+  std::vector<uint32_t> indices;
+  // Opaque draws first, then transparent ones in scene order (the submission order).
+  for (bool transparent : {false, true})
+    for (const Mesh& m : scene.meshes) {
+      if (scene.is_transparent(m) != transparent) continue;
+      const Material& mat = scene.materials[m.material];
+      draws_.push_back({.first_index = uint32_t(indices.size()),
+                        .index_count = uint32_t(m.indices.size()),
+                        .vertex_offset = int32_t(vertices.size()),
+                        .push = {.color = {mat.color.x, mat.color.y, mat.color.z,
+                                           transparent ? mat.alpha : 1.0f},
+                                 .space = {mat.center.x, mat.center.y, mat.center.z,
+                                           transparent ? mat.inv_half_size : 0.0f},
+                                 .variation = {mat.hue, mat.hue_turns, mat.alpha_swing, 0.0f}},
+                        .transparent = transparent});
+      vertices.insert(vertices.end(), m.vertices.begin(), m.vertices.end());
+      indices.insert(indices.end(), m.indices.begin(), m.indices.end());
+    }
+  vertices_ = upload(gpu, vertices.data(), vertices.size() * sizeof(Vertex),
+                     vk::BufferUsageFlagBits::eVertexBuffer, "scene vertices");
+  indices_ = upload(gpu, indices.data(), indices.size() * sizeof(uint32_t),
+                    vk::BufferUsageFlagBits::eIndexBuffer, "scene indices");
 }
 
 }  // namespace oit

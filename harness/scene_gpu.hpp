@@ -35,6 +35,9 @@ struct Draw {
 class SceneGpu {
  public:
   SceneGpu(const Gpu& gpu, const Scene& scene, Extent extent);
+  // Uploads the geometry and draw list again, for the same scene in another draw order
+  // (Scene::shuffle_draw_order): untimed, between frames, with no frame in flight.
+  void upload_geometry(const Gpu& gpu, const Scene& scene);
   // Binds geometry and set 0 on `layout`, then issues the opaque or the transparent draws.
   void draw(vk::CommandBuffer cmd, vk::PipelineLayout layout, bool transparent) const;
   vk::DescriptorSetLayout frame_layout() const { return frame_set_.layout(); }

@@ -43,6 +43,36 @@ void Scene::reverse_draw_order() {
   }
 }
 
+namespace {
+// splitmix64: a small generator whose sequence is the same everywhere (std::shuffle's is not).
+uint64_t next_random(uint64_t& state) {
+  uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+// Fisher-Yates over n items; swap(i, j) exchanges two of them.
+template <class Swap>
+void shuffle_items(size_t n, uint64_t& state, Swap swap) {
+  for (size_t i = n; i > 1; --i) swap(i - 1, size_t(next_random(state) % i));
+}
+}  // namespace
+
+void Scene::shuffle_draw_order(uint64_t seed) {
+  auto mid = std::stable_partition(meshes.begin(), meshes.end(),
+                                   [&](const Mesh& m) { return !is_transparent(m); });
+  uint64_t state = seed;
+  shuffle_items(size_t(meshes.end() - mid), state,
+                [&](size_t i, size_t j) { std::swap(mid[i], mid[j]); });
+  for (auto it = mid; it != meshes.end(); ++it) {
+    std::vector<uint32_t>& idx = it->indices;
+    shuffle_items(idx.size() / 3, state, [&](size_t i, size_t j) {
+      if (i != j)
+        std::swap_ranges(idx.begin() + 3 * i, idx.begin() + 3 * i + 3, idx.begin() + 3 * j);
+    });
+  }
+}
+
 void Scene::validate() const {
   for (const Mesh& m : meshes) {
     if (m.material >= materials.size())

@@ -74,6 +74,9 @@ struct Scene {
   // Reverses the order of transparent draws and of the triangles inside each, to prove that a
   // technique's image does not depend on submission order.
   void reverse_draw_order();
+  // Reorders the transparent draws, and the triangles inside each, by a permutation drawn from
+  // `seed` (the same on every platform): an order a GPU could deliver. Opaque draws stay first.
+  void shuffle_draw_order(uint64_t seed);
   // Throws std::runtime_error naming the problem when indices, materials or positions are bad.
   void validate() const;
 };

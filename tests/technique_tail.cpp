@@ -59,6 +59,8 @@ TEST_F(TailTest, WhatDoesNotFitIsBlendedNotLost) {
     // The same fragments overflow (the count past the capacity does not depend on order); the
     // build counts them as it blends them.
     EXPECT_EQ(counter(blending, "tail_blended"), dropping.stats.dropped) << b.technique;
+    // Composited unsorted, behind the rest: not in depth order, and said so.
+    EXPECT_EQ(blending.stats.unordered, dropping.stats.dropped) << b.technique;
     ASSERT_TRUE(dropping.error && blending.error);
     EXPECT_LT(blending.error->rms, 0.75 * dropping.error->rms) << b.technique;
     EXPECT_LE(blending.error->fraction_over, dropping.error->fraction_over) << b.technique;

@@ -33,6 +33,7 @@ constexpr const char* kKeys = R"(Keys and mouse:
   D                difference from the reference (heat map; again: the image)
   C                depth complexity (heat map; again: the image)
   H                hide / show the panel
+  O                reshuffle the draws and triangles every frame (flicker), again: stop
   R                reset the camera          Q / escape   quit
 The panel's pickers, sliders and view buttons do what the keys do.)";
 
@@ -118,6 +119,7 @@ class Viewer : public Controls {
     dirty_ = true;
   }
   void set_view(View v) override { view_ = v; }
+  void set_reshuffle(bool on) override { reshuffle_ = on; }
 
   // Returns the process exit code.
   int run() {
@@ -208,6 +210,7 @@ class Viewer : public Controls {
     PanelState p{.technique = techniques_[technique_],
                  .knobs = resolve_knobs(find_technique(techniques_[technique_]), knobs()),
                  .view = view_,
+                 .reshuffle = reshuffle_,
                  .result = last_,
                  .error = error_,
                  .gpu_ms = gpu_history_,
@@ -247,6 +250,7 @@ class Viewer : public Controls {
       view_image_ = {e.width, e.height, std::vector<uint8_t>(size_t(e.width) * e.height * 4, 40)};
       return view_image_;
     }
+    if (reshuffle_) session_->reshuffle(++shuffles_);  // untimed, before the frame
     frames_.push_back(session_->render(true));
     if (frames_.size() > 16) frames_.erase(frames_.begin());
     gpu_history_.push_back(float(frames_.back().gpu_ms()));
@@ -310,6 +314,9 @@ class Viewer : public Controls {
     switch (key) {
       case GLFW_KEY_H:
         show_panel_ = !show_panel_;
+        break;
+      case GLFW_KEY_O:
+        reshuffle_ = !reshuffle_;
         break;
       case GLFW_KEY_T:
         select_technique(technique_ + (shift ? -1 : 1));
@@ -390,7 +397,8 @@ class Viewer : public Controls {
   std::unique_ptr<Runner::Session> session_;
   std::optional<Result> last_;  // the last measurement, for the panel
   std::deque<float> gpu_history_, cpu_history_;
-  bool show_panel_ = true;
+  bool show_panel_ = true, reshuffle_ = false;
+  uint64_t shuffles_ = 0;
   std::vector<Runner::Frame> frames_;
   ImageRGBA8 view_image_, complexity_image_;
   std::vector<std::string> scenes_, techniques_;
@@ -412,6 +420,7 @@ void check_controls(const Options& o) {
     void select_scene(const std::string&) override {}
     void set_knob(const std::string&, int) override {}
     void set_view(View) override {}
+    void set_reshuffle(bool) override {}
   } check;
   check.technique = o.selection.technique;
   for (const std::string& c : o.controls) apply_control(c, check.technique, check);
@@ -475,7 +484,7 @@ int main(int argc, char** argv) {
   app.add_option("--control", o.controls,
                  "before the first frame, set what a panel widget sets: technique=NAME, "
                  "scene=SPEC, knob:NAME=VALUE (of the technique then selected), "
-                 "view=image|difference|complexity; repeatable, applied in order");
+                 "view=image|difference|complexity, reshuffle=0|1; repeatable, applied in order");
   oit::cli::add_device_options(app, o.device);
   app.footer(oit::view::kKeys);
   try {

@@ -213,6 +213,10 @@ void apply_control(const std::string& setting, const std::string& technique, Con
   } else if (key.starts_with("knob:")) {
     const Knobs k = parse_knobs(find_technique(technique), {key.substr(5) + "=" + value});
     controls.set_knob(k.begin()->first, k.begin()->second);
+  } else if (key == "reshuffle") {
+    if (value != "0" && value != "1")
+      throw std::invalid_argument(fmt::format("--control reshuffle={}: 0 or 1", value));
+    controls.set_reshuffle(value == "1");
   } else if (key == "view") {
     for (View v : {View::kImage, View::kDifference, View::kComplexity})
       if (value == view_name(v)) return controls.set_view(v);
@@ -220,7 +224,7 @@ void apply_control(const std::string& setting, const std::string& technique, Con
         fmt::format("--control view={}: image, difference or complexity", value));
   } else {
     throw std::invalid_argument(
-        fmt::format("--control {}: technique=, scene=, knob:NAME= or view=", setting));
+        fmt::format("--control {}: technique=, scene=, knob:NAME=, view= or reshuffle=", setting));
   }
 }
 
@@ -317,6 +321,13 @@ void Overlay::build(const PanelState& state, Controls& controls) {
       if (ImGui::RadioButton(view_name(v), &view, int(v)))
         changes.push_back([v](Controls& c) { c.set_view(v); });
     }
+    bool reshuffle = state.reshuffle;
+    if (ImGui::Checkbox("reshuffle every frame (O)", &reshuffle))
+      changes.push_back([reshuffle](Controls& c) { c.set_reshuffle(reshuffle); });
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "the draws and their triangles in another order before each frame: "
+          "what changes is flicker");
     ImGui::Separator();
     measurements(state);
     ImGui::TextDisabled("H hides this panel");

@@ -29,11 +29,13 @@ class Controls {
   virtual void select_scene(const std::string& spec) = 0;
   virtual void set_knob(const std::string& name, int value) = 0;
   virtual void set_view(View view) = 0;
+  // Every frame in another submission order (the temporal suite's reshuffle), to see flicker.
+  virtual void set_reshuffle(bool on) = 0;
 };
 
 // Applies one --control setting ("technique=NAME", "scene=SPEC", "knob:NAME=VALUE",
-// "view=image|difference|complexity") through `controls`, as a widget would; knob values may
-// be the knob's names. Throws std::invalid_argument on anything else.
+// "view=image|difference|complexity", "reshuffle=0|1") through `controls`, as a widget would; knob
+// values may be the knob's names. Throws std::invalid_argument on anything else.
 void apply_control(const std::string& setting, const std::string& technique, Controls& controls);
 
 // What the panel shows: the viewer's selection and its last measurement.
@@ -41,6 +43,7 @@ struct PanelState {
   std::string technique, scene;  // the scene as its canonical spec
   Knobs knobs;
   View view = View::kImage;
+  bool reshuffle = false;
   std::optional<Result> result;      // the last measurement (medians over the frames since)
   std::string error;                 // why the selection could not run
   std::deque<float> gpu_ms, cpu_ms;  // frame clock history, oldest first

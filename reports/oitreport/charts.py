@@ -164,6 +164,35 @@ def tail_capacity(runs, out_dir):
     return charts
 
 
+def flicker(runs, out_dir):
+    """Per temporal results file: flicker (share of pixels that change) against GPU frame time,
+    a point per technique and scene."""
+    charts = []
+    for run in runs:
+        rows = [r for r in run.rows if measured(r) and r.value("flicker_fraction") is not None]
+        if len(rows) < 2:
+            continue
+        chart = Chart(f"flicker-{run.tag}", f"Flicker against frame time, {run.device}{of_run(run)}",
+                      "Each point a technique on one scene: the share of pixels that change "
+                      "between reshuffled frames of a still camera, against its GPU frame time. "
+                      "Bit-identical entries sit on the zero line." + from_run(run))
+        fig, ax = plt.subplots(figsize=(8, 5))
+        col = colors({r["technique"] for r in rows})
+        for tech in sorted(col):
+            sel = [r for r in rows if r["technique"] == tech]
+            ax.scatter([r.value("gpu_ms") for r in sel], [r.value("flicker_fraction") for r in sel],
+                       color=col[tech], label=tech, s=18)
+        ax.set_xscale("log")
+        ax.set_yscale("symlog", linthresh=1e-3)
+        ax.set_ylim(bottom=0)
+        ax.set_xlabel("GPU frame time (ms, log)")
+        ax.set_ylabel("pixels that change (fraction), symlog")
+        ax.legend(fontsize=6, loc="best", ncol=2)
+        fig.suptitle(chart.title, fontsize=9)
+        charts.append(save(fig, out_dir, chart))
+    return charts
+
+
 def mib(n):
     return None if n is None else n / 2**20
 

@@ -35,6 +35,9 @@ def build(runs, out_dir):
         "stability": [(f"{r.device}, {provenance.source(r)}", tables.stability_table(r))
                       for r in runs if r.suite == "stability"],
         "stability_charts": charts.stability(runs, out_dir),
+        "flicker": [(f"{r.device}, {provenance.source(r)}", tables.flicker_table(r))
+                    for r in runs if tables.flickers(r)],
+        "flicker_charts": charts.flicker(runs, out_dir),
         "passes": charts.per_pass(runs, out_dir),
         "gallery": gallery,
         "flip_note": perceptual.note(),
@@ -74,6 +77,13 @@ def markdown(s):
                   "No `knobs` suite results with tail blending given.")
     chart_section("Layers", s["layers"], "No results with `--artifacts` images given.")
     chart_section("Scaling", s["scaling"], "No `scaling` suite results given.")
+    out.append("## Flicker\n")
+    if not s["flicker"]:
+        out.append("No `temporal` suite results given.\n")
+    for device, t in s["flicker"]:
+        out += [f"### {device}\n", t.note + "\n", t.markdown()]
+    for c in s["flicker_charts"]:
+        out.append(f"![{c.title}]({c.png})\n\n{c.caption} ([SVG]({c.svg}))\n")
     out.append("## Stability\n")
     if not s["stability"]:
         out.append("No `stability` suite results given.\n")

@@ -288,6 +288,53 @@ def stability_table(run):
     return Table(["technique"] + scenes, rows, note=note)
 
 
+def flickers(run):
+    """Whether a results file measured flicker (the temporal suite's reshuffled entries)."""
+    return any(r.value("flicker_fraction") is not None for r in run.rows)
+
+
+def flicker_fails(row):
+    """An exact method that changed between reshuffled frames where it lost nothing and ordered
+    every fragment: it claims an order-independent image and did not give one."""
+    reg = row.registration
+    return (reg.get("kind") == "exact" and (row.value("flicker_fraction") or 0) > 0 and
+            not row.value("dropped") and not row.value("unordered"))
+
+
+def flicker_cell(r):
+    if r is None:
+        return MISSING
+    if r.unsupported:
+        return mark("unsupported", r)
+    if r.failed:
+        return mark("FAILS: " + str(r.get("error_message") or "error")[:60], r)
+    frac, mx = r.value("flicker_fraction"), r.value("flicker_max")
+    if frac is None:
+        return MISSING
+    text = "stable" if frac == 0 else (f"{num(frac, '.2f', 100, '%')} px, "
+                                      f"max {num(mx, '.0f', 255, '/255')}")
+    lost = r.value("dropped")
+    return mark(("FAILS " if flicker_fails(r) else "") + text +
+                (f", {lost:.0f} lost" if lost else ""), r)
+
+
+def flicker_table(run):
+    """Technique (and knobs) x scene of the temporal suite: how much of the image changes
+    between reshuffled frames of a still camera."""
+    rows_ = [r for r in run.rows if r.value("flicker_fraction") is not None or r.failed]
+    scenes = sorted({r["scene"] for r in rows_})
+    labels = sorted({r.label for r in rows_})
+    by = {(r.label, r["scene"]): r for r in rows_}
+    rows = [[lb] + [flicker_cell(by.get((lb, s))) for s in scenes] for lb in labels]
+    frames = max((r.value("flicker_frames") or 0 for r in rows_), default=0)
+    note = (f"A still camera over {frames:.0f} frames, the transparent draws and the triangles "
+            f"inside each reshuffled before every frame (untimed, uploaded between frames): the "
+            f"share of pixels that differ between any two frames, and the largest change of a "
+            f"channel. `stable`: bit-identical in every frame. FAILS: an exact method that "
+            f"changed where it lost nothing and ordered every fragment.")
+    return Table(["technique"] + scenes, rows, note=note)
+
+
 def entries_table(run):
     header = ["entry", "GPU ms per pass", "frame ms", "fps", "memory MiB", "B/fragment",
               "needed B/fragment", "dropped", "unordered", "RMSE", "max error", "pixels > 2/255",

@@ -107,6 +107,8 @@ class FreePipe : public Technique {
     // What the resolve composited and (tail=1) what the build blended into the tail, observed.
     s.stored = uint64_t(c.composited) + c.tail_blended;
     s.dropped = c.arrived - std::min<uint64_t>(c.arrived, s.stored);
+    // The tail is composited unsorted, behind the rest: not in depth order.
+    s.unordered = c.tail_blended;
     s.passes = 1;
     const uint64_t in_slots = c.arrived - std::min(c.arrived, c.dropped);
     s.unneeded_bytes =

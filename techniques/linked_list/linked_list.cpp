@@ -127,6 +127,8 @@ TechniqueStats LinkedList::collect(const Gpu& gpu) {
   // What the resolve composited and (tail=1) what the build blended into the tail, observed.
   s.stored = uint64_t(c.composited) + c.tail_blended;
   s.dropped = c.allocated - std::min<uint64_t>(c.allocated, s.stored);
+  // The tail is composited unsorted, behind the rest: not in depth order.
+  s.unordered = c.tail_blended;
   s.passes = 1;
   if (auto_) {
     // Sized to what the GPU counted, with headroom: grown when the frame overflowed (and then

@@ -1,0 +1,48 @@
+"""The flicker table: stable where every reshuffled frame was identical, FAILS where an exact
+method changed although it lost nothing and ordered every fragment, not where it lost some or
+where the method is approximate."""
+import os
+import sys
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+
+from oitreport import data, tables  # noqa: E402
+
+
+class Run:
+    older = False
+    context = {"oitbench_techniques": [{"name": "linked-list", "kind": "exact"},
+                                       {"name": "freepipe", "kind": "exact"},
+                                       {"name": "stochastic", "kind": "approximate"}]}
+
+
+def row(technique, scene, frac, mx, dropped=0, unordered=0):
+    r = data.Row({"name": f"{scene}/{technique}/256x192", "technique": technique,
+                  "scene": scene, "knobs": {}, "gpu_ms": 1.0, "flicker_fraction": frac,
+                  "flicker_max": mx, "flicker_frames": 16, "dropped": dropped,
+                  "unordered": unordered})
+    r.run = Run()
+    return r
+
+
+class FlickerTest(unittest.TestCase):
+    def test_cells(self):
+        self.assertIn("stable", tables.flicker_cell(row("linked-list", "dense", 0.0, 0.0)))
+        self.assertIn("FAILS", tables.flicker_cell(row("linked-list", "dense", 0.01, 0.1)))
+        self.assertNotIn("FAILS", tables.flicker_cell(row("freepipe", "layers", 1.0, 0.2, 9)))
+        self.assertNotIn("FAILS", tables.flicker_cell(row("freepipe", "layers", 1.0, 0.2, 0, 9)))
+        self.assertNotIn("FAILS", tables.flicker_cell(row("stochastic", "dense", 0.2, 0.004)))
+
+    def test_table_is_technique_by_scene(self):
+        class R:
+            rows = [row("linked-list", "dense", 0.0, 0.0), row("stochastic", "teapot", 0.1, 0.004)]
+        t = tables.flicker_table(R())
+        self.assertEqual(t.header, ["technique", "dense", "teapot"])
+        self.assertEqual([r[0] for r in t.rows], ["linked-list", "stochastic"])
+        self.assertTrue(tables.flickers(R()))
+
+
+if __name__ == "__main__":
+    unittest.main()
