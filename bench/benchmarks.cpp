@@ -13,6 +13,7 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <regex>
 #include <set>
 
@@ -29,6 +30,46 @@ std::string counter_name(std::string s) {
   for (char& c : s)
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   return s;
+}
+
+void set_counters(benchmark::State& state, const Result& r);
+
+// A slow camera path: frame i turns the scene's camera by i/(frames-1) of the orbit. The
+// references of every camera come first (cached by the runner: once per path, whatever the
+// technique), then one session follows the path in place, each frame read back.
+void run_orbit(Runner& runner, const BenchEntry& e, const Suite& suite, benchmark::State& state) {
+  const Camera base = runner.scene(e.scene).camera;
+  const int n = std::max(suite.frames, 2);
+  std::vector<Camera> cameras;
+  std::vector<ImageRGBA8> references;
+  for (int i = 0; i < n; ++i) {
+    cameras.push_back(
+        base.orbited(float(e.orbit_degrees * std::numbers::pi / 180.0) * float(i) / float(n - 1)));
+    references.push_back(runner.reference(e.scene, e.extent, cameras.back()));
+  }
+  auto session = runner.open({.scene = e.scene,
+                              .technique = e.technique,
+                              .knobs = e.knobs,
+                              .extent = e.extent,
+                              .camera = cameras.front()});
+  for (int i = 0; i < suite.warmup; ++i) session->render(false);
+  std::vector<Runner::Frame> frames;
+  std::vector<ImageRGBA8> images;
+  for (auto _ : state) {
+    const size_t i = std::min(frames.size(), cameras.size() - 1);
+    session->set_camera(cameras[i], &references[i]);  // untimed, between frames
+    frames.push_back(session->render(true));
+    images.push_back(session->image());
+    state.SetIterationTime(frames.back().gpu_ms() * 1e-3);
+  }
+  const Result r = session->finish(frames);  // the error: the last frame against its reference
+  set_counters(state, r);
+  references.resize(images.size());
+  const PathFlicker f = measure_path_flicker(images, references);
+  state.counters["path_frames"] = double(images.size());
+  state.counters["path_flicker_mean"] = f.mean;
+  state.counters["path_flicker_p99"] = f.p99;
+  state.counters["path_flicker_over"] = f.fraction_over;
 }
 
 // The reshuffled entries' sequence of draw orders: frame i is shuffled with seed kShuffleSeed+i.
@@ -263,6 +304,10 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
           std::cerr << fmt::format("bench: [{}/{}] {} ({:.0f} s elapsed, about {:.0f} s left)\n",
                                    done, total, e.name(), elapsed, eta);
           try {
+            if (e.orbit_degrees > 0) {
+              run_orbit(runner, e, suite, state);  // the gallery shows still views only
+              return;
+            }
             auto session = runner.open(
                 {.scene = e.scene, .technique = e.technique, .knobs = e.knobs, .extent = e.extent});
             for (int i = 0; i < suite.warmup; ++i) session->render(false);

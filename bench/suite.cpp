@@ -46,6 +46,7 @@ std::string BenchEntry::name() const {
   std::string n = scene + "/" + technique;
   const TechniqueInfo& info = find_technique(technique);
   for (const auto& [k, v] : knobs) n += fmt::format("/{}:{}", k, knob_text(info, k, v));
+  if (orbit_degrees > 0) n += fmt::format("/orbit:{}", orbit_degrees);
   return n + "/" + extent.str();
 }
 
@@ -98,6 +99,14 @@ Suite load_suite(const std::string& spec) {
       if (g.contains("reshuffle") && !g["reshuffle"].is_boolean())
         throw std::invalid_argument(fmt::format("{}: \"reshuffle\" is true or false", where));
       const bool reshuffle = g.value("reshuffle", false);
+      if (g.contains("orbit") && (!g["orbit"].is_number_integer() ||
+                                  g["orbit"].get<int64_t>() < 1 || g["orbit"].get<int64_t>() > 360))
+        throw std::invalid_argument(
+            fmt::format("{}: \"orbit\" is whole degrees from 1 to 360", where));
+      const int orbit = g.contains("orbit") ? g["orbit"].get<int>() : 0;
+      if (orbit > 0 && reshuffle)
+        throw std::invalid_argument(
+            fmt::format("{}: a group reshuffles or orbits, not both", where));
       std::vector<nlohmann::json> knob_sets{nlohmann::json::object()};
       // "knobs": "sweep": each technique's registered sweep, one knob at a time (its defaults
       // where it registers none).
@@ -151,7 +160,7 @@ Suite load_suite(const std::string& spec) {
         for (const auto& e : extents)
           for (const auto& t : techniques)
             for (const Knobs& k : sets[t])
-              suite.entries.push_back({s, t, k, parse_extent(e), reshuffle});
+              suite.entries.push_back({s, t, k, parse_extent(e), reshuffle, orbit});
       }
     }
   } catch (const nlohmann::json::exception& e) {

@@ -17,6 +17,9 @@ struct BenchEntry {
   // Every timed frame in another submission order (Session::reshuffle, untimed, before it),
   // each read back: the entry measures flicker (its group's "reshuffle": true).
   bool reshuffle = false;
+  // A slow camera path: the timed frames orbit the scene's camera by this many degrees in all,
+  // each against its own reference (its group's "orbit"); 0: a still camera. Named "/orbit:D".
+  int orbit_degrees = 0;
   // scene/technique[/knob:value...]/WIDTHxHEIGHT, e.g. teapot/freepipe/k:8/1024x768
   std::string name() const;
 };

@@ -102,6 +102,49 @@ Flicker measure_flicker(const std::vector<ImageRGBA8>& frames) {
   return f;
 }
 
+PathFlicker measure_path_flicker(const std::vector<ImageRGBA8>& frames,
+                                 const std::vector<ImageRGBA8>& references) {
+  if (frames.size() != references.size())
+    throw std::invalid_argument("path flicker: as many frames as references");
+  PathFlicker f;
+  if (frames.size() < 2) return f;
+  std::vector<uint32_t> histogram(256, 0);  // of |change - reference's change|, in 1/255
+  uint64_t count = 0, sum = 0;
+  for (size_t t = 1; t < frames.size(); ++t) {
+    const ImageRGBA8 *a = &frames[t - 1], *b = &frames[t], *ra = &references[t - 1],
+                     *rb = &references[t];
+    for (const ImageRGBA8* im : {a, b, ra, rb})
+      if (im->width != a->width || im->height != a->height)
+        throw std::invalid_argument("path flicker: frames differ in size");
+    const size_t pixels = size_t(a->width) * a->height;
+    for (size_t p = 0; p < pixels; ++p) {
+      int worst = 0;
+      for (int c = 0; c < 4; ++c) {
+        const size_t i = 4 * p + c;
+        const int mine = std::abs(int(b->pixels[i]) - int(a->pixels[i]));
+        const int theirs = std::abs(int(rb->pixels[i]) - int(ra->pixels[i]));
+        worst = std::max(worst, std::abs(mine - theirs));
+      }
+      ++histogram[worst];
+      sum += worst;
+      ++count;
+    }
+  }
+  f.mean = double(sum) / double(count) / 255.0;
+  uint64_t seen = 0, over = 0;
+  bool found = false;
+  for (int v = 0; v < 256; ++v) {
+    seen += histogram[v];
+    if (v > 2) over += histogram[v];
+    if (!found && double(seen) >= 0.99 * double(count)) {
+      f.p99 = v / 255.0;
+      found = true;
+    }
+  }
+  f.fraction_over = double(over) / double(count);
+  return f;
+}
+
 ImageError compare_images(const ImageRGBA8& image, const ImageRGBA8& reference, double threshold) {
   if (image.width != reference.width || image.height != reference.height)
     throw std::invalid_argument(fmt::format("image {}x{} compared with reference {}x{}",

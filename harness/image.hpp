@@ -44,6 +44,16 @@ struct Flicker {
 };
 Flicker measure_flicker(const std::vector<ImageRGBA8>& frames);
 
+// Over a moving camera: per pixel and step, how much more or less a technique's image changed
+// from the last frame than the reference's did (|change of the technique - change of the
+// reference|, the largest channel's), over every pixel of every step: its mean, 99th
+// percentile and share over 2/255, in [0, 1]. `frames` and `references` pair up.
+struct PathFlicker {
+  double mean = 0, p99 = 0, fraction_over = 0;
+};
+PathFlicker measure_path_flicker(const std::vector<ImageRGBA8>& frames,
+                                 const std::vector<ImageRGBA8>& references);
+
 // Per-pixel absolute difference, scaled to full range, as a heat map for galleries.
 ImageRGBA8 difference_heatmap(const ImageRGBA8& image, const ImageRGBA8& reference);
 

@@ -37,6 +37,14 @@ struct Runner::Prepared {
         targets(g, e),
         opaque(g, gpu),
         complexity(measure_depth_complexity(g, gpu, targets, opaque, e)) {}
+
+  // Another camera over the same upload: the frame data in place, depth complexity again.
+  void set_camera(const Gpu& g, const Camera& c) {
+    camera = c;
+    scene.camera = c;
+    gpu.set_camera(g, c, extent);
+    complexity = measure_depth_complexity(g, gpu, targets, opaque, extent);
+  }
 };
 
 namespace {
@@ -64,6 +72,12 @@ const Scene& Runner::scene(const std::string& spec) {
 
 Runner::Prepared& Runner::prepare(const std::string& spec, Extent extent, bool reverse,
                                   const std::optional<Camera>& camera) {
+  // Only the camera differs (a camera path, an orbit): the scene stays uploaded.
+  if (current_ && current_->spec == spec && current_->extent == extent &&
+      current_->reverse == reverse && !current_->shuffled && camera && current_->camera != camera) {
+    current_->set_camera(gpu_, *camera);
+    return *current_;
+  }
   if (!current_ || current_->spec != spec || current_->extent != extent ||
       current_->reverse != reverse || current_->camera != camera || current_->shuffled) {
     current_.reset();  // free the previous scene's GPU memory first
@@ -165,6 +179,11 @@ Runner::Session::Session(const Gpu& gpu, Prepared& p, const RunRequest& req,
 Runner::Session::~Session() = default;
 
 const DepthComplexity& Runner::Session::complexity() const { return prepared_.complexity; }
+
+void Runner::Session::set_camera(const Camera& camera, const ImageRGBA8* reference) {
+  prepared_.set_camera(gpu_, camera);
+  reference_ = reference;
+}
 
 void Runner::Session::reshuffle(uint64_t seed) {
   prepared_.scene.shuffle_draw_order(seed);

@@ -91,6 +91,10 @@ class Runner {
     // Reorders the scene's transparent draws and triangles (Scene::shuffle_draw_order) and
     // uploads them again, outside any frame: the next frame sees another submission order.
     void reshuffle(uint64_t seed);
+    // Moves the camera of the scene under this session (in place: the technique keeps what it
+    // allocated) and names the reference its error is measured against (null: none). No other
+    // Runner call may come between this and the session's end (they may rebuild the scene).
+    void set_camera(const Camera& camera, const ImageRGBA8* reference);
     // The last frame read back, the reference it is compared with (null when not compared),
     // and the scene's exact depth complexity: what the viewer shows.
     const ImageRGBA8& image() const { return result_.image; }

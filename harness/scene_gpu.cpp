@@ -109,4 +109,13 @@ void SceneGpu::upload_geometry(const Gpu& gpu, const Scene& scene) {
                     vk::BufferUsageFlagBits::eIndexBuffer, "scene indices");
 }
 
+void SceneGpu::set_camera(const Gpu& gpu, const Camera& camera, Extent extent) {
+  data_.view_proj = to_shader(camera.view_proj(float(extent.width) / float(extent.height)));
+  gpu.submit_and_wait([&](vk::CommandBuffer cmd) {
+    cmd.updateBuffer(*frame_, 0, sizeof(data_), &data_);
+    memory_barrier(cmd, vk::PipelineStageFlagBits2::eTransfer, vk::AccessFlagBits2::eTransferWrite,
+                   vk::PipelineStageFlagBits2::eAllCommands, vk::AccessFlagBits2::eUniformRead);
+  });
+}
+
 }  // namespace oit

@@ -38,6 +38,8 @@ class SceneGpu {
   // Uploads the geometry and draw list again, for the same scene in another draw order
   // (Scene::shuffle_draw_order): untimed, between frames, with no frame in flight.
   void upload_geometry(const Gpu& gpu, const Scene& scene);
+  // Writes another camera into the frame data, in place (the descriptor set stays).
+  void set_camera(const Gpu& gpu, const Camera& camera, Extent extent);
   // Binds geometry and set 0 on `layout`, then issues the opaque or the transparent draws.
   void draw(vk::CommandBuffer cmd, vk::PipelineLayout layout, bool transparent) const;
   vk::DescriptorSetLayout frame_layout() const { return frame_set_.layout(); }

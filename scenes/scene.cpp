@@ -8,6 +8,15 @@
 
 namespace oit {
 
+Camera Camera::orbited(float radians) const {
+  // Rodrigues' rotation of the eye about the unit axis through the target.
+  const Vec3 k = normalize(up), v = eye - target;
+  const float c = std::cos(radians), s = std::sin(radians);
+  Camera out = *this;
+  out.eye = target + v * c + cross(k, v) * s + k * (dot(k, v) * (1 - c));
+  return out;
+}
+
 Mat4 Camera::view_proj(float aspect) const {
   return perspective(fov_y, aspect, z_near, z_far) * look_at(eye, target, up);
 }

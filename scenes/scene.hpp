@@ -44,6 +44,8 @@ struct Camera {
   float z_near = 0.1f;
   float z_far = 100.0f;
   Mat4 view_proj(float aspect) const;
+  // The same camera turned about the `up` axis through its target by `radians` (an orbit).
+  Camera orbited(float radians) const;
   friend bool operator==(const Camera&, const Camera&) = default;
 };
 

@@ -73,5 +73,43 @@ TEST_F(TemporalTest, MeasureFlickerCountsPixelsThatChange) {
   EXPECT_DOUBLE_EQ(f.max, 10.0 / 255.0);
 }
 
+// A camera path in place (Session::set_camera) renders what a fresh run from each camera does:
+// the list over an orbit equals each frame's own reference, so it moves exactly as it does.
+TEST_F(TemporalTest, ACameraPathInPlaceRendersWhatEachCameraDoes) {
+  const Camera base = runner().scene("intersecting").camera;
+  std::vector<Camera> cameras;
+  std::vector<ImageRGBA8> references, images;
+  for (int i = 0; i < 4; ++i) {
+    cameras.push_back(base.orbited(0.05f * float(i)));
+    references.push_back(runner().reference("intersecting", kExtent, cameras.back()));
+  }
+  EXPECT_FALSE(references.front() == references.back()) << "the orbit must move the view";
+  auto session = runner().open({.scene = "intersecting",
+                                .technique = "linked-list",
+                                .extent = kExtent,
+                                .camera = cameras[0]});
+  for (size_t i = 0; i < cameras.size(); ++i) {
+    session->set_camera(cameras[i], &references[i]);
+    session->render(true);
+    images.push_back(session->image());
+    EXPECT_TRUE(images.back() == references[i]) << "frame " << i;
+  }
+  const PathFlicker f = measure_path_flicker(images, references);
+  EXPECT_EQ(f.mean, 0.0);
+  EXPECT_EQ(f.fraction_over, 0.0);
+}
+
+TEST_F(TemporalTest, PathFlickerIsTheChangeBeyondTheReferences) {
+  const ImageRGBA8 a{1, 1, {10, 10, 10, 255}}, b{1, 1, {20, 10, 10, 255}},
+      c{1, 1, {30, 10, 10, 255}};
+  // The reference moves by 10 each step; a technique that moves by 20 then 0 is off by 10 twice.
+  const PathFlicker same = measure_path_flicker({a, b, c}, {a, b, c});
+  EXPECT_EQ(same.mean, 0.0);
+  const PathFlicker f = measure_path_flicker({a, c, c}, {a, b, c});
+  EXPECT_DOUBLE_EQ(f.mean, 10.0 / 255.0);
+  EXPECT_DOUBLE_EQ(f.p99, 10.0 / 255.0);
+  EXPECT_DOUBLE_EQ(f.fraction_over, 1.0);
+}
+
 }  // namespace
 }  // namespace oit::test

@@ -37,6 +37,8 @@ def build(runs, out_dir):
         "stability_charts": charts.stability(runs, out_dir),
         "flicker": [(f"{r.device}, {provenance.source(r)}", tables.flicker_table(r))
                     for r in runs if tables.flickers(r)],
+        "paths": [(f"{r.device}, {provenance.source(r)}", tables.path_table(r))
+                  for r in runs if tables.path_table(r) is not None],
         "flicker_charts": charts.flicker(runs, out_dir),
         "passes": charts.per_pass(runs, out_dir),
         "gallery": gallery,
@@ -84,6 +86,8 @@ def markdown(s):
         out += [f"### {device}\n", t.note + "\n", t.markdown()]
     for c in s["flicker_charts"]:
         out.append(f"![{c.title}]({c.png})\n\n{c.caption} ([SVG]({c.svg}))\n")
+    for device, t in s["paths"]:
+        out += [f"### Camera path: {device}\n", t.note + "\n", t.markdown()]
     out.append("## Stability\n")
     if not s["stability"]:
         out.append("No `stability` suite results given.\n")

@@ -321,7 +321,8 @@ def flicker_cell(r):
 def flicker_table(run):
     """Technique (and knobs) x scene of the temporal suite: how much of the image changes
     between reshuffled frames of a still camera."""
-    rows_ = [r for r in run.rows if r.value("flicker_fraction") is not None or r.failed]
+    rows_ = [r for r in run.rows if "orbit" not in r["knobs"] and
+             (r.value("flicker_fraction") is not None or r.failed)]
     scenes = sorted({r["scene"] for r in rows_})
     labels = sorted({r.label for r in rows_})
     by = {(r.label, r["scene"]): r for r in rows_}
@@ -332,6 +333,41 @@ def flicker_table(run):
             f"share of pixels that differ between any two frames, and the largest change of a "
             f"channel. `stable`: bit-identical in every frame. FAILS: an exact method that "
             f"changed where it lost nothing and ordered every fragment.")
+    return Table(["technique"] + scenes, rows, note=note)
+
+
+def path_cell(r):
+    if r is None:
+        return MISSING
+    if r.unsupported:
+        return mark("unsupported", r)
+    if r.failed:
+        return mark("FAILS: " + str(r.get("error_message") or "error")[:60], r)
+    mean, p99, over = (r.value(k) for k in ("path_flicker_mean", "path_flicker_p99",
+                                              "path_flicker_over"))
+    if mean is None:
+        return MISSING
+    return mark(f"{num(mean, '.2f', 255, '/255')} mean, {num(p99, '.0f', 255, '/255')} p99, "
+                f"{num(over, '.2f', 100, '%')} px", r)
+
+
+def path_table(run):
+    """Technique x scene of the temporal suite's camera paths: how much more or less each pixel
+    changes from frame to frame than the reference's does."""
+    rows_ = [r for r in run.rows if "orbit" in r["knobs"]]
+    if not rows_:
+        return None
+    scenes = sorted({r["scene"] for r in rows_})
+    techniques = sorted({r["technique"] for r in rows_})
+    by = {(r["technique"], r["scene"]): r for r in rows_}
+    frames = max((r.value("path_frames") or 0 for r in rows_), default=0)
+    degrees = sorted({r["knobs"]["orbit"] for r in rows_})
+    note = (f"A slow orbit ({', '.join(map(str, degrees))} degrees over {frames:.0f} frames), each "
+            f"frame against the reference rendered from its own camera: per pixel and step, "
+            f"|the technique's change from the last frame - the reference's|, the largest "
+            f"channel's, over every pixel of every step: its mean, 99th percentile and the share "
+            f"over 2/255. 0: it moves exactly as the reference does.")
+    rows = [[t] + [path_cell(by.get((t, sc))) for sc in scenes] for t in techniques]
     return Table(["technique"] + scenes, rows, note=note)
 
 

@@ -44,5 +44,20 @@ class FlickerTest(unittest.TestCase):
         self.assertTrue(tables.flickers(R()))
 
 
+class PathTest(unittest.TestCase):
+    def test_path_table_takes_the_orbit_entries(self):
+        r = row("linked-list", "teapot", None, None)
+        r["knobs"] = {"orbit": 8}
+        r.update({"path_flicker_mean": 0.0, "path_flicker_p99": 0.0, "path_flicker_over": 0.0,
+                  "path_frames": 16})
+
+        class R:
+            rows = [r, row("linked-list", "dense", 0.0, 0.0)]
+        t = tables.path_table(R())
+        self.assertEqual(t.header, ["technique", "teapot"])
+        self.assertIn("0.00% px", t.rows[0][1])
+        self.assertEqual(tables.flicker_table(R()).header, ["technique", "dense"])
+
+
 if __name__ == "__main__":
     unittest.main()
