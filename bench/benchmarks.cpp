@@ -144,7 +144,9 @@ class Artifacts {
     }
   }
 
-  void add(Runner& runner, const BenchEntry& e, const Result& r) {
+  // `frames`: a reshuffled entry's frames (the session that made them already closed).
+  void add(Runner& runner, const BenchEntry& e, const Result& r,
+           const std::vector<ImageRGBA8>& frames = {}) {
     const std::string scene_key = fmt::format("{}/{}", r.scene, r.extent.str());
     if (!manifest_["scenes"].contains(scene_key)) {
       const std::string stem = file_stem(scene_key);
@@ -160,6 +162,26 @@ class Artifacts {
     const std::string file = file_stem(e.name()) + ".png";
     write_image(r.image, (dir_ / file).string());
     manifest_["entries"][e.name()] = {{"image", file}, {"scene", scene_key}};
+    if (!frames.empty()) {
+      // A reshuffled entry: the first frame and the three that differ from it in the most
+      // pixels, the report's strip of what flickers.
+      std::vector<std::pair<uint64_t, size_t>> differ;
+      for (size_t i = 1; i < frames.size(); ++i)
+        differ.push_back({measure_flicker({frames[0], frames[i]}).pixels, i});
+      std::stable_sort(differ.begin(), differ.end(),
+                       [](const auto& a, const auto& b) { return a.first > b.first; });
+      std::vector<size_t> shown{0};
+      for (size_t i = 0; i < differ.size() && shown.size() < 4; ++i)
+        shown.push_back(differ[i].second);
+      std::sort(shown.begin(), shown.end());
+      nlohmann::json names = nlohmann::json::array();
+      for (size_t i : shown) {
+        const std::string f = fmt::format("{}.frame{}.png", file_stem(e.name()), i);
+        write_image(frames[i], (dir_ / f).string());
+        names.push_back({{"frame", i}, {"image", f}});
+      }
+      manifest_["entries"][e.name()]["frames"] = names;
+    }
     write_atomically(dir_ / "manifest.json", manifest_.dump(1) + "\n");
   }
 
@@ -332,7 +354,10 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
               state.counters["flicker_fraction"] = f.fraction;
               state.counters["flicker_max"] = f.max;
             }
-            if (artifacts) artifacts->add(runner, e, r);
+            // Closed first: the artifacts ask the runner for the reference, which may prepare
+            // the scene again (a reshuffled one always does) under a live session.
+            session.reset();
+            if (artifacts) artifacts->add(runner, e, r, images);
           } catch (const std::exception& ex) {
             // The device cannot run it (feature, limit) or the entry is bad: data, and the suite
             // goes on.

@@ -94,6 +94,47 @@ def gallery(runs, out_dir):
     return None, []
 
 
+def flicker_strips(runs, out_dir):
+    """Per technique of a temporal results file with artifacts: its entry that flickers most,
+    as a strip of the frames bench kept (the first and those that differ from it the most) and
+    the per-pixel span of a channel over them (heat map, 16/255 or more at full scale)."""
+    charts = []
+    for run in runs:
+        if not run.artifacts:
+            continue
+        entries = run.artifacts["manifest"]["entries"]
+        worst = {}
+        for r in run.rows:
+            frac = r.value("flicker_fraction")
+            e = entries.get(r["name"])
+            if frac and e and e.get("frames"):
+                if r["technique"] not in worst or frac > worst[r["technique"]].value(
+                        "flicker_fraction"):
+                    worst[r["technique"]] = r
+        for tech, r in sorted(worst.items()):
+            frames = entries[r["name"]]["frames"]
+            imgs = [np.asarray(Image.open(os.path.join(run.artifacts["dir"], f["image"]))
+                               .convert("RGBA"), dtype=np.int16) for f in frames]
+            span = (np.max(imgs, axis=0) - np.min(imgs, axis=0)).max(axis=2)
+            chart = Chart(f"flicker-strip-{run.tag}-{slug(r['name'])}",
+                          f"Flicker, {r.label} on {r['scene']}, {run.device}{of_run(run)}",
+                          f"The frames of a still camera that differ most from the first "
+                          f"(reshuffled draws; {100 * r.value('flicker_fraction'):.2f}% of "
+                          f"pixels change over the run), and the span of each pixel over "
+                          f"them (x16/255)." + from_run(run))
+            fig, axes = plt.subplots(1, len(imgs) + 1, figsize=(3 * (len(imgs) + 1), 2.6))
+            for ax, img, f in zip(axes, imgs, frames):
+                ax.imshow(img.astype(np.uint8))
+                ax.set_title(f"frame {f['frame']}", fontsize=8)
+            axes[-1].imshow(np.clip(span * 16 / 255, 0, 1), cmap="inferno", vmin=0, vmax=1)
+            axes[-1].set_title(f"span (max {span.max():.0f}/255)", fontsize=8)
+            for ax in axes:
+                ax.axis("off")
+            fig.suptitle(chart.title, fontsize=9)
+            charts.append(save(fig, out_dir, chart))
+    return charts
+
+
 def aa_edges(runs, out_dir, samples=4):
     """Per talk scene: an edge crop of the linked list at one sample, at `samples` resolved per
     sample and per pixel, and the per-pixel minus per-sample difference (the gallery's AA view)."""

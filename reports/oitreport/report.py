@@ -39,7 +39,7 @@ def build(runs, out_dir):
                     for r in runs if tables.flickers(r)],
         "paths": [(f"{r.device}, {provenance.source(r)}", tables.path_table(r))
                   for r in runs if tables.path_table(r) is not None],
-        "flicker_charts": charts.flicker(runs, out_dir),
+        "flicker_charts": charts.flicker(runs, out_dir) + images.flicker_strips(runs, out_dir),
         "passes": charts.per_pass(runs, out_dir),
         "gallery": gallery,
         "flip_note": perceptual.note(),

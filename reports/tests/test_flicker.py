@@ -3,12 +3,16 @@ method changed although it lost nothing and ordered every fragment, not where it
 where the method is approximate."""
 import os
 import sys
+import tempfile
 import unittest
+
+import numpy as np
+from PIL import Image
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
 
-from oitreport import data, tables  # noqa: E402
+from oitreport import data, images, tables  # noqa: E402
 
 
 class Run:
@@ -42,6 +46,32 @@ class FlickerTest(unittest.TestCase):
         self.assertEqual(t.header, ["technique", "dense", "teapot"])
         self.assertEqual([r[0] for r in t.rows], ["linked-list", "stochastic"])
         self.assertTrue(tables.flickers(R()))
+
+
+class StripTest(unittest.TestCase):
+    def test_the_worst_entry_of_each_technique_gets_a_strip(self):
+        d = tempfile.mkdtemp()
+        frames = []
+        for i in range(3):
+            img = np.zeros((12, 16, 4), np.uint8)
+            img[..., 3] = 255
+            img[2:6, 2:6, 0] = 40 * i  # a patch that changes
+            name = f"f{i}.png"
+            Image.fromarray(img).save(os.path.join(d, name))
+            frames.append({"frame": i, "image": name})
+        calm, worst = row("freepipe", "dense", 0.01, 0.1, 3), row("freepipe", "layers", 0.5, 0.3, 9)
+        run = Run()
+        run.rows, run.tag, run.device, run.name = [calm, worst], "t", "dev", "t.json"
+        run.artifacts = {"dir": d, "manifest": {"scenes": {}, "entries": {
+            calm["name"]: {"image": "f0.png", "scene": "s", "frames": frames},
+            worst["name"]: {"image": "f0.png", "scene": "s", "frames": frames}}}}
+        for r in run.rows:
+            r.run = run
+        out = tempfile.mkdtemp()
+        charts = images.flicker_strips([run], out)
+        self.assertEqual(len(charts), 1)
+        self.assertIn("layers", charts[0].title)
+        self.assertTrue(os.path.isfile(os.path.join(out, charts[0].png)))
 
 
 class PathTest(unittest.TestCase):
