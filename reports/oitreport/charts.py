@@ -172,7 +172,8 @@ def flicker(runs, out_dir):
         rows = [r for r in run.rows if measured(r) and r.value("flicker_fraction") is not None]
         if len(rows) < 2:
             continue
-        chart = Chart(f"flicker-{run.tag}", f"Flicker against frame time, {run.device}{of_run(run)}",
+        chart = Chart(f"flicker-{run.tag}",
+                      f"Flicker against frame time, {run.device}{of_run(run)}",
                       "Each point a technique on one scene: the share of pixels that change "
                       "between reshuffled frames of a still camera, against its GPU frame time. "
                       "Bit-identical entries sit on the zero line." + from_run(run))

@@ -105,10 +105,10 @@ def markdown(s):
                    f"(magma). {s['flip_note']}\n")
     for scene, ref, items in s["gallery"]:
         out += [f"### {scene}\n", f"reference (linked list, exact): ![reference]({ref})\n"]
-        out += [f"- `{name}` (max difference {255 * mx:.0f}/255"
-                + (f", mean FLIP {fmean:.4f}" if fmean is not None else "") + f"): ![{name}]({img}) "
-                f"![difference]({diff})" + (f" ![FLIP]({flip})" if flip else "")
-                for name, img, diff, mx, flip, fmean in items]
+        for name, img, diff, mx, flip, fmean in items:
+            said = f", mean FLIP {fmean:.4f}" if fmean is not None else ""
+            out.append(f"- `{name}` (max difference {255 * mx:.0f}/255{said}): ![{name}]({img}) "
+                       f"![difference]({diff})" + (f" ![FLIP]({flip})" if flip else ""))
         out.append("")
     out.append("## Every entry\n")
     for title, t in s["entries"]:

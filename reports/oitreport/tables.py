@@ -311,8 +311,8 @@ def flicker_cell(r):
     frac, mx = r.value("flicker_fraction"), r.value("flicker_max")
     if frac is None:
         return MISSING
-    text = "stable" if frac == 0 else (f"{num(frac, '.2f', 100, '%')} px, "
-                                      f"max {num(mx, '.0f', 255, '/255')}")
+    text = ("stable" if frac == 0 else
+            f"{num(frac, '.2f', 100, '%')} px, max {num(mx, '.0f', 255, '/255')}")
     lost = r.value("dropped")
     return mark(("FAILS " if flicker_fails(r) else "") + text +
                 (f", {lost:.0f} lost" if lost else ""), r)
@@ -343,8 +343,8 @@ def path_cell(r):
         return mark("unsupported", r)
     if r.failed:
         return mark("FAILS: " + str(r.get("error_message") or "error")[:60], r)
-    mean, p99, over = (r.value(k) for k in ("path_flicker_mean", "path_flicker_p99",
-                                              "path_flicker_over"))
+    keys = ("path_flicker_mean", "path_flicker_p99", "path_flicker_over")
+    mean, p99, over = (r.value(k) for k in keys)
     if mean is None:
         return MISSING
     return mark(f"{num(mean, '.2f', 255, '/255')} mean, {num(p99, '.0f', 255, '/255')} p99, "
