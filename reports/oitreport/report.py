@@ -106,7 +106,7 @@ def markdown(s):
     for scene, ref, items in s["gallery"]:
         out += [f"### {scene}\n", f"reference (linked list, exact): ![reference]({ref})\n"]
         for name, img, diff, mx, flip, fmean in items:
-            said = f", mean FLIP {fmean:.4f}" if fmean is not None else ""
+            said = f", mean FLIP {fmean:.3g}" if fmean is not None else ""
             out.append(f"- `{name}` (max difference {255 * mx:.0f}/255{said}): ![{name}]({img}) "
                        f"![difference]({diff})" + (f" ![FLIP]({flip})" if flip else ""))
         out.append("")

@@ -389,5 +389,5 @@ def entries_table(run):
                      num(v("needed_bytes_per_fragment"), ".1f"), num(v("dropped"), ".0f"),
                      num(v("unordered"), ".0f"), num(v("rmse"), ".5f"),
                      num(v("max_error"), ".0f", 255, "/255"),
-                     num(v("frac_over_2_255"), ".3f", 100, "%"), num(v("flip"), ".4f")])
+                     num(v("frac_over_2_255"), ".3f", 100, "%"), num(v("flip"), ".3g")])
     return Table(header, rows, align=["left", "left"] + ["right"] * 11)
