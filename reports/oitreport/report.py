@@ -79,22 +79,22 @@ def markdown(s):
                   "No `knobs` suite results with tail blending given.")
     chart_section("Layers", s["layers"], "No results with `--artifacts` images given.")
     chart_section("Scaling", s["scaling"], "No `scaling` suite results given.")
-    out.append("## Flicker\n")
-    if not s["flicker"]:
-        out.append("No `temporal` suite results given.\n")
-    for device, t in s["flicker"]:
-        out += [f"### {device}\n", t.note + "\n", t.markdown()]
-    for c in s["flicker_charts"]:
-        out.append(f"![{c.title}]({c.png})\n\n{c.caption} ([SVG]({c.svg}))\n")
-    for device, t in s["paths"]:
-        out += [f"### Camera path: {device}\n", t.note + "\n", t.markdown()]
-    out.append("## Stability\n")
-    if not s["stability"]:
-        out.append("No `stability` suite results given.\n")
-    for device, t in s["stability"]:
-        out += [f"### {device}\n", t.note + "\n", t.markdown()]
-    for c in s["stability_charts"]:
-        out.append(f"![{c.title}]({c.png})\n\n{c.caption} ([SVG]({c.svg}))\n")
+
+    def table_section(title, tables_, charts_, empty, paths=()):
+        out.append(f"## {title}\n")
+        if not tables_:
+            out.append(empty + "\n")
+        for device, t in tables_:
+            out.extend([f"### {device}\n", t.note + "\n", t.markdown()])
+        for c in charts_:
+            out.append(f"![{c.title}]({c.png})\n\n{c.caption} ([SVG]({c.svg}))\n")
+        for device, t in paths:
+            out.extend([f"### Camera path: {device}\n", t.note + "\n", t.markdown()])
+
+    table_section("Flicker", s["flicker"], s["flicker_charts"],
+                  "No `temporal` suite results given.", s["paths"])
+    table_section("Stability", s["stability"], s["stability_charts"],
+                  "No `stability` suite results given.")
     chart_section("GPU time per pass", s["passes"], "No talk scenes in the results.")
     out.append("## Gallery\n")
     if not s["gallery"]:

@@ -258,13 +258,21 @@ def fails(row):
     return frac is not None and frac > FAIL_FRACTION
 
 
-def stability_cell(r):
+def status_cell(r):
+    """The cell of an entry that has no numbers to show: missing, unsupported or failed; None
+    for one that ran."""
     if r is None:
         return MISSING
     if r.unsupported:
         return mark("unsupported", r)
     if r.failed:
         return mark("FAILS: " + str(r.get("error_message") or "error")[:60], r)
+    return None
+
+
+def stability_cell(r):
+    if status_cell(r) is not None:
+        return status_cell(r)
     unordered = r.value("unordered")  # said where some were (older results lack the counter)
     return mark(("FAILS " if fails(r) else "") +
                 f"{num(r.value('frac_over_2_255'), '.2f', 100, '%')} px, "
@@ -302,12 +310,8 @@ def flicker_fails(row):
 
 
 def flicker_cell(r):
-    if r is None:
-        return MISSING
-    if r.unsupported:
-        return mark("unsupported", r)
-    if r.failed:
-        return mark("FAILS: " + str(r.get("error_message") or "error")[:60], r)
+    if status_cell(r) is not None:
+        return status_cell(r)
     frac, mx = r.value("flicker_fraction"), r.value("flicker_max")
     if frac is None:
         return MISSING
@@ -337,12 +341,8 @@ def flicker_table(run):
 
 
 def path_cell(r):
-    if r is None:
-        return MISSING
-    if r.unsupported:
-        return mark("unsupported", r)
-    if r.failed:
-        return mark("FAILS: " + str(r.get("error_message") or "error")[:60], r)
+    if status_cell(r) is not None:
+        return status_cell(r)
     keys = ("path_flicker_mean", "path_flicker_p99", "path_flicker_over")
     mean, p99, over = (r.value(k) for k in keys)
     if mean is None:

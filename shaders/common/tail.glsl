@@ -7,6 +7,7 @@
 #define OIT_TAIL_GLSL
 #include "common/blended.glsl"
 #include "common/interface.h"
+#include "common/oit.glsl"
 
 #ifdef OIT_TAIL_BUILD
 layout(location = 0) out vec4 out_tail_accum;
@@ -25,8 +26,8 @@ layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_TAIL_REVEAL) uniform sampl
 vec4 with_tail(vec4 acc, ivec2 pixel) {
   const float revealage = texelFetch(tail_reveal, pixel, 0).r;
   if (revealage >= 1.0) return acc;
-  const vec4 tail = average_covering(texelFetch(tail_accum, pixel, 0), 1.0 - revealage);
-  return acc + (1.0 - acc.a) * tail;
+  return composite_front_to_back(
+      acc, average_covering(texelFetch(tail_accum, pixel, 0), 1.0 - revealage));
 }
 #endif
 #endif
