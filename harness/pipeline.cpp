@@ -109,9 +109,12 @@ Pipeline make_graphics_pipeline(const Gpu& gpu, const GraphicsPipelineDesc& d) {
 
   const auto vs = make_module(gpu, d.vertex);
   const auto fs = make_module(gpu, d.fragment);
-  const Specialization spec(d.fragment_constants);
+  const Specialization spec(d.fragment_constants), vertex_spec(d.vertex_constants);
   const vk::PipelineShaderStageCreateInfo stages[] = {
-      {.stage = vk::ShaderStageFlagBits::eVertex, .module = *vs, .pName = "main"},
+      {.stage = vk::ShaderStageFlagBits::eVertex,
+       .module = *vs,
+       .pName = "main",
+       .pSpecializationInfo = d.vertex_constants.empty() ? nullptr : &vertex_spec.info},
       {.stage = vk::ShaderStageFlagBits::eFragment,
        .module = *fs,
        .pName = "main",

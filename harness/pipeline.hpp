@@ -45,6 +45,7 @@ struct GraphicsPipelineDesc {
   bool depth_write = false;
   vk::CompareOp depth_compare = vk::CompareOp::eLess;
   SpecConstants fragment_constants;
+  SpecConstants vertex_constants;       // fullscreen.vert: its depth (float bits) at id 0
   std::optional<vk::LogicOp> logic_op;  // for every attachment; needs the logicOp feature
   uint32_t samples = 1;                 // rasterization samples: the frame's, for its targets
 };

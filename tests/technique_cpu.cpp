@@ -5,6 +5,7 @@
 // nothing lost, at least 99.9% of its pixels are within 2/255 of the CPU's and none is off by
 // more than kMaxError; where its image departs further, it reports a loss or fragments it
 // composited in an order it could not control (unordered).
+#include <algorithm>
 #include <cctype>
 #include <map>
 
@@ -21,7 +22,19 @@ const Extent kExtent{128, 96};
 // differs); a wrong order or a lost layer spreads over many pixels and fails 99.9% instead.
 constexpr double kMaxError = 0.1;
 
-class CpuExactTest : public GpuTest, public ::testing::WithParamInterface<const char*> {};
+class CpuTest : public GpuTest, public ::testing::WithParamInterface<const char*> {
+ protected:
+  Result run_once(const std::string& scene, const std::string& technique, const Knobs& knobs) {
+    return runner().run({.scene = scene,
+                         .technique = technique,
+                         .knobs = knobs,
+                         .extent = kExtent,
+                         .warmup = 0,
+                         .frames = 1,
+                         .compare = false});
+  }
+};
+class CpuExactTest : public CpuTest {};
 
 INSTANTIATE_TEST_SUITE_P(Scenes, CpuExactTest,
                          ::testing::Values("quads", "teapot:tess=4", "layers:n=24", "clustered",
@@ -34,41 +47,77 @@ INSTANTIATE_TEST_SUITE_P(Scenes, CpuExactTest,
                            return n;
                          });
 
-TEST_P(CpuExactTest, MatchesTheCpuRasterizerWhereNothingIsLost) {
-  const CpuFrame cpu = render_cpu_reference(make_scene(GetParam()), kExtent.width, kExtent.height);
-  uint64_t fragments = 0;
-  for (uint32_t n : cpu.depth_complexity) fragments += n;
-  // Every registered exact technique, at its lossless setting (bucket peeling has none: it is
-  // exact only where no two fragments share a bucket, and counts the collisions).
-  for (const TechniqueInfo& info : technique_registry()) {
-    if (info.kind != TechniqueKind::kExact) continue;
-    const std::string& technique = info.name;
-    const Knobs knobs = info.lossless.value_or(Knobs{});
-    const Result r = runner().run({.scene = GetParam(),
-                                   .technique = technique,
-                                   .knobs = knobs,
-                                   .extent = kExtent,
-                                   .warmup = 0,
-                                   .frames = 1,
-                                   .compare = false});
-    const ImageError e = compare_images(r.image, cpu.image);
-    std::cout << technique << ": " << e.pixels_over << " pixels over 2/255, max " << e.max
-              << ", lost " << r.stats.dropped << "\n";
-    // The technique's own count of what it saw agrees with the CPU's (within edge pixels).
-    EXPECT_NEAR(double(r.stats.stored + r.stats.dropped), double(fragments),
-                0.002 * double(fragments) + 2)
-        << technique;
-    const bool matches = e.fraction_over <= 0.001 && e.max <= kMaxError;
-    EXPECT_TRUE(matches || r.stats.dropped > 0 || r.stats.unordered > 0)
-        << technique << " reports nothing lost or unordered but is off on " << e.pixels_over
-        << " pixels, max " << e.max;
-  }
-}
-
 uint64_t sum(const std::vector<uint32_t>& v) {
   uint64_t s = 0;
   for (uint32_t x : v) s += x;
   return s;
+}
+
+// The rule above, for one run of `technique`.
+void expect_cpu_match(const Result& r, const CpuFrame& cpu, const std::string& technique) {
+  const uint64_t fragments = sum(cpu.depth_complexity);
+  const ImageError e = compare_images(r.image, cpu.image);
+  std::cout << technique << ": " << e.pixels_over << " pixels over 2/255, max " << e.max
+            << ", lost " << r.stats.dropped << "\n";
+  // The technique's own count of what it saw agrees with the CPU's (within edge pixels).
+  EXPECT_NEAR(double(r.stats.stored + r.stats.dropped), double(fragments),
+              0.002 * double(fragments) + 2)
+      << technique;
+  const bool matches = e.fraction_over <= 0.001 && e.max <= kMaxError;
+  EXPECT_TRUE(matches || r.stats.dropped > 0 || r.stats.unordered > 0)
+      << technique << " reports nothing lost or unordered but is off on " << e.pixels_over
+      << " pixels, max " << e.max;
+}
+
+TEST_P(CpuExactTest, MatchesTheCpuRasterizerWhereNothingIsLost) {
+  const CpuFrame cpu = render_cpu_reference(make_scene(GetParam()), kExtent.width, kExtent.height);
+  // Every registered exact technique, at its lossless setting (bucket peeling has none: it is
+  // exact only where no two fragments share a bucket, and counts the collisions).
+  for (const TechniqueInfo& info : technique_registry()) {
+    if (info.kind != TechniqueKind::kExact) continue;
+    const Result r = run_once(GetParam(), info.name, info.lossless.value_or(Knobs{}));
+    expect_cpu_match(r, cpu, info.name);
+  }
+}
+
+// Every resolve sort of the array and list techniques (the `sort` knob) against the CPU, and
+// against the default network: the same fragments composited in the same order, so the same
+// image to the bit and the same count. Scenes: intersection lines (where llvmpipe once
+// miscompiled a gather-then-sort), pixels of every bin (particles), and pixels deeper than the
+// largest register tier (layers:n=70, the network's bin).
+class CpuSortTest : public CpuTest {};
+
+INSTANTIATE_TEST_SUITE_P(Scenes, CpuSortTest,
+                         ::testing::Values("intersecting", "particles:count=300", "layers:n=70"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n) c = std::isalnum(c) ? c : '_';
+                           return n;
+                         });
+
+TEST_P(CpuSortTest, EverySortMatchesTheCpuAndTheNetwork) {
+  const CpuFrame cpu = render_cpu_reference(make_scene(GetParam()), kExtent.width, kExtent.height);
+  int sorted = 0;
+  for (const TechniqueInfo& info : technique_registry()) {
+    const auto knob = std::find_if(info.knobs.begin(), info.knobs.end(),
+                                   [](const Knob& k) { return k.name == "sort"; });
+    if (info.kind != TechniqueKind::kExact || knob == info.knobs.end()) continue;
+    Knobs knobs = info.lossless.value_or(Knobs{});
+    knobs["sort"] = knob->value;
+    const Result network = run_once(GetParam(), info.name, knobs);
+    for (const auto& [name, value] : knob->names) {
+      if (value == knob->value) continue;
+      knobs["sort"] = value;
+      const Result r = run_once(GetParam(), info.name, knobs);
+      const std::string label = info.name + " sort=" + name;
+      expect_cpu_match(r, cpu, label);
+      EXPECT_EQ(compare_images(r.image, network.image).max, 0.0) << label;
+      EXPECT_EQ(r.stats.stored, network.stats.stored) << label;
+      EXPECT_EQ(r.stats.dropped, network.stats.dropped) << label;
+      ++sorted;
+    }
+  }
+  EXPECT_GE(sorted, 6);  // register and binned of the list, FreePipe and PreCalc at least
 }
 
 class TieTest : public GpuTest {

@@ -126,6 +126,31 @@ TEST_F(MsaaLimitsTest, CoverageCostsTheNodeIndexItsTopByte) {
   }
 }
 
+// The register sort composites each sample as the network does, per sample and per pixel:
+// the same image to the bit. Binned is one-sample only and says so.
+TEST_F(MsaaLimitsTest, RegisterSortMatchesTheNetworkAndBinnedSaysNotSupported) {
+  const auto run = [&](const char* technique, Knobs knobs) {
+    return runner().run({.scene = "intersecting",
+                         .technique = technique,
+                         .knobs = std::move(knobs),
+                         .extent = kExtent,
+                         .warmup = 0,
+                         .frames = 1,
+                         .compare = false});
+  };
+  // One technique (compiling each multisampled register resolve takes llvmpipe seconds): the
+  // others share the macro, which CpuSortTest checks for each of them at one sample.
+  for (int per_pixel : {0, 1}) {
+    const Result network = run("linked-list", {{"per_pixel_resolve", per_pixel}});
+    const Result registers = run("linked-list", {{"per_pixel_resolve", per_pixel}, {"sort", 1}});
+    EXPECT_EQ(compare_images(registers.image, network.image).max, 0.0)
+        << "per_pixel_resolve=" << per_pixel;
+    EXPECT_EQ(registers.stats.stored, network.stats.stored);
+  }
+  for (const char* technique : {"linked-list", "freepipe", "precalc"})
+    EXPECT_THROW(run(technique, {{"sort", 2}}), UnsupportedError) << technique;
+}
+
 TEST_F(MsaaLimitsTest, UnavailableSampleCountsAreAClearError) {
   for (uint32_t samples : {3u, 16u}) {
     EXPECT_THROW(runner().run({.scene = "quads",

@@ -5,7 +5,7 @@ import re
 import jinja2
 import markupsafe
 
-from . import charts, images, perceptual, provenance, tables
+from . import charts, images, perceptual, provenance, sorts, tables
 from .cells import OLDER
 from .data import devices
 
@@ -37,6 +37,8 @@ def build(runs, out_dir):
         "stability_charts": charts.stability(runs, out_dir),
         "flicker": [(f"{r.device}, {provenance.source(r)}", tables.flicker_table(r))
                     for r in runs if tables.flickers(r)],
+        "sorts": [(f"{r.device}, {r.suite} suite, {provenance.source(r)}", sorts.sort_table(r))
+                  for r in runs if sorts.sort_table(r) is not None],
         "paths": [(f"{r.device}, {provenance.source(r)}", tables.path_table(r))
                   for r in runs if tables.path_table(r) is not None],
         "flicker_charts": charts.flicker(runs, out_dir) + images.flicker_strips(runs, out_dir),
@@ -95,6 +97,8 @@ def markdown(s):
                   "No `temporal` suite results given.", s["paths"])
     table_section("Stability", s["stability"], s["stability_charts"],
                   "No `stability` suite results given.")
+    table_section("Resolve sorts", s["sorts"], [],
+                  "No results with more than one `sort` of an entry given.")
     chart_section("GPU time per pass", s["passes"], "No talk scenes in the results.")
     out.append("## Gallery\n")
     if not s["gallery"]:

@@ -20,8 +20,10 @@ struct mat4 {
   float m[16];
 };  // column-major, as GLSL reads it
 #define OIT_CONST inline constexpr uint
+#define OIT_CONST_FLOAT inline constexpr float
 #else
 #define OIT_CONST const uint
+#define OIT_CONST_FLOAT const float
 #endif
 
 // ---- Descriptor sets -------------------------------------------------------------------------
@@ -83,6 +85,10 @@ OIT_CONST kNodeIndexEnd = (1u << kNodeIndexBits) - 1u;
 // Specialization constants of the resolve passes.
 #define OIT_SPEC_RESOLVE_ARRAY 0  // local array size of the per-pixel sort
 #define OIT_SPEC_SAMPLES 2        // samples per pixel, in multisampled builds and resolves
+#define OIT_SPEC_RESOLVE_SORT 3   // the sort knob: 0 network, 1 register, 2 binned
+#define OIT_SPEC_RESOLVE_BIN 4  // sort=binned: the bin a pass resolves (common/register_sort.glsl)
+// sort=binned: bin b (1-5) is written as depth b * kResolveBinDepth (exact in binary).
+OIT_CONST_FLOAT kResolveBinDepth = 0.125;
 
 // Most fragments a resolve composites per pixel, the reference included (array_size knob up to
 // this; 0 means this); beyond it fragments are counted as overflow.

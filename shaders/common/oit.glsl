@@ -64,7 +64,11 @@ const uvec3 kKeyMax = uvec3(0xFFFFFFFFu);
 #define OIT_ACC_ZERO vec4(0.0)
 #define OIT_COMPOSITE(ACC, KEY) ACC = composite_front_to_back(ACC, unpackUnorm4x8((KEY).y))
 vec4 oit_output(vec4 acc) { return acc; }
+#ifdef OIT_CLASSIFY
+bool oit_tallies() { return false; }  // sort=binned's classifying pass counts nothing
+#else
 bool oit_tallies() { return true; }
+#endif
 #endif
 
 #define OIT_RESOLVE(CURSOR, FIRST, VALID, KEY, NEXT, LIMIT, ACC, DROPPED, COMPOSITED)       \

@@ -6,6 +6,7 @@
 #else
 #include "common/oit.glsl"
 #endif
+#include "common/register_sort.glsl"
 #include "freepipe/freepipe.glsl"
 #ifdef OIT_TAIL
 #include "common/tail.glsl"  // tail=1: what did not fit the k slots, behind them
@@ -25,8 +26,9 @@ void main() {
 #else
 #define OIT_SLOT_ID(i) (i)
 #endif
-  OIT_RESOLVE(i, base, i < base + stored, make_key(slots[i].depth, slots[i].color, OIT_SLOT_ID(i)),
-              i + 1u, 0u, acc, left_out, composited)
+  OIT_RESOLVE_SORTED(i, base, i < base + stored,
+                     make_key(slots[i].depth, slots[i].color, OIT_SLOT_ID(i)), i + 1u, 0u, acc,
+                     left_out, composited)
   OIT_TALLY(counters.arrived, oit_tallies() ? arrived : 0u)
   OIT_TALLY(counters.dropped, oit_tallies() ? arrived - stored : 0u)
   OIT_TALLY(counters.composited, oit_tallies() ? composited : 0u)

@@ -7,6 +7,7 @@
 #else
 #include "common/oit.glsl"
 #endif
+#include "common/register_sort.glsl"
 #include "linked_list/list.glsl"
 #ifdef OIT_TAIL
 #include "common/tail.glsl"  // tail=1: what the build could not store, behind the list
@@ -39,8 +40,8 @@ void main() {
   const uint head = imageLoad(heads, ivec2(gl_FragCoord.xy)).r & kEnd;
   OIT_ACC_TYPE acc;
   uint dropped, composited;
-  OIT_RESOLVE(n, head, n != kEnd, make_key(load_node(n).depth, load_node(n).color, id_of(n)),
-              next_of(n), kArraySize, acc, dropped, composited)
+  OIT_RESOLVE_SORTED(n, head, n != kEnd, make_key(load_node(n).depth, load_node(n).color, id_of(n)),
+                     next_of(n), kArraySize, acc, dropped, composited)
   if (dropped > 0u && oit_tallies()) atomicAdd(counters.resolve_overflow, dropped);
   // What reached the image: stored. Past the walk's bound a list's tail is never seen, so only
   // this count, not nodes minus overflow, says what was kept.

@@ -6,6 +6,7 @@
 #else
 #include "common/oit.glsl"
 #endif
+#include "common/register_sort.glsl"
 #include "precalc/precalc.glsl"
 
 layout(location = 0) out vec4 out_color;
@@ -21,9 +22,9 @@ void main() {
 #else
 #define OIT_FRAGMENT_ID(i) (i)
 #endif
-  OIT_RESOLVE(i, first, i < last,
-              make_key(fragments[i].depth, fragments[i].color, OIT_FRAGMENT_ID(i)), i + 1u, 0u, acc,
-              left_out, composited)
+  OIT_RESOLVE_SORTED(i, first, i < last,
+                     make_key(fragments[i].depth, fragments[i].color, OIT_FRAGMENT_ID(i)), i + 1u,
+                     0u, acc, left_out, composited)
   OIT_TALLY(counters.composited, oit_tallies() ? composited : 0u)
   out_color = oit_output(acc);
 }

@@ -11,6 +11,7 @@
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
+#include "techniques/binned_resolve.hpp"
 #include "techniques/multisample.hpp"
 #include "techniques/tail.hpp"
 #include "techniques/technique.hpp"
@@ -74,14 +75,23 @@ class FreePipe : public Technique {
                                .samples = samples};
     if (tail_) tail_targets_.add_attachments(build);
     build_ = make_graphics_pipeline(gpu, build);
+    SpecConstants resolve_k = k;
+    resolve_k.push_back(sort_constant(s));
     const std::string resolve =
         tail_ ? "freepipe/resolve_tail.frag" : resolve_shader(gpu, s, "freepipe");
+    binned_.reset();
+    if (s.knobs.at("sort") == kBinnedSort) {
+      if (tail_) throw UnsupportedError(kBinnedTail);
+      binned_.emplace();
+      binned_->allocate(gpu, s, "freepipe", resolve, layouts, resolve_k);
+      return;
+    }
     resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
                                             .fragment = resolve,
                                             .set_layouts = layouts,
                                             .color_formats = {kColorFormat},
                                             .blends = {blend_over()},
-                                            .fragment_constants = k,
+                                            .fragment_constants = resolve_k,
                                             .samples = samples});
   }
 
@@ -96,7 +106,10 @@ class FreePipe : public Technique {
                    {.pipeline = &build_,
                     .set = set_->set(),
                     .colors = tail_ ? tail_targets_.targets() : std::vector<ColorTarget>{}});
-    frame.composite("resolve", resolve_, set_->set());
+    if (binned_)
+      binned_->record(frame, set_->set());
+    else
+      frame.composite("resolve", resolve_, set_->set());
   }
 
   TechniqueStats collect(const Gpu&) override {
@@ -131,6 +144,7 @@ class FreePipe : public Technique {
   Counters counters_;
   std::unique_ptr<DescriptorSet> set_;
   Pipeline build_, resolve_;
+  std::optional<BinnedResolve> binned_;  // sort=binned: in place of resolve_
 };
 
 }  // namespace
@@ -147,6 +161,7 @@ OIT_REGISTER_TECHNIQUE(
                           "slots per pixel; fragments past k are dropped",
                           {1, 2, 4, 8, 16, 32, 64}},
                          per_pixel_resolve_knob(),
+                         sort_knob(),
                          tail_knob()},
                .lossless = Knobs{{"k", 64}},  // for scenes at most 64 deep
                .passes = {"clear", "build", "resolve"},

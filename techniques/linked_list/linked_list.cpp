@@ -7,6 +7,7 @@
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
+#include "techniques/binned_resolve.hpp"
 #include "techniques/multisample.hpp"
 
 namespace oit {
@@ -95,15 +96,22 @@ void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   build_ = make_graphics_pipeline(gpu, build);
   const std::string resolve =
       tail_ ? "linked_list/resolve_tail.frag" : resolve_shader(gpu, s, "linked_list");
-  resolve_ = make_graphics_pipeline(
-      gpu,
-      {.vertex = "common/fullscreen.vert",
-       .fragment = resolve,
-       .set_layouts = layouts,
-       .color_formats = {kColorFormat},
-       .blends = {blend_over()},
-       .fragment_constants = {{OIT_SPEC_RESOLVE_ARRAY, array_size}, {OIT_SPEC_SAMPLES, samples}},
-       .samples = samples});
+  const SpecConstants resolve_k{
+      {OIT_SPEC_RESOLVE_ARRAY, array_size}, {OIT_SPEC_SAMPLES, samples}, sort_constant(s)};
+  binned_.reset();
+  if (s.knobs.at("sort") == kBinnedSort) {
+    if (tail_) throw UnsupportedError(kBinnedTail);
+    binned_.emplace();
+    binned_->allocate(gpu, s, "linked_list", resolve, layouts, resolve_k);
+    return;
+  }
+  resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
+                                          .fragment = resolve,
+                                          .set_layouts = layouts,
+                                          .color_formats = {kColorFormat},
+                                          .blends = {blend_over()},
+                                          .fragment_constants = resolve_k,
+                                          .samples = samples});
 }
 
 void LinkedList::record(FrameRecorder& frame) {
@@ -116,7 +124,10 @@ void LinkedList::record(FrameRecorder& frame) {
   frame.geometry("build", {.pipeline = &build_,
                            .set = set_->set(),
                            .colors = tail_ ? tail_targets_.targets() : std::vector<ColorTarget>{}});
-  frame.composite("resolve", resolve_, set_->set());
+  if (binned_)
+    binned_->record(frame, set_->set());
+  else
+    frame.composite("resolve", resolve_, set_->set());
 }
 
 TechniqueStats LinkedList::collect(const Gpu& gpu) {
@@ -177,6 +188,7 @@ std::vector<Knob> linked_list_knobs() {
        "most fragments the resolve composites per pixel; 0 = all (reference mode)",
        {1, 2, 4, 8, 16}},
       per_pixel_resolve_knob(),
+      sort_knob(),
       tail_knob()};
 }
 

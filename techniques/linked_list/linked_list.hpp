@@ -5,6 +5,7 @@
 // what finds no node is blended unsorted behind the list (techniques/tail.hpp).
 #pragma once
 
+#include "techniques/binned_resolve.hpp"
 #include "techniques/tail.hpp"
 #include "techniques/technique.hpp"
 
@@ -43,6 +44,7 @@ class LinkedList : public Technique {
   Counters counters_;
   std::unique_ptr<DescriptorSet> set_;
   Pipeline build_, resolve_;
+  std::optional<BinnedResolve> binned_;  // sort=binned: in place of resolve_
   uint64_t capacity_ = 0;
 };
 

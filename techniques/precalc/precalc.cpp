@@ -11,6 +11,7 @@
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
+#include "techniques/binned_resolve.hpp"
 #include "techniques/multisample.hpp"
 #include "techniques/technique.hpp"
 
@@ -80,13 +81,20 @@ class PreCalc : public Technique {
                                      .depth_test = !ms,
                                      .samples = samples_});
     const std::string resolve = resolve_shader(gpu, s, "precalc");
-    resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
-                                            .fragment = resolve,
-                                            .set_layouts = layouts,
-                                            .color_formats = {kColorFormat},
-                                            .blends = {blend_over()},
-                                            .fragment_constants = {{OIT_SPEC_SAMPLES, samples_}},
-                                            .samples = samples_});
+    const SpecConstants resolve_k{{OIT_SPEC_SAMPLES, samples_}, sort_constant(s)};
+    binned_.reset();
+    if (s.knobs.at("sort") == kBinnedSort) {
+      binned_.emplace();
+      binned_->allocate(gpu, s, "precalc", resolve, layouts, resolve_k);
+    } else {
+      resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
+                                              .fragment = resolve,
+                                              .set_layouts = layouts,
+                                              .color_formats = {kColorFormat},
+                                              .blends = {blend_over()},
+                                              .fragment_constants = resolve_k,
+                                              .samples = samples_});
+    }
 
     // Pre-count: the opaque pass, the count pass and the scan, once, to size the array exactly.
     resize_fragments(gpu, 1);
@@ -101,7 +109,10 @@ class PreCalc : public Technique {
     frame.read_back(counters_);
     record_count_and_scan(frame);
     frame.geometry("fill", {.pipeline = &fill_pass_, .set = set_->set()});
-    frame.composite("resolve", resolve_, set_->set());
+    if (binned_)
+      binned_->record(frame, set_->set());
+    else
+      frame.composite("resolve", resolve_, set_->set());
   }
 
   TechniqueStats collect(const Gpu& gpu) override {
@@ -178,6 +189,7 @@ class PreCalc : public Technique {
   Counters counters_;
   std::unique_ptr<DescriptorSet> set_;
   Pipeline count_, scan_, fill_pass_, resolve_;
+  std::optional<BinnedResolve> binned_;  // sort=binned: in place of resolve_
 };
 
 }  // namespace
@@ -186,7 +198,7 @@ OIT_REGISTER_TECHNIQUE(PreCalc, {.name = "precalc",
                                  .summary = "count, prefix sum, exact per-pixel arrays",
                                  .paper = "DirectX 11 SDK, OIT11 sample (PreCalc)",
                                  .tags = {"talk", "arrays"},
-                                 .knobs = {per_pixel_resolve_knob()},
+                                 .knobs = {per_pixel_resolve_knob(), sort_knob()},
                                  .lossless = Knobs{},
                                  .passes = {"count", "scan", "fill", "resolve"},
                                  .samples = {1, 2, 4, 8}});
