@@ -14,7 +14,7 @@ using Stage = vk::PipelineStageFlagBits2;
 using Access = vk::AccessFlagBits2;
 }  // namespace
 
-void BinnedResolve::allocate(const Gpu& gpu, const TechniqueSetup& s, const std::string& folder,
+void BinnedResolve::allocate(const Gpu& gpu, const TechniqueSetup& s, const std::string& classify,
                              const std::string& resolve,
                              const std::vector<vk::DescriptorSetLayout>& layouts,
                              const SpecConstants& constants) {
@@ -28,7 +28,7 @@ void BinnedResolve::allocate(const Gpu& gpu, const TechniqueSetup& s, const std:
     if (c.first != OIT_SPEC_RESOLVE_SORT) classify_k.push_back(c);
   classify_k.push_back({OIT_SPEC_RESOLVE_SORT, uint32_t(kBinnedSort)});
   classify_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
-                                           .fragment = folder + "/classify.frag",
+                                           .fragment = classify,
                                            .set_layouts = layouts,
                                            .color_formats = {kColorFormat},
                                            .blends = {write_none},
@@ -42,17 +42,17 @@ void BinnedResolve::allocate(const Gpu& gpu, const TechniqueSetup& s, const std:
     SpecConstants k = classify_k;
     k.push_back({OIT_SPEC_RESOLVE_BIN, bin});
     const float depth = float(bin) * shaderio::kResolveBinDepth;
-    resolves_.push_back(make_graphics_pipeline(
-        gpu, {.vertex = "common/fullscreen.vert",
-              .fragment = resolve,
-              .set_layouts = layouts,
-              .color_formats = {kColorFormat},
-              .blends = {blend_over()},
-              .depth_format = kDepthFormat,
-              .depth_test = true,
-              .depth_compare = vk::CompareOp::eEqual,
-              .fragment_constants = k,
-              .vertex_constants = {{0, std::bit_cast<uint32_t>(depth)}}}));
+    resolves_.push_back(
+        make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
+                                     .fragment = resolve,
+                                     .set_layouts = layouts,
+                                     .color_formats = {kColorFormat},
+                                     .blends = {blend_over()},
+                                     .depth_format = kDepthFormat,
+                                     .depth_test = true,
+                                     .depth_compare = vk::CompareOp::eEqual,
+                                     .fragment_constants = k,
+                                     .vertex_constants = {{0, std::bit_cast<uint32_t>(depth)}}}));
   }
 }
 

@@ -1,6 +1,6 @@
 // sort=binned, shared by the array and list techniques: pixels grouped by their fragment count
 // (in the spirit of Knowles et al.'s backwards memory allocation) and each group resolved by the
-// sort that suits it. One "resolve" pass: a classifying draw (<folder>/classify.frag) writes each
+// sort that suits it. One "resolve" pass: a classifying draw (`classify`) writes each
 // pixel's bin into a depth image of the pass's own, then one full-screen draw per bin at that
 // bin's depth, tested EQUAL, runs the technique's resolve specialized to the bin
 // (shaders/common/register_sort.glsl). Pixels without fragments are never shaded.
@@ -16,9 +16,10 @@ namespace oit {
 
 class BinnedResolve {
  public:
-  // `resolve` is the technique's resolve shader and `constants` its specialization, the sort
-  // and bin constants added here. Throws UnsupportedError above one sample.
-  void allocate(const Gpu& gpu, const TechniqueSetup& setup, const std::string& folder,
+  // `classify` and `resolve` are the technique's shaders (the resolve's source with
+  // OIT_CLASSIFY defined, and itself), `constants` their specialization, the sort and bin
+  // constants added here. Throws UnsupportedError above one sample.
+  void allocate(const Gpu& gpu, const TechniqueSetup& setup, const std::string& classify,
                 const std::string& resolve, const std::vector<vk::DescriptorSetLayout>& layouts,
                 const SpecConstants& constants);
   void record(FrameRecorder& frame, vk::DescriptorSet set) const;

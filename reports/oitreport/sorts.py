@@ -1,6 +1,7 @@
 """The resolve sorts side by side: for each scene, extent and technique that a results file ran
 with more than one `sort`, the resolve pass and the frame under each, from that one file."""
 from .cells import MISSING, Table, num
+from .tables import natural
 
 SORTS = ["network", "register", "binned"]
 
@@ -52,7 +53,8 @@ def sort_table(run):
         return None
     header = ["scene", "extent", "technique"] + SORTS + ["network / best"]
     rows = []
-    for (scene, extent, tech, rest), by_sort in sorted(groups.items()):
+    for (scene, extent, tech, rest), by_sort in sorted(
+            groups.items(), key=lambda kv: (natural(kv[0][0]), natural(kv[0][1]), kv[0][2:])):
         defaults = by_sort[next(iter(by_sort))].default_knobs()
         changed = ",".join(f"{k}={v}" for k, v in rest if str(defaults.get(k)) != v)
         rows.append([scene, extent, tech + (f" {changed}" if changed else "")] +

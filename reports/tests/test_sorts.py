@@ -53,6 +53,16 @@ class SortsTest(unittest.TestCase):
         self.assertEqual(t.rows[0][2], "freepipe k=64")
         self.assertEqual(t.rows[0][3:], ["30.00 / 35.00", "---", "unsupported", "---"])
 
+    def test_rows_in_natural_order_of_the_scene(self):
+        rows = []
+        for n in (16, 4):
+            for knobs in ({}, {"sort": "binned"}):
+                r = row(knobs, 2.0, 3.0)
+                r["scene"] = f"layers:n={n}"
+                rows.append(r)
+        t = sorts.sort_table(Run(rows))
+        self.assertEqual([r[0] for r in t.rows], ["layers:n=4", "layers:n=16"])
+
     def test_no_table_without_two_sorts(self):
         self.assertIsNone(sorts.sort_table(Run([row({}, 1.0, 2.0)])))
 

@@ -101,6 +101,35 @@ OIT_CONST kResolveChunk = 16u;
 // cyclic by a broken build still ends, its rest counted as dropped, instead of hanging the GPU.
 OIT_CONST kMaxResolveWalk = 4096u;
 
+// ---- Paged lists (linked-list page=2|4|8; after Crassin's lists of fragment pages) ----------
+// A pixel's head is 64 bits: (fill << 32) | (page + 1), 0 when it has no page; a fragment claims
+// slot `fill` of the head page with one atomic add, and the one that finds it full takes a new
+// page from the global counter (one atomic a page) and exchanges it in. Pages are kPage
+// FragmentSlots; each page's header names the page it displaced and how many slots that one had
+// claimed (the head page's count is the head's fill).
+struct PageHeader {
+  uint prev;        // page + 1 of the page before it in the pixel's list, 0: none
+  uint prev_count;  // slots of that page that hold fragments
+};
+struct PagedParams {
+  uvec2 slot_address;    // FragmentSlot[capacity * page]
+  uvec2 header_address;  // PageHeader[capacity]
+  uint capacity;         // pages in the pool
+  uint pad0, pad1, pad2;
+};
+struct PagedCounters {
+  uint fragments;         // fragments that reached the build
+  uint pages;             // pages asked for (may exceed capacity)
+  uint pool_dropped;      // fragments that found the pool out of pages
+  uint resolve_overflow;  // fragments the resolve walked past and left out (array_size)
+  uint composited;        // fragments the resolve composited: the stored count
+  uint pad0, pad1, pad2;
+};
+#define OIT_BINDING_PAGED_HEADS 0  // uint64_t per pixel
+#define OIT_BINDING_PAGED_PARAMS 1
+#define OIT_BINDING_PAGED_COUNTERS 2
+#define OIT_SPEC_PAGE_SIZE 5  // fragments a page
+
 // ---- Fixed per-pixel arrays (FreePipe) --------------------------------------------------------
 // One slot of a pixel's fixed array: packed premultiplied RGBA8 color and depth bits.
 struct FragmentSlot {
@@ -310,6 +339,9 @@ static_assert(sizeof(DrawPush) == 48);
 static_assert(sizeof(ListNode) == 12, "the talk's node is 12 bytes");
 static_assert(sizeof(ListCounters) == 16);
 static_assert(sizeof(ListParams) == 16);
+static_assert(sizeof(PageHeader) == 8);
+static_assert(sizeof(PagedParams) == 32);
+static_assert(sizeof(PagedCounters) == 32);
 static_assert(sizeof(FragmentSlot) == 8);
 static_assert(sizeof(ArrayCounters) == 16);
 static_assert(sizeof(PrecalcCounters) == 16);

@@ -48,23 +48,23 @@ bool sort_less(uvec3 a, uvec3 b) { return a.x < b.x || (a.x == b.x && a.y < b.y)
 
 // One tier, for a pixel of COUNT <= N fragments: walk them into N registers, sort, composite the
 // nearest TAKE.
-#define OIT_SORT_TIER(N, LOG, CURSOR, FIRST, KEY, NEXT, COUNT, TAKE, ACC)                 \
-  {                                                                                       \
-    uvec3 keys_[N];                                                                       \
-    uint CURSOR = (FIRST);                                                                \
-    [[unroll]] for (uint i_ = 0u; i_ < (N); ++i_) {                                       \
-      keys_[i_] = kKeyMax;                                                                \
-      if (i_ < (COUNT)) {                                                                 \
-        keys_[i_] = (KEY);                                                                \
-        CURSOR = (NEXT);                                                                  \
-      }                                                                                   \
-    }                                                                                     \
-    OIT_BITONIC(keys_, N, LOG)                                                            \
-    [[unroll]] for (uint i_ = 0u; i_ < (N); ++i_) {                                       \
-      if (i_ < (TAKE)) OIT_COMPOSITE(ACC, keys_[i_]);                                     \
-    }                                                                                     \
+#define OIT_SORT_TIER(N, LOG, CURSOR, FIRST, KEY, NEXT, COUNT, TAKE, ACC) \
+  {                                                                       \
+    uvec3 keys_[N];                                                       \
+    uint CURSOR = (FIRST);                                                \
+    [[unroll]] for (uint i_ = 0u; i_ < (N); ++i_) {                       \
+      keys_[i_] = kKeyMax;                                                \
+      if (i_ < (COUNT)) {                                                 \
+        keys_[i_] = (KEY);                                                \
+        CURSOR = (NEXT);                                                  \
+      }                                                                   \
+    }                                                                     \
+    OIT_BITONIC(keys_, N, LOG)                                            \
+    [[unroll]] for (uint i_ = 0u; i_ < (N); ++i_) {                       \
+      if (i_ < (TAKE)) OIT_COMPOSITE(ACC, keys_[i_]);                     \
+    }                                                                     \
   }
-#define OIT_SORT_TIER_IF(N, LOG, LOW, CURSOR, FIRST, KEY, NEXT, COUNT, TAKE, ACC) \
+#define OIT_SORT_TIER_IF(N, LOG, LOW, CURSOR, FIRST, KEY, NEXT, COUNT, TAKE, ACC)       \
   if (kResolveSort == 1u ? (COUNT) > (LOW) && (COUNT) <= (N) : kResolveBin == LOG - 2u) \
   OIT_SORT_TIER(N, LOG, CURSOR, FIRST, KEY, NEXT, COUNT, TAKE, ACC)
 
@@ -80,48 +80,52 @@ bool sort_less(uvec3 a, uvec3 b) { return a.x < b.x || (a.x == b.x && a.y < b.y)
 
 // The bin of a pixel of COUNT fragments (0: none, never shaded), and its depth.
 uint resolve_bin(uint count) {
-  return count == 0u ? 0u : count <= 8u ? 1u : count <= 16u ? 2u : count <= 32u ? 3u
-       : count <= 64u ? 4u : 5u;
+  return count == 0u    ? 0u
+         : count <= 8u  ? 1u
+         : count <= 16u ? 2u
+         : count <= 32u ? 3u
+         : count <= 64u ? 4u
+                        : 5u;
 }
 
-#define OIT_RESOLVE_TIERS(CURSOR, FIRST, VALID, KEY, NEXT, LIMIT, ACC, DROPPED, COMPOSITED)      \
-  {                                                                                             \
-    uint count_ = 0u;                                                                           \
-    OIT_COUNT_WALK(CURSOR, FIRST, VALID, NEXT, count_)                                          \
-    if (kResolveSort == 1u ? count_ > 64u : kResolveBin == 5u) {                                \
-      OIT_RESOLVE(CURSOR, FIRST, VALID, KEY, NEXT, LIMIT, ACC, DROPPED, COMPOSITED)             \
-    } else {                                                                                    \
-      const uint limit_ = (LIMIT) == 0u ? kMaxResolveArray : min(LIMIT, kMaxResolveArray);      \
-      const uint take_ = min(count_, limit_);                                                   \
-      OIT_ACC_TYPE acc_ = OIT_ACC_ZERO;                                                         \
-      OIT_SORT_TIER_IF(8, 3, 0u, CURSOR, FIRST, KEY, NEXT, count_, take_, acc_)                 \
-      OIT_SORT_TIER_IF(16, 4, 8u, CURSOR, FIRST, KEY, NEXT, count_, take_, acc_)                \
-      OIT_SORT_TIER_IF(32, 5, 16u, CURSOR, FIRST, KEY, NEXT, count_, take_, acc_)               \
-      OIT_SORT_TIER_IF(64, 6, 32u, CURSOR, FIRST, KEY, NEXT, count_, take_, acc_)               \
-      ACC = acc_;                                                                               \
-      DROPPED = count_ - take_;                                                                 \
-      COMPOSITED = take_;                                                                       \
-    }                                                                                           \
+#define OIT_RESOLVE_TIERS(CURSOR, FIRST, VALID, KEY, NEXT, LIMIT, ACC, DROPPED, COMPOSITED) \
+  {                                                                                         \
+    uint count_ = 0u;                                                                       \
+    OIT_COUNT_WALK(CURSOR, FIRST, VALID, NEXT, count_)                                      \
+    if (kResolveSort == 1u ? count_ > 64u : kResolveBin == 5u) {                            \
+      OIT_RESOLVE(CURSOR, FIRST, VALID, KEY, NEXT, LIMIT, ACC, DROPPED, COMPOSITED)         \
+    } else {                                                                                \
+      const uint limit_ = (LIMIT) == 0u ? kMaxResolveArray : min(LIMIT, kMaxResolveArray);  \
+      const uint take_ = min(count_, limit_);                                               \
+      OIT_ACC_TYPE acc_ = OIT_ACC_ZERO;                                                     \
+      OIT_SORT_TIER_IF(8, 3, 0u, CURSOR, FIRST, KEY, NEXT, count_, take_, acc_)             \
+      OIT_SORT_TIER_IF(16, 4, 8u, CURSOR, FIRST, KEY, NEXT, count_, take_, acc_)            \
+      OIT_SORT_TIER_IF(32, 5, 16u, CURSOR, FIRST, KEY, NEXT, count_, take_, acc_)           \
+      OIT_SORT_TIER_IF(64, 6, 32u, CURSOR, FIRST, KEY, NEXT, count_, take_, acc_)           \
+      ACC = acc_;                                                                           \
+      DROPPED = count_ - take_;                                                             \
+      COMPOSITED = take_;                                                                   \
+    }                                                                                       \
   }
 
 #ifdef OIT_CLASSIFY
 // The classifying pass: the bin as depth; nothing composited, nothing counted.
 #define OIT_RESOLVE_SORTED(CURSOR, FIRST, VALID, KEY, NEXT, LIMIT, ACC, DROPPED, COMPOSITED) \
-  {                                                                                        \
-    uint count_ = 0u;                                                                      \
-    OIT_COUNT_WALK(CURSOR, FIRST, VALID, NEXT, count_)                                     \
-    if (count_ == 0u) discard;                                                             \
-    gl_FragDepth = float(resolve_bin(count_)) * kResolveBinDepth;                          \
-    ACC = OIT_ACC_ZERO;                                                                    \
-    DROPPED = 0u;                                                                          \
-    COMPOSITED = 0u;                                                                       \
+  {                                                                                          \
+    uint count_ = 0u;                                                                        \
+    OIT_COUNT_WALK(CURSOR, FIRST, VALID, NEXT, count_)                                       \
+    if (count_ == 0u) discard;                                                               \
+    gl_FragDepth = float(resolve_bin(count_)) * kResolveBinDepth;                            \
+    ACC = OIT_ACC_ZERO;                                                                      \
+    DROPPED = 0u;                                                                            \
+    COMPOSITED = 0u;                                                                         \
   }
 #else
 #define OIT_RESOLVE_SORTED(CURSOR, FIRST, VALID, KEY, NEXT, LIMIT, ACC, DROPPED, COMPOSITED) \
-  if (kResolveSort >= 1u) {                                                                \
-    OIT_RESOLVE_TIERS(CURSOR, FIRST, VALID, KEY, NEXT, LIMIT, ACC, DROPPED, COMPOSITED)    \
-  } else {                                                                                 \
-    OIT_RESOLVE(CURSOR, FIRST, VALID, KEY, NEXT, LIMIT, ACC, DROPPED, COMPOSITED)          \
+  if (kResolveSort >= 1u) {                                                                  \
+    OIT_RESOLVE_TIERS(CURSOR, FIRST, VALID, KEY, NEXT, LIMIT, ACC, DROPPED, COMPOSITED)      \
+  } else {                                                                                   \
+    OIT_RESOLVE(CURSOR, FIRST, VALID, KEY, NEXT, LIMIT, ACC, DROPPED, COMPOSITED)            \
   }
 #endif
 #endif

@@ -83,7 +83,7 @@ class FreePipe : public Technique {
     if (s.knobs.at("sort") == kBinnedSort) {
       if (tail_) throw UnsupportedError(kBinnedTail);
       binned_.emplace();
-      binned_->allocate(gpu, s, "freepipe", resolve, layouts, resolve_k);
+      binned_->allocate(gpu, s, "freepipe/classify.frag", resolve, layouts, resolve_k);
       return;
     }
     resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",

@@ -8,6 +8,7 @@
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
 #include "techniques/binned_resolve.hpp"
+#include "techniques/linked_list/paged_list.hpp"
 #include "techniques/multisample.hpp"
 
 namespace oit {
@@ -28,6 +29,12 @@ void LinkedList::make_nodes() {
 
 void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   check_device(gpu);
+  paged_.reset();
+  if (const auto page = s.knobs.find("page"); page != s.knobs.end() && page->second > 1) {
+    paged_ = std::make_unique<PagedList>();
+    paged_->allocate(gpu, s, uint32_t(page->second));
+    return;
+  }
   memory_ = &s.memory;
   const int per_pixel = s.knobs.at("nodes_per_pixel");
   const int absolute = s.knobs.at("node_capacity");
@@ -102,7 +109,7 @@ void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   if (s.knobs.at("sort") == kBinnedSort) {
     if (tail_) throw UnsupportedError(kBinnedTail);
     binned_.emplace();
-    binned_->allocate(gpu, s, "linked_list", resolve, layouts, resolve_k);
+    binned_->allocate(gpu, s, "linked_list/classify.frag", resolve, layouts, resolve_k);
     return;
   }
   resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
@@ -115,6 +122,7 @@ void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
 }
 
 void LinkedList::record(FrameRecorder& frame) {
+  if (paged_) return paged_->record(frame);
   const auto frag = vk::PipelineStageFlagBits2::eFragmentShader;
   frame.read_back(counters_);
   frame.pass("clear", [&](vk::CommandBuffer cmd) {
@@ -131,6 +139,7 @@ void LinkedList::record(FrameRecorder& frame) {
 }
 
 TechniqueStats LinkedList::collect(const Gpu& gpu) {
+  if (paged_) return paged_->collect(gpu);
   const auto c = counters_.read<shaderio::ListCounters>();
   const uint64_t in_nodes = std::min<uint64_t>(c.allocated, capacity_);
   TechniqueStats s;
@@ -196,12 +205,17 @@ Knobs linked_list_lossless() {
   return {{"nodes_per_pixel", 0}, {"node_capacity", 0}, {"array_size", 0}, {"tail", 0}};
 }
 
+std::vector<Knob> with_page(std::vector<Knob> knobs) {
+  knobs.push_back(page_knob());
+  return knobs;
+}
+
 OIT_REGISTER_TECHNIQUE(
     LinkedList, {.name = "linked-list",
                  .summary = "per-pixel linked lists with a global atomic counter",
                  .paper = "McKee 2011, Real-Time Concurrent Linked List Construction on the GPU",
                  .tags = {"talk", "lists", "reference"},
-                 .knobs = linked_list_knobs(),
+                 .knobs = with_page(linked_list_knobs()),
                  .lossless = linked_list_lossless(),
                  .passes = {"clear", "build", "resolve"},
                  .samples = {1, 2, 4, 8}});

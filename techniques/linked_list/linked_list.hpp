@@ -5,7 +5,11 @@
 // what finds no node is blended unsorted behind the list (techniques/tail.hpp).
 #pragma once
 
+#include <memory>
+#include <optional>
+
 #include "techniques/binned_resolve.hpp"
+#include "techniques/linked_list/paged_list.hpp"
 #include "techniques/tail.hpp"
 #include "techniques/technique.hpp"
 
@@ -45,6 +49,7 @@ class LinkedList : public Technique {
   std::unique_ptr<DescriptorSet> set_;
   Pipeline build_, resolve_;
   std::optional<BinnedResolve> binned_;  // sort=binned: in place of resolve_
+  std::unique_ptr<PagedList> paged_;     // page > 1: the paged list in place of all of this
   uint64_t capacity_ = 0;
 };
 

@@ -85,7 +85,7 @@ class PreCalc : public Technique {
     binned_.reset();
     if (s.knobs.at("sort") == kBinnedSort) {
       binned_.emplace();
-      binned_->allocate(gpu, s, "precalc", resolve, layouts, resolve_k);
+      binned_->allocate(gpu, s, "precalc/classify.frag", resolve, layouts, resolve_k);
     } else {
       resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
                                               .fragment = resolve,
