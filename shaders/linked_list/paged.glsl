@@ -8,12 +8,8 @@
 #extension GL_EXT_shader_atomic_int64 : require
 #include "common/frame.glsl"
 
-layout(buffer_reference, std430, buffer_reference_align = 4) buffer SlotArray {
-  FragmentSlot v[];
-};
-layout(buffer_reference, std430, buffer_reference_align = 4) buffer HeaderArray {
-  PageHeader v[];
-};
+layout(buffer_reference, std430, buffer_reference_align = 4) buffer SlotArray { FragmentSlot v[]; };
+layout(buffer_reference, std430, buffer_reference_align = 4) buffer HeaderArray { PageHeader v[]; };
 layout(std430, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_PAGED_HEADS) buffer HeadBlock {
   uint64_t heads[];
 };

@@ -31,8 +31,8 @@ void main() {
   OIT_ACC_TYPE acc;
   uint dropped, composited;
   OIT_RESOLVE_SORTED(n, paged_first(), n != kListEnd,
-                     make_key(load_slot(n).depth, load_slot(n).color, n), paged_next(n),
-                     kArraySize, acc, dropped, composited)
+                     make_key(load_slot(n).depth, load_slot(n).color, n), paged_next(n), kArraySize,
+                     acc, dropped, composited)
   if (dropped > 0u && oit_tallies()) atomicAdd(counters.resolve_overflow, dropped);
   OIT_TALLY(counters.composited, oit_tallies() ? composited : 0u)
   out_color = oit_output(acc);

@@ -31,8 +31,8 @@ Knob page_knob() {
 }
 
 void PagedList::make_pool() {
-  slots_ = memory_->buffer(capacity_ * page_ * kSlotBytes, Usage::eShaderDeviceAddress,
-                           "page slots");
+  slots_ =
+      memory_->buffer(capacity_ * page_ * kSlotBytes, Usage::eShaderDeviceAddress, "page slots");
   headers_ =
       memory_->buffer(capacity_ * kPageHeaderBytes, Usage::eShaderDeviceAddress, "page headers");
   const shaderio::PagedParams params{
@@ -62,7 +62,8 @@ void PagedList::allocate(const Gpu& gpu, const TechniqueSetup& s, uint32_t page)
                               : std::max<uint64_t>(s.complexity.total, 1);
   max_capacity_ = shaderio::kListEnd / page - 1;
   if (capacity_ > max_capacity_)
-    throw DeviceError(fmt::format("{} pages of {} do not fit 32-bit slot indices", capacity_, page));
+    throw DeviceError(
+        fmt::format("{} pages of {} do not fit 32-bit slot indices", capacity_, page));
   const uint32_t array_size = uint32_t(s.knobs.at("array_size"));
 
   heads_ = s.memory.buffer(pixels * sizeof(uint64_t), Usage::eStorageBuffer | Usage::eTransferDst,
@@ -74,10 +75,10 @@ void PagedList::allocate(const Gpu& gpu, const TechniqueSetup& s, uint32_t page)
 
   const auto frag = vk::ShaderStageFlagBits::eFragment;
   set_ = std::make_unique<DescriptorSet>(
-      gpu, std::vector{binding(OIT_BINDING_PAGED_HEADS, vk::DescriptorType::eStorageBuffer, frag),
-                       binding(OIT_BINDING_PAGED_PARAMS, vk::DescriptorType::eUniformBuffer, frag),
-                       binding(OIT_BINDING_PAGED_COUNTERS, vk::DescriptorType::eStorageBuffer,
-                               frag)});
+      gpu,
+      std::vector{binding(OIT_BINDING_PAGED_HEADS, vk::DescriptorType::eStorageBuffer, frag),
+                  binding(OIT_BINDING_PAGED_PARAMS, vk::DescriptorType::eUniformBuffer, frag),
+                  binding(OIT_BINDING_PAGED_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)});
   set_->write(OIT_BINDING_PAGED_HEADS, heads_);
   set_->write(OIT_BINDING_PAGED_PARAMS, params_);
   set_->write(OIT_BINDING_PAGED_COUNTERS, counters_.device);
