@@ -5,7 +5,7 @@
 //   1 register: count the pixel's fragments, load them into registers (8, 16, 32 or 64: the
 //     smallest tier that holds them) and sort them once with a bitonic network; deeper pixels
 //     take the network.
-//   2 binned (techniques/binned_resolve.hpp): a classifying pass (OIT_CLASSIFY) writes each
+//   2 binned (techniques/resolve_pass.hpp): a classifying pass (OIT_CLASSIFY) writes each
 //     pixel's bin as its depth, then one pass per bin (kResolveBin, 1-4: the tier of 8 << (bin
 //     - 1) registers; 5: the network), depth-tested EQUAL, shades only that bin's pixels.
 // Why binned: llvmpipe runs a SIMD group through every branch of a shader under a mask (a loop

@@ -11,8 +11,8 @@
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
-#include "techniques/binned_resolve.hpp"
 #include "techniques/multisample.hpp"
+#include "techniques/resolve_pass.hpp"
 #include "techniques/tail.hpp"
 #include "techniques/technique.hpp"
 
@@ -75,24 +75,11 @@ class FreePipe : public Technique {
                                .samples = samples};
     if (tail_) tail_targets_.add_attachments(build);
     build_ = make_graphics_pipeline(gpu, build);
-    SpecConstants resolve_k = k;
-    resolve_k.push_back(sort_constant(s));
     const std::string resolve =
         tail_ ? "freepipe/resolve_tail.frag" : resolve_shader(gpu, s, "freepipe");
-    binned_.reset();
-    if (s.knobs.at("sort") == kBinnedSort) {
-      if (tail_) throw UnsupportedError(kBinnedTail);
-      binned_.emplace();
-      binned_->allocate(gpu, s, "freepipe/classify.frag", resolve, layouts, resolve_k);
-      return;
-    }
-    resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
-                                            .fragment = resolve,
-                                            .set_layouts = layouts,
-                                            .color_formats = {kColorFormat},
-                                            .blends = {blend_over()},
-                                            .fragment_constants = resolve_k,
-                                            .samples = samples});
+    resolve_.allocate(gpu, s,
+                      {.resolve = resolve, .classify = "freepipe/classify.frag", .tail = tail_},
+                      layouts, k);
   }
 
   void record(FrameRecorder& frame) override {
@@ -106,10 +93,7 @@ class FreePipe : public Technique {
                    {.pipeline = &build_,
                     .set = set_->set(),
                     .colors = tail_ ? tail_targets_.targets() : std::vector<ColorTarget>{}});
-    if (binned_)
-      binned_->record(frame, set_->set());
-    else
-      frame.composite("resolve", resolve_, set_->set());
+    resolve_.record(frame, set_->set());
   }
 
   TechniqueStats collect(const Gpu&) override {
@@ -143,8 +127,8 @@ class FreePipe : public Technique {
   Buffer slots_, coverage_;
   Counters counters_;
   std::unique_ptr<DescriptorSet> set_;
-  Pipeline build_, resolve_;
-  std::optional<BinnedResolve> binned_;  // sort=binned: in place of resolve_
+  Pipeline build_;
+  ResolvePass resolve_;
 };
 
 }  // namespace

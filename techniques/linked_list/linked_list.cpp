@@ -7,7 +7,6 @@
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
-#include "techniques/binned_resolve.hpp"
 #include "techniques/linked_list/paged_list.hpp"
 #include "techniques/multisample.hpp"
 
@@ -103,22 +102,9 @@ void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   build_ = make_graphics_pipeline(gpu, build);
   const std::string resolve =
       tail_ ? "linked_list/resolve_tail.frag" : resolve_shader(gpu, s, "linked_list");
-  const SpecConstants resolve_k{
-      {OIT_SPEC_RESOLVE_ARRAY, array_size}, {OIT_SPEC_SAMPLES, samples}, sort_constant(s)};
-  binned_.reset();
-  if (s.knobs.at("sort") == kBinnedSort) {
-    if (tail_) throw UnsupportedError(kBinnedTail);
-    binned_.emplace();
-    binned_->allocate(gpu, s, "linked_list/classify.frag", resolve, layouts, resolve_k);
-    return;
-  }
-  resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
-                                          .fragment = resolve,
-                                          .set_layouts = layouts,
-                                          .color_formats = {kColorFormat},
-                                          .blends = {blend_over()},
-                                          .fragment_constants = resolve_k,
-                                          .samples = samples});
+  resolve_.allocate(gpu, s,
+                    {.resolve = resolve, .classify = "linked_list/classify.frag", .tail = tail_},
+                    layouts, {{OIT_SPEC_RESOLVE_ARRAY, array_size}, {OIT_SPEC_SAMPLES, samples}});
 }
 
 void LinkedList::record(FrameRecorder& frame) {
@@ -132,10 +118,7 @@ void LinkedList::record(FrameRecorder& frame) {
   frame.geometry("build", {.pipeline = &build_,
                            .set = set_->set(),
                            .colors = tail_ ? tail_targets_.targets() : std::vector<ColorTarget>{}});
-  if (binned_)
-    binned_->record(frame, set_->set());
-  else
-    frame.composite("resolve", resolve_, set_->set());
+  resolve_.record(frame, set_->set());
 }
 
 TechniqueStats LinkedList::collect(const Gpu& gpu) {
@@ -150,19 +133,14 @@ TechniqueStats LinkedList::collect(const Gpu& gpu) {
   // The tail is composited unsorted, behind the rest: not in depth order.
   s.unordered = c.tail_blended;
   s.passes = 1;
-  if (auto_) {
-    // Sized to what the GPU counted, with headroom: grown when the frame overflowed (and then
-    // redone), shrunk when it holds half again what the frame took.
-    const uint64_t target =
-        std::min<uint64_t>(std::max<uint64_t>(c.allocated + c.allocated / 4, 1024), max_capacity_);
-    const bool overflowed = c.allocated > capacity_ && capacity_ < max_capacity_;
-    if (overflowed || capacity_ > c.allocated + c.allocated / 2 + 1024) {
-      gpu.device().waitIdle();  // the old pool may still be bound by a finished frame
-      capacity_ = target;
-      make_nodes();
-      regrowths_ += overflowed;
-      s.redo = overflowed;
-    }
+  // Sized to what the GPU counted (auto).
+  if (const auto resize =
+          auto_ ? follow_pool(capacity_, c.allocated, 1024, max_capacity_) : std::nullopt) {
+    gpu.device().waitIdle();  // the old pool may still be bound by a finished frame
+    capacity_ = resize->capacity;
+    make_nodes();
+    regrowths_ += resize->overflowed;
+    s.redo = resize->overflowed;
   }
   s.unneeded_bytes =
       nodes_.bytes - std::min<uint64_t>(nodes_.bytes, in_nodes * sizeof(shaderio::ListNode));
@@ -177,6 +155,13 @@ TechniqueStats LinkedList::collect(const Gpu& gpu) {
       {"dropped_resolve_array", c.resolve_overflow},
       {"dropped_resolve", in_nodes - std::min<uint64_t>(in_nodes, c.composited)}};
   return s;
+}
+
+std::optional<PoolResize> follow_pool(uint64_t capacity, uint64_t asked, uint64_t floor,
+                                      uint64_t max) {
+  const bool overflowed = asked > capacity && capacity < max;
+  if (!overflowed && capacity <= asked + asked / 2 + floor) return std::nullopt;
+  return PoolResize{std::min(std::max(asked + asked / 4, floor), max), overflowed};
 }
 
 std::vector<Knob> linked_list_knobs() {

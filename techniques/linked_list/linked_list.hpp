@@ -8,8 +8,8 @@
 #include <memory>
 #include <optional>
 
-#include "techniques/binned_resolve.hpp"
 #include "techniques/linked_list/paged_list.hpp"
+#include "techniques/resolve_pass.hpp"
 #include "techniques/tail.hpp"
 #include "techniques/technique.hpp"
 
@@ -19,6 +19,15 @@ namespace oit {
 std::vector<Knob> linked_list_knobs();
 // nodes_per_pixel=auto: the pool follows the GPU's count of the last frame.
 inline constexpr int kAutoNodes = -1;
+// nodes_per_pixel=auto's rule, for nodes and for pages: after a frame that asked for `asked`,
+// the pool is resized to asked + 25% (at least `floor`, at most `max`) when the frame overflowed
+// it (then redone) or it holds half again what was asked. None: keep it.
+struct PoolResize {
+  uint64_t capacity;
+  bool overflowed;
+};
+std::optional<PoolResize> follow_pool(uint64_t capacity, uint64_t asked, uint64_t floor,
+                                      uint64_t max);
 // Sized from the exact fragment count, every fragment composited: the reference mode.
 Knobs linked_list_lossless();
 
@@ -47,9 +56,9 @@ class LinkedList : public Technique {
   Buffer nodes_, params_;
   Counters counters_;
   std::unique_ptr<DescriptorSet> set_;
-  Pipeline build_, resolve_;
-  std::optional<BinnedResolve> binned_;  // sort=binned: in place of resolve_
-  std::unique_ptr<PagedList> paged_;     // page > 1: the paged list in place of all of this
+  Pipeline build_;
+  ResolvePass resolve_;
+  std::unique_ptr<PagedList> paged_;  // page > 1: the paged list in place of all of this
   uint64_t capacity_ = 0;
 };
 

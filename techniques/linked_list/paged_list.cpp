@@ -90,21 +90,10 @@ void PagedList::allocate(const Gpu& gpu, const TechniqueSetup& s, uint32_t page)
                                         .depth_format = kDepthFormat,
                                         .depth_test = true,
                                         .fragment_constants = page_k});
-  const SpecConstants resolve_k{
-      {OIT_SPEC_PAGE_SIZE, page}, {OIT_SPEC_RESOLVE_ARRAY, array_size}, sort_constant(s)};
-  binned_.reset();
-  if (s.knobs.at("sort") == kBinnedSort) {
-    binned_.emplace();
-    binned_->allocate(gpu, s, "linked_list/classify_paged.frag", "linked_list/resolve_paged.frag",
-                      layouts, resolve_k);
-    return;
-  }
-  resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
-                                          .fragment = "linked_list/resolve_paged.frag",
-                                          .set_layouts = layouts,
-                                          .color_formats = {kColorFormat},
-                                          .blends = {blend_over()},
-                                          .fragment_constants = resolve_k});
+  resolve_.allocate(
+      gpu, s,
+      {.resolve = "linked_list/resolve_paged.frag", .classify = "linked_list/classify_paged.frag"},
+      layouts, {{OIT_SPEC_PAGE_SIZE, page}, {OIT_SPEC_RESOLVE_ARRAY, array_size}});
 }
 
 void PagedList::record(FrameRecorder& frame) {
@@ -115,10 +104,7 @@ void PagedList::record(FrameRecorder& frame) {
     clear_counters(cmd, counters_.device, frag);
   });
   frame.geometry("build", {.pipeline = &build_, .set = set_->set()});
-  if (binned_)
-    binned_->record(frame, set_->set());
-  else
-    frame.composite("resolve", resolve_, set_->set());
+  resolve_.record(frame, set_->set());
 }
 
 TechniqueStats PagedList::collect(const Gpu& gpu) {
@@ -129,18 +115,14 @@ TechniqueStats PagedList::collect(const Gpu& gpu) {
   s.stored = c.composited;
   s.dropped = c.fragments - std::min<uint64_t>(c.fragments, s.stored);
   s.passes = 1;
-  if (auto_) {
-    // As the list's pool: grown on overflow (the frame redone), shrunk past half again.
-    const uint64_t target =
-        std::min<uint64_t>(std::max<uint64_t>(c.pages + c.pages / 4, 256), max_capacity_);
-    const bool overflowed = c.pages > capacity_ && capacity_ < max_capacity_;
-    if (overflowed || capacity_ > c.pages + c.pages / 2 + 256) {
-      gpu.device().waitIdle();  // the old pool may still be bound by a finished frame
-      capacity_ = target;
-      make_pool();
-      regrowths_ += overflowed;
-      s.redo = overflowed;
-    }
+  // As the list's pool, in pages.
+  if (const auto resize =
+          auto_ ? follow_pool(capacity_, c.pages, 256, max_capacity_) : std::nullopt) {
+    gpu.device().waitIdle();  // the old pool may still be bound by a finished frame
+    capacity_ = resize->capacity;
+    make_pool();
+    regrowths_ += resize->overflowed;
+    s.redo = resize->overflowed;
   }
   // What the stored fragments need: their slots and a header for each page they sit in.
   const uint64_t pool = slots_.bytes + headers_.bytes;

@@ -6,9 +6,8 @@
 #pragma once
 
 #include <memory>
-#include <optional>
 
-#include "techniques/binned_resolve.hpp"
+#include "techniques/resolve_pass.hpp"
 #include "techniques/technique.hpp"
 
 namespace oit {
@@ -28,8 +27,8 @@ class PagedList {
   Buffer heads_, slots_, headers_, params_;
   Counters counters_;
   std::unique_ptr<DescriptorSet> set_;
-  Pipeline build_, resolve_;
-  std::optional<BinnedResolve> binned_;
+  Pipeline build_;
+  ResolvePass resolve_;
 };
 
 // The page knob: 1 is the talk's one-fragment nodes.

@@ -11,8 +11,8 @@
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
-#include "techniques/binned_resolve.hpp"
 #include "techniques/multisample.hpp"
+#include "techniques/resolve_pass.hpp"
 #include "techniques/technique.hpp"
 
 namespace oit {
@@ -81,20 +81,8 @@ class PreCalc : public Technique {
                                      .depth_test = !ms,
                                      .samples = samples_});
     const std::string resolve = resolve_shader(gpu, s, "precalc");
-    const SpecConstants resolve_k{{OIT_SPEC_SAMPLES, samples_}, sort_constant(s)};
-    binned_.reset();
-    if (s.knobs.at("sort") == kBinnedSort) {
-      binned_.emplace();
-      binned_->allocate(gpu, s, "precalc/classify.frag", resolve, layouts, resolve_k);
-    } else {
-      resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
-                                              .fragment = resolve,
-                                              .set_layouts = layouts,
-                                              .color_formats = {kColorFormat},
-                                              .blends = {blend_over()},
-                                              .fragment_constants = resolve_k,
-                                              .samples = samples_});
-    }
+    resolve_.allocate(gpu, s, {.resolve = resolve, .classify = "precalc/classify.frag"}, layouts,
+                      {{OIT_SPEC_SAMPLES, samples_}});
 
     // Pre-count: the opaque pass, the count pass and the scan, once, to size the array exactly.
     resize_fragments(gpu, 1);
@@ -109,10 +97,7 @@ class PreCalc : public Technique {
     frame.read_back(counters_);
     record_count_and_scan(frame);
     frame.geometry("fill", {.pipeline = &fill_pass_, .set = set_->set()});
-    if (binned_)
-      binned_->record(frame, set_->set());
-    else
-      frame.composite("resolve", resolve_, set_->set());
+    resolve_.record(frame, set_->set());
   }
 
   TechniqueStats collect(const Gpu& gpu) override {
@@ -188,8 +173,8 @@ class PreCalc : public Technique {
   Buffer offsets_, blocks_, fragments_, coverage_;
   Counters counters_;
   std::unique_ptr<DescriptorSet> set_;
-  Pipeline count_, scan_, fill_pass_, resolve_;
-  std::optional<BinnedResolve> binned_;  // sort=binned: in place of resolve_
+  Pipeline count_, scan_, fill_pass_;
+  ResolvePass resolve_;
 };
 
 }  // namespace

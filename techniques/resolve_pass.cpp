@@ -1,4 +1,4 @@
-#include "techniques/binned_resolve.hpp"
+#include "techniques/resolve_pass.hpp"
 
 #include <bit>
 
@@ -10,25 +10,53 @@ namespace oit {
 
 namespace {
 constexpr uint32_t kBins = 5;
+constexpr int kBinned = 2;
 using Stage = vk::PipelineStageFlagBits2;
 using Access = vk::AccessFlagBits2;
 }  // namespace
 
-void BinnedResolve::allocate(const Gpu& gpu, const TechniqueSetup& s, const std::string& classify,
-                             const std::string& resolve,
-                             const std::vector<vk::DescriptorSetLayout>& layouts,
-                             const SpecConstants& constants) {
+Knob sort_knob() {
+  return {"sort",
+          0,
+          1,
+          0,
+          "the resolve's sort: network (chunks of 16 through an insertion network, a walk per "
+          "chunk), register (the pixel's fragments in 8 to 64 registers, one bitonic sort; "
+          "deeper pixels by network) or binned (pixels grouped by fragment count, a pass per "
+          "group with its own sort; one sample)",
+          {0, 1, 2},
+          {{"network", 0}, {"register", 1}, {"binned", kBinned}}};
+}
+
+void ResolvePass::allocate(const Gpu& gpu, const TechniqueSetup& s, const ResolveShaders& shaders,
+                           const std::vector<vk::DescriptorSetLayout>& layouts,
+                           const SpecConstants& constants) {
+  const int sort = s.knobs.at("sort");
+  SpecConstants k = constants;
+  k.push_back({OIT_SPEC_RESOLVE_SORT, uint32_t(sort)});
+  resolves_.clear();
+  binned_ = sort == kBinned;
+  if (!binned_) {
+    resolves_.push_back(make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
+                                                     .fragment = shaders.resolve,
+                                                     .set_layouts = layouts,
+                                                     .color_formats = {kColorFormat},
+                                                     .blends = {blend_over()},
+                                                     .fragment_constants = k,
+                                                     .samples = s.extent.samples}));
+    return;
+  }
   require_single_sample(s, "sort=binned bins pixels of one sample");
+  if (shaders.tail)
+    throw UnsupportedError(
+        "sort=binned with tail=1: a pixel whose fragments all went to the tail would not be "
+        "shaded");
   bins_ = s.memory.image(kDepthFormat, s.extent.size(),
                          vk::ImageUsageFlagBits::eDepthStencilAttachment, "resolve bins");
   auto write_none = blend_none();
   write_none.colorWriteMask = {};
-  SpecConstants classify_k;
-  for (const auto& c : constants)
-    if (c.first != OIT_SPEC_RESOLVE_SORT) classify_k.push_back(c);
-  classify_k.push_back({OIT_SPEC_RESOLVE_SORT, uint32_t(kBinnedSort)});
   classify_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
-                                           .fragment = classify,
+                                           .fragment = shaders.classify,
                                            .set_layouts = layouts,
                                            .color_formats = {kColorFormat},
                                            .blends = {write_none},
@@ -36,27 +64,27 @@ void BinnedResolve::allocate(const Gpu& gpu, const TechniqueSetup& s, const std:
                                            .depth_test = true,
                                            .depth_write = true,
                                            .depth_compare = vk::CompareOp::eAlways,
-                                           .fragment_constants = classify_k});
-  resolves_.clear();
+                                           .fragment_constants = k});
   for (uint32_t bin = 1; bin <= kBins; ++bin) {
-    SpecConstants k = classify_k;
-    k.push_back({OIT_SPEC_RESOLVE_BIN, bin});
+    SpecConstants bin_k = k;
+    bin_k.push_back({OIT_SPEC_RESOLVE_BIN, bin});
     const float depth = float(bin) * shaderio::kResolveBinDepth;
     resolves_.push_back(
         make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
-                                     .fragment = resolve,
+                                     .fragment = shaders.resolve,
                                      .set_layouts = layouts,
                                      .color_formats = {kColorFormat},
                                      .blends = {blend_over()},
                                      .depth_format = kDepthFormat,
                                      .depth_test = true,
                                      .depth_compare = vk::CompareOp::eEqual,
-                                     .fragment_constants = k,
+                                     .fragment_constants = bin_k,
                                      .vertex_constants = {{0, std::bit_cast<uint32_t>(depth)}}}));
   }
 }
 
-void BinnedResolve::record(FrameRecorder& frame, vk::DescriptorSet set) const {
+void ResolvePass::record(FrameRecorder& frame, vk::DescriptorSet set) const {
+  if (!binned_) return frame.composite("resolve", resolves_.front(), set);
   frame.pass("resolve", [&](vk::CommandBuffer cmd) {
     // The bins are the pass's own: last frame's tests are done with them before the clear.
     image_barrier(cmd, bins_, vk::ImageLayout::eUndefined, vk::ImageLayout::eDepthAttachmentOptimal,
