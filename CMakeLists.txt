@@ -55,6 +55,7 @@ add_subdirectory(scenes)
 add_subdirectory(harness)
 add_subdirectory(reference)
 add_subdirectory(techniques)
+add_subdirectory(shadowing)
 add_subdirectory(bench)
 add_subdirectory(apps)
 

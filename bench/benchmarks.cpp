@@ -17,11 +17,14 @@
 #include <regex>
 #include <set>
 
+#include "bench/artifacts.hpp"
 #include "bench/results_file.hpp"
 #include "bench/revision.hpp"
+#include "bench/shadow_entry.hpp"
 #include "harness/image.hpp"
 #include "harness/results.hpp"
 #include "harness/run.hpp"
+#include "shadowing/shadow.hpp"
 
 namespace oit {
 namespace {
@@ -115,80 +118,6 @@ void set_counters(benchmark::State& state, const Result& r) {
     c["frac_over_2_255"] = r.error->fraction_over;
   }
 }
-
-// File names from entry names: "teapot:tess=4/freepipe/k:8/160x120" ->
-// "teapot_tess_4-freepipe-k_8-160x120".
-std::string file_stem(const std::string& name) {
-  std::string s;
-  for (char c : name)
-    s += std::isalnum(static_cast<unsigned char>(c)) || c == '.' ? c : c == '/' ? '-' : '_';
-  return s;
-}
-
-// The images behind a report, written as entries finish; the manifest is rewritten (temporary
-// file, then rename) after each, so a run that dies halfway leaves a consistent folder.
-class Artifacts {
- public:
-  // On resume the manifest of the run being continued is kept, with the entries it names.
-  Artifacts(std::filesystem::path dir, bool resume) : dir_(std::move(dir)) {
-    std::filesystem::create_directories(dir_);
-    manifest_ = {{"entries", nlohmann::json::object()}, {"scenes", nlohmann::json::object()}};
-    std::ifstream in(dir_ / "manifest.json");
-    if (resume && in) {
-      try {
-        manifest_ = nlohmann::json::parse(in);
-      } catch (const nlohmann::json::exception& e) {
-        throw std::runtime_error(
-            fmt::format("cannot resume the artifacts in {}: {}", dir_.string(), e.what()));
-      }
-    }
-  }
-
-  // `frames`: a reshuffled entry's frames (the session that made them already closed).
-  void add(Runner& runner, const BenchEntry& e, const Result& r,
-           const std::vector<ImageRGBA8>& frames = {}) {
-    const std::string scene_key = fmt::format("{}/{}", r.scene, r.extent.str());
-    if (!manifest_["scenes"].contains(scene_key)) {
-      const std::string stem = file_stem(scene_key);
-      write_image(runner.reference(e.scene, e.extent), (dir_ / (stem + ".reference.png")).string());
-      const DepthComplexity dc = runner.complexity(e.scene, e.extent);
-      write_counts(dc.counts, dc.extent.width, dc.extent.height,
-                   (dir_ / (stem + ".complexity.png")).string());
-      manifest_["scenes"][scene_key] = {{"reference", stem + ".reference.png"},
-                                        {"complexity", stem + ".complexity.png"},
-                                        {"max_depth_complexity", dc.max},
-                                        {"histogram", dc.histogram()}};
-    }
-    const std::string file = file_stem(e.name()) + ".png";
-    write_image(r.image, (dir_ / file).string());
-    manifest_["entries"][e.name()] = {{"image", file}, {"scene", scene_key}};
-    if (!frames.empty()) {
-      // A reshuffled entry: the first frame and the three that differ from it in the most
-      // pixels, the report's strip of what flickers.
-      std::vector<std::pair<uint64_t, size_t>> differ;
-      for (size_t i = 1; i < frames.size(); ++i)
-        differ.push_back({measure_flicker({frames[0], frames[i]}).pixels, i});
-      std::stable_sort(differ.begin(), differ.end(),
-                       [](const auto& a, const auto& b) { return a.first > b.first; });
-      std::vector<size_t> shown{0};
-      for (size_t i = 0; i < differ.size() && shown.size() < 4; ++i)
-        shown.push_back(differ[i].second);
-      std::sort(shown.begin(), shown.end());
-      nlohmann::json names = nlohmann::json::array();
-      for (size_t i : shown) {
-        const std::string f = fmt::format("{}.frame{}.png", file_stem(e.name()), i);
-        write_image(frames[i], (dir_ / f).string());
-        names.push_back({{"frame", i}, {"image", f}});
-      }
-      manifest_["entries"][e.name()]["frames"] = names;
-    }
-    write_atomically(dir_ / "manifest.json", manifest_.dump(1) + "\n");
-  }
-
- private:
-  std::filesystem::path dir_;
-  nlohmann::json manifest_;
-};
 
 }  // namespace
 
@@ -326,6 +255,10 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
           std::cerr << fmt::format("bench: [{}/{}] {} ({:.0f} s elapsed, about {:.0f} s left)\n",
                                    done, total, e.name(), elapsed, eta);
           try {
+            if (e.workload == kShadowWorkload) {
+              run_shadow_entry(gpu, e, suite, state, artifacts.get());
+              return;
+            }
             if (e.orbit_degrees > 0) {
               run_orbit(runner, e, suite, state);  // the gallery shows still views only
               return;

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "scenes/catalog.hpp"
+#include "shadowing/shadow.hpp"
 
 namespace oit {
 
@@ -40,9 +41,73 @@ std::vector<std::string> strings(const nlohmann::json& j, const char* key,
   return out;
 }
 
+void check_scene(const std::string& s, const std::string& where) {
+  const std::string base = s.substr(0, s.find(':'));
+  if (std::none_of(scene_catalog().begin(), scene_catalog().end(),
+                   [&](const SceneInfo& i) { return i.name == base; }))
+    throw std::invalid_argument(fmt::format("{}: unknown scene '{}'", where, s));
+}
+
+// {"workload": "shadow", "scenes": [...], "extents": [...], "knobs": [{...}] or "sweep",
+//  "animate": degrees per frame}: the shadowing workload's entries.
+void add_workload_group(Suite& suite, const nlohmann::json& g, const std::string& where) {
+  if (g["workload"] != kShadowWorkload)
+    throw std::invalid_argument(fmt::format("{}: unknown workload {} (known: \"{}\")", where,
+                                            g["workload"].dump(), kShadowWorkload));
+  if (g.contains("techniques"))
+    throw std::invalid_argument(fmt::format("{}: a workload group names no techniques", where));
+  if (g.contains("animate") &&
+      (!g["animate"].is_number_integer() || g["animate"].get<int64_t>() < 0 ||
+       g["animate"].get<int64_t>() > 360))
+    throw std::invalid_argument(
+        fmt::format("{}: \"animate\" is whole degrees from 0 to 360", where));
+  const int animate = g.value("animate", 0);
+  std::vector<Knobs> sets;
+  if (g.contains("knobs") && g["knobs"] == "sweep") {
+    for (const Knob& k : shadow_knobs())
+      for (int v : k.sweep) sets.push_back({{k.name, v}});
+  } else if (g.contains("knobs")) {
+    if (!g["knobs"].is_array())
+      throw std::invalid_argument(
+          fmt::format("{}: \"knobs\" is a list of knob sets or \"sweep\"", where));
+    for (const auto& k : g["knobs"]) {
+      if (!k.is_object())
+        throw std::invalid_argument(fmt::format("{}: a knob set is not an object", where));
+      std::vector<std::string> pairs;
+      for (const auto& [name, v] : k.items())
+        pairs.push_back(name + "=" + (v.is_string() ? v.get<std::string>() : v.dump()));
+      try {
+        sets.push_back(parse_knobs(kShadowWorkload, shadow_knobs(), pairs));
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(fmt::format("{}: {}", where, e.what()));
+      }
+    }
+  } else {
+    sets.push_back({});
+  }
+  for (const auto& s : strings(g, "scenes", where)) {
+    check_scene(s, where);
+    for (const auto& e : strings(g, "extents", where))
+      for (const Knobs& k : sets)
+        suite.entries.push_back({.scene = s,
+                                 .knobs = k,
+                                 .extent = parse_extent(e),
+                                 .workload = kShadowWorkload,
+                                 .animate_degrees = animate});
+  }
+}
+
 }  // namespace
 
 std::string BenchEntry::name() const {
+  if (!workload.empty()) {
+    std::string n = scene + "/" + workload;
+    for (const auto& [k, v] : knobs)
+      for (const Knob& knob : shadow_knobs())
+        if (knob.name == k) n += fmt::format("/{}:{}", k, knob.text(v));
+    if (animate_degrees > 0) n += fmt::format("/animate:{}", animate_degrees);
+    return n + "/" + extent.str();
+  }
   std::string n = scene + "/" + technique;
   const TechniqueInfo& info = find_technique(technique);
   for (const auto& [k, v] : knobs) n += fmt::format("/{}:{}", k, knob_text(info, k, v));
@@ -83,6 +148,10 @@ Suite load_suite(const std::string& spec) {
     if (!j.contains("groups") || !j["groups"].is_array())
       throw std::invalid_argument(fmt::format("{}: no 'groups' list", where));
     for (const auto& g : j["groups"]) {
+      if (g.contains("workload")) {
+        add_workload_group(suite, g, where);
+        continue;
+      }
       const auto scenes = strings(g, "scenes", where);
       // Names, "*", "tag:NAME" or "kind:NAME" (the registration's tags and kinds).
       std::vector<std::string> techniques;

@@ -20,7 +20,12 @@ struct BenchEntry {
   // A slow camera path: the timed frames orbit the scene's camera by this many degrees in all,
   // each against its own reference (its group's "orbit"); 0: a still camera. Named "/orbit:D".
   int orbit_degrees = 0;
-  // scene/technique[/knob:value...]/WIDTHxHEIGHT, e.g. teapot/freepipe/k:8/1024x768
+  // A workload that is not a technique ("shadow": shadowing/), in place of `technique`; its
+  // knobs are the workload's. Its group's "animate": degrees the geometry turns each frame.
+  std::string workload;
+  int animate_degrees = 0;
+  // scene/technique[/knob:value...]/WIDTHxHEIGHT, e.g. teapot/freepipe/k:8/1024x768; a
+  // workload's: scene/shadow[/knob:value...][/animate:D]/WIDTHxHEIGHT
   std::string name() const;
 };
 

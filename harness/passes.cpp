@@ -60,4 +60,23 @@ void run_frame(const Gpu& gpu, const SceneGpu& scene, const FrameTargets& target
   });
 }
 
+void copy_final_color(vk::CommandBuffer cmd, const FrameTargets& targets, const Buffer& dst) {
+  using Stage = vk::PipelineStageFlagBits2;
+  using Access = vk::AccessFlagBits2;
+  const bool resolved = targets.samples > 1;
+  const Image& image = targets.final_color();
+  image_barrier(
+      cmd, image,
+      resolved ? vk::ImageLayout::eTransferDstOptimal : vk::ImageLayout::eColorAttachmentOptimal,
+      vk::ImageLayout::eTransferSrcOptimal,
+      resolved ? Stage::eResolve : Stage::eColorAttachmentOutput,
+      resolved ? Access::eTransferWrite : Access::eColorAttachmentWrite, Stage::eCopy,
+      Access::eTransferRead);
+  cmd.copyImageToBuffer(
+      *image, vk::ImageLayout::eTransferSrcOptimal, *dst,
+      vk::BufferImageCopy{.imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
+                          .imageExtent = {image.extent.width, image.extent.height, 1}});
+  memory_barrier(cmd, Stage::eCopy, Access::eTransferWrite, Stage::eHost, Access::eHostRead);
+}
+
 }  // namespace oit

@@ -30,6 +30,11 @@ class OpaquePass {
   Pipeline pipeline_;
 };
 
+// After a frame: copies its final color (resolved, when multisampled) into the host-visible
+// `dst` (4 bytes a pixel), visible to the host once the frame's fence signals. The image is
+// left in TRANSFER_SRC_OPTIMAL; the next frame's opaque pass discards it.
+void copy_final_color(vk::CommandBuffer cmd, const FrameTargets& targets, const Buffer& dst);
+
 // An untimed frame of its own: the opaque pass, then body's passes, submitted and waited for.
 void run_frame(const Gpu& gpu, const SceneGpu& scene, const FrameTargets& targets,
                const OpaquePass& opaque, Extent extent,

@@ -120,7 +120,8 @@ Pipeline make_graphics_pipeline(const Gpu& gpu, const GraphicsPipelineDesc& d) {
        .pName = "main",
        .pSpecializationInfo = d.fragment_constants.empty() ? nullptr : &spec.info}};
 
-  const bool scene_geometry = d.vertex == "common/scene.vert";
+  // Every vertex shader but the full-screen triangle reads scene vertices.
+  const bool scene_geometry = d.vertex != "common/fullscreen.vert";
   const vk::VertexInputBindingDescription vertex_binding{
       .binding = 0, .stride = sizeof(Vertex), .inputRate = vk::VertexInputRate::eVertex};
   const vk::VertexInputAttributeDescription attributes[] = {{.location = 0,

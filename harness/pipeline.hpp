@@ -35,7 +35,7 @@ bool color_blendable(const Gpu& gpu, vk::Format format);
 
 struct GraphicsPipelineDesc {
   std::string vertex =
-      "common/scene.vert";  // scene geometry; "common/fullscreen.vert" for resolves
+      "common/scene.vert";  // scene geometry (or another reading it); "common/fullscreen.vert"
   std::string fragment;
   std::vector<vk::DescriptorSetLayout> set_layouts;  // set 0 is the harness's frame set
   std::vector<vk::Format> color_formats;

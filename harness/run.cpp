@@ -247,22 +247,7 @@ Runner::Frame Runner::Session::render_once(bool read_back) {
     });
   }
   frame.end();  // the readback below is the harness's, not the frame's
-  if (read_back) {
-    const bool resolved = targets.samples > 1;
-    image_barrier(
-        cmd, targets.final_color(),
-        resolved ? vk::ImageLayout::eTransferDstOptimal : vk::ImageLayout::eColorAttachmentOptimal,
-        vk::ImageLayout::eTransferSrcOptimal,
-        resolved ? Stage::eResolve : Stage::eColorAttachmentOutput,
-        resolved ? Access::eTransferWrite : Access::eColorAttachmentWrite, Stage::eCopy,
-        Access::eTransferRead);
-    cmd.copyImageToBuffer(
-        *targets.final_color(), vk::ImageLayout::eTransferSrcOptimal, *readback_,
-        vk::BufferImageCopy{.imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
-                            .imageExtent = {extent.width, extent.height, 1}});
-    memory_barrier(cmd, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,
-                   vk::PipelineStageFlagBits2::eHost, vk::AccessFlagBits2::eHostRead);
-  }
+  if (read_back) copy_final_color(cmd, targets, readback_);
   cmd.end();
   const auto t0 = first_submit.value_or(Clock::now());
   gpu_.submit_and_wait(cmd);

@@ -39,21 +39,26 @@ int Knob::parse(const std::string& text, const std::string& technique) const {
                   min, max, named.empty() ? "" : fmt::format(" or {}", fmt::join(named, " or "))));
 }
 
-Knobs parse_knobs(const TechniqueInfo& info, const std::vector<std::string>& pairs) {
+Knobs parse_knobs(const std::string& owner, const std::vector<Knob>& known,
+                  const std::vector<std::string>& pairs) {
   Knobs knobs;
   for (const std::string& p : pairs) {
     const size_t eq = p.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == p.size())
       throw std::invalid_argument(fmt::format("--knob '{}' is not name=value", p));
     const std::string name = p.substr(0, eq);
-    auto k = std::find_if(info.knobs.begin(), info.knobs.end(),
-                          [&](const Knob& kn) { return kn.name == name; });
-    if (k == info.knobs.end()) {
-      resolve_knobs(info, {{name, 0}});  // throws, naming the knobs it has
+    auto k =
+        std::find_if(known.begin(), known.end(), [&](const Knob& kn) { return kn.name == name; });
+    if (k == known.end()) {
+      resolve_knobs(owner, known, {{name, 0}});  // throws, naming the knobs it has
     }
-    knobs[name] = k->parse(p.substr(eq + 1), info.name);
+    knobs[name] = k->parse(p.substr(eq + 1), owner);
   }
   return knobs;
+}
+
+Knobs parse_knobs(const TechniqueInfo& info, const std::vector<std::string>& pairs) {
+  return parse_knobs(info.name, info.knobs, pairs);
 }
 
 std::string knob_text(const TechniqueInfo& info, const std::string& knob, int value) {
@@ -144,22 +149,26 @@ const TechniqueInfo& find_technique(const std::string& name) {
   throw std::invalid_argument(fmt::format("unknown technique '{}' (known: {})", name, known));
 }
 
-Knobs resolve_knobs(const TechniqueInfo& info, const Knobs& given) {
+Knobs resolve_knobs(const std::string& owner, const std::vector<Knob>& known, const Knobs& given) {
   Knobs out;
-  for (const Knob& k : info.knobs) out[k.name] = k.value;
+  for (const Knob& k : known) out[k.name] = k.value;
   for (const auto& [name, value] : given) {
-    auto k = std::find_if(info.knobs.begin(), info.knobs.end(),
-                          [&](const Knob& kn) { return kn.name == name; });
-    if (k == info.knobs.end()) {
-      std::string known;
-      for (const Knob& kn : info.knobs) known += (known.empty() ? "" : ", ") + kn.name;
-      throw std::invalid_argument(fmt::format("technique '{}' has no knob '{}' (knobs: {})",
-                                              info.name, name, known.empty() ? "none" : known));
+    auto k =
+        std::find_if(known.begin(), known.end(), [&](const Knob& kn) { return kn.name == name; });
+    if (k == known.end()) {
+      std::string names;
+      for (const Knob& kn : known) names += (names.empty() ? "" : ", ") + kn.name;
+      throw std::invalid_argument(fmt::format("'{}' has no knob '{}' (knobs: {})", owner, name,
+                                              names.empty() ? "none" : names));
     }
-    if (!k->accepts(value)) k->parse(std::to_string(value), info.name);  // throws, naming both
+    if (!k->accepts(value)) k->parse(std::to_string(value), owner);  // throws, naming both
     out[name] = value;
   }
   return out;
+}
+
+Knobs resolve_knobs(const TechniqueInfo& info, const Knobs& given) {
+  return resolve_knobs(info.name, info.knobs, given);
 }
 
 }  // namespace oit

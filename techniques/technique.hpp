@@ -150,6 +150,10 @@ Knobs resolve_knobs(const TechniqueInfo& info, const Knobs& given);
 // "name=value" pairs (the --knob options) of a technique, values numbers or the knob's names;
 // throws std::invalid_argument on bad syntax, unknown knobs and values.
 Knobs parse_knobs(const TechniqueInfo& info, const std::vector<std::string>& pairs);
+// The same over any named list of knobs (a workload's, e.g. shadowing/): `owner` names it.
+Knobs resolve_knobs(const std::string& owner, const std::vector<Knob>& knobs, const Knobs& given);
+Knobs parse_knobs(const std::string& owner, const std::vector<Knob>& knobs,
+                  const std::vector<std::string>& pairs);
 // The value's text (its name where it has one) of a technique's knob.
 std::string knob_text(const TechniqueInfo& info, const std::string& knob, int value);
 

@@ -60,6 +60,31 @@ TEST(CliTest, RenderWritesAnImageAndOneJsonLine) {
   std::filesystem::remove(png);
 }
 
+TEST(CliTest, ShadowPrintsEveryCounterAsJson) {
+  const auto views = std::filesystem::temp_directory_path() / "oitbench_cli_shadow";
+  const Output o =
+      run("shadow --scene dragon:res=4 --width 64 --height 48 --knob samples=4 "
+          "--frames 1 --validate --json --views " +
+          views.string());
+  ASSERT_EQ(o.status, 0) << o.text;
+  const auto j = nlohmann::json::parse(o.text);
+  EXPECT_EQ(j["scene"], "dragon:res=4");
+  EXPECT_EQ(j["knobs"]["samples"], 4);
+  const auto& c = j["counters"];
+  for (const char* k :
+       {"rays_cast", "rays_per_s", "triangles_inserted", "triangles_per_s", "list_mean", "list_max",
+        "list_hist_0", "nodes_dropped", "node_capacity", "pass_gbuffer_ms", "pass_rsm_ms",
+        "pass_grid_build_ms", "pass_indirect_ms", "pass_rays_ms", "pass_composite_ms",
+        "bytes_grid_nodes", "bytes_grid_heads"})
+    EXPECT_TRUE(c.contains(k)) << k;
+  EXPECT_GT(c["rays_cast"], 0);
+  EXPECT_EQ(c["triangles_inserted"], c["blocker_triangles"]);
+  EXPECT_EQ(c["nodes_dropped"], 0);
+  for (const char* v : {"direct", "indirect", "blocked", "difference"})
+    EXPECT_TRUE(std::filesystem::exists(views / (std::string(v) + ".png"))) << v;
+  std::filesystem::remove_all(views);
+}
+
 TEST(CliTest, BadInputExitsNonZeroWithAMessage) {
   struct Case {
     const char* args;
@@ -83,6 +108,11 @@ TEST(CliTest, BadInputExitsNonZeroWithAMessage) {
       {"render --device no-such-gpu", "no Vulkan device matches 'no-such-gpu'"},
       {"render --scene quads:x=1", "has no parameter 'x'"},
       {"render --width 160 --height 120 --out /nonexistent-dir/q.png", "cannot write"},
+      {"shadow --scene nowhere", "unknown scene 'nowhere'"},
+      {"shadow --knob samples=33", "expected an integer in [1, 32]"},
+      {"shadow --knob bogus=1", "has no knob 'bogus'"},
+      {"shadow --scene quads --samples 4", "one sample per pixel"},
+      {"shadow --animate 400", "--animate"},
       {"frobnicate", "subcommand"},
       {"", "subcommand"},
   };

@@ -3,7 +3,8 @@
 # (--no-overlay) matches `oitbench render` of the same view within 1/255, with the panel it
 # differs, settings made through the panel's controls (--control) render what `oitbench render`
 # does with them, and cycling through every technique with the panel shown and validation on
-# ends with no validation message (none at exit: nothing leaked).
+# ends with no validation message (none at exit: nothing leaked); the shadowing workload shows
+# what `oitbench shadow` renders.
 # Usage: viewer_test.sh VIEW OITBENCH
 set -euo pipefail
 view="$1"
@@ -83,6 +84,24 @@ v, r = (np.asarray(Image.open(p).convert("RGBA"), dtype=np.int16) for p in sys.a
 assert v.shape == r.shape and int(np.abs(v - r).max()) <= 1, int(np.abs(v - r).max())
 PY
 if grep -q "^validation:" "$work/view4.log"; then cat "$work/view4.log"; exit 1; fi
+
+# The shadowing workload (W, or --control workload=shadow): what `oitbench shadow` renders.
+xvfb "$view" --scene dragon:res=4 --control workload=shadow --width 160 --height 120 --no-overlay \
+  --screenshot "$work/s.png" --frames 2 --validate 2>"$work/shadow.log" ||
+  { cat "$work/shadow.log"; exit 1; }
+if grep -q "^validation:" "$work/shadow.log"; then cat "$work/shadow.log"; exit 1; fi
+grep -q "^oitbench-view: dragon:res=4 / shadow | .* rays/s" "$work/shadow.log" ||
+  { echo "FAIL: no shadowing title"; cat "$work/shadow.log"; exit 1; }
+"$oitbench" shadow --scene dragon:res=4 --width 160 --height 120 --frames 1 --warmup 0 \
+  --out "$work/rs.png" >/dev/null
+/usr/bin/python3 - "$work/s.png" "$work/rs.png" <<'PY'
+import sys
+import numpy as np
+from PIL import Image
+v, r = (np.asarray(Image.open(p).convert("RGBA"), dtype=np.int16) for p in sys.argv[1:])
+assert v.shape == r.shape and int(np.abs(v - r).max()) <= 1, int(np.abs(v - r).max())
+print("viewer: the shadowing workload shows what oitbench shadow renders")
+PY
 
 xvfb "$view" --scene quads --cycle --frames 2 --width 160 --height 120 --validate \
   2>"$work/cycle.log" || { cat "$work/cycle.log"; exit 1; }

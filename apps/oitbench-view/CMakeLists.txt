@@ -3,7 +3,8 @@
 find_package(glfw3 3.3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-add_executable(oitbench-view main.cpp heatmap.cpp panel.cpp swapchain.cpp viewer.cpp)
-target_link_libraries(oitbench-view PRIVATE oit_cli_options oit_run oit_techniques oit_scenes
+add_executable(oitbench-view main.cpp heatmap.cpp panel.cpp shadow_view.cpp swapchain.cpp
+               viewer.cpp)
+target_link_libraries(oitbench-view PRIVATE oit_cli_options oit_run oit_shadowing oit_techniques oit_scenes
                       CLI11::CLI11 glfw PkgConfig::IMGUI Vulkan::Vulkan)
 set_target_properties(oitbench-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -25,6 +25,8 @@ constexpr const char* kKeys = R"(Keys and mouse:
   C                depth complexity (heat map; again: the image)
   H                hide / show the panel
   O                reshuffle the draws and triangles every frame (flicker), again: stop
+  W                the talk's indirect shadowing on the scene (again: the techniques)
+  V                with W: the lighting, direct, indirect, blocked, difference in turn
   R                reset the camera          Q / escape   quit
 The panel's pickers, sliders and view buttons do what the keys do.)";
 
@@ -40,6 +42,7 @@ void check_controls(const Options& o) {
     void set_knob(const std::string&, int) override {}
     void set_view(View) override {}
     void set_reshuffle(bool) override {}
+    void set_shadowing(bool) override {}
   } check;
   check.technique = o.selection.technique;
   for (const std::string& c : o.controls) apply_control(c, check.technique, check);

@@ -217,6 +217,11 @@ void apply_control(const std::string& setting, const std::string& technique, Con
     if (value != "0" && value != "1")
       throw std::invalid_argument(fmt::format("--control reshuffle={}: 0 or 1", value));
     controls.set_reshuffle(value == "1");
+  } else if (key == "workload") {
+    if (value != "shadow" && value != "techniques")
+      throw std::invalid_argument(
+          fmt::format("--control workload={}: shadow or techniques", value));
+    controls.set_shadowing(value == "shadow");
   } else if (key == "view") {
     for (View v : {View::kImage, View::kDifference, View::kComplexity})
       if (value == view_name(v)) return controls.set_view(v);
@@ -224,7 +229,9 @@ void apply_control(const std::string& setting, const std::string& technique, Con
         fmt::format("--control view={}: image, difference or complexity", value));
   } else {
     throw std::invalid_argument(
-        fmt::format("--control {}: technique=, scene=, knob:NAME=, view= or reshuffle=", setting));
+        fmt::format("--control {}: technique=, scene=, knob:NAME=, view=, reshuffle= or "
+                    "workload=",
+                    setting));
   }
 }
 

@@ -31,11 +31,14 @@ class Controls {
   virtual void set_view(View view) = 0;
   // Every frame in another submission order (the temporal suite's reshuffle), to see flicker.
   virtual void set_reshuffle(bool on) = 0;
+  // The indirect-shadowing workload (shadowing/) on the scene in place of the technique.
+  virtual void set_shadowing(bool on) = 0;
 };
 
 // Applies one --control setting ("technique=NAME", "scene=SPEC", "knob:NAME=VALUE",
-// "view=image|difference|complexity", "reshuffle=0|1") through `controls`, as a widget would; knob
-// values may be the knob's names. Throws std::invalid_argument on anything else.
+// "view=image|difference|complexity", "reshuffle=0|1", "workload=shadow|techniques") through
+// `controls`, as a widget would; knob values may be the knob's names. Throws std::invalid_argument
+// on anything else.
 void apply_control(const std::string& setting, const std::string& technique, Controls& controls);
 
 // What the panel shows: the viewer's selection and its last measurement.

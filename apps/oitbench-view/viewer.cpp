@@ -13,7 +13,9 @@
 #include <optional>
 
 #include "apps/oitbench-view/heatmap.hpp"
+#include "apps/oitbench-view/orbit.hpp"
 #include "apps/oitbench-view/panel.hpp"
+#include "apps/oitbench-view/shadow_view.hpp"
 #include "apps/oitbench-view/swapchain.hpp"
 #include "harness/run.hpp"
 #include "scenes/catalog.hpp"
@@ -23,27 +25,6 @@ namespace {
 
 // The frame clock history the panel plots.
 constexpr size_t kHistory = 120;
-
-struct Orbit {
-  Vec3 target;
-  float yaw = 0, pitch = 0, distance = 1;
-  Camera base;
-  static Orbit from(const Camera& c) {
-    Orbit o{.target = c.target, .base = c};
-    const Vec3 d = c.eye - c.target;
-    o.distance = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-    o.yaw = std::atan2(d.x, d.z);
-    o.pitch = std::asin(std::clamp(d.y / o.distance, -1.0f, 1.0f));
-    return o;
-  }
-  Camera camera() const {
-    Camera c = base;
-    c.eye = target + Vec3{std::cos(pitch) * std::sin(yaw), std::sin(pitch),
-                          std::cos(pitch) * std::cos(yaw)} *
-                         distance;
-    return c;
-  }
-};
 
 class Viewer : public Controls {
  public:
@@ -91,6 +72,10 @@ class Viewer : public Controls {
   }
   void set_view(View v) override { view_ = v; }
   void set_reshuffle(bool on) override { reshuffle_ = on; }
+  void set_shadowing(bool on) override {
+    dirty_ = dirty_ || on != shadowing_;
+    shadowing_ = on;
+  }
 
   // Returns the process exit code.
   int run() {
@@ -157,6 +142,7 @@ class Viewer : public Controls {
       }
     }
     session_.reset();
+    shadow_.reset();
     overlay_.reset();
     swapchain_.reset();
     gpu_.check_validation();  // main() turns it into an error line and exit 1
@@ -197,10 +183,16 @@ class Viewer : public Controls {
     gpu_history_.clear();
     cpu_history_.clear();
     session_.reset();
+    shadow_.reset();
     complexity_image_ = {};
     error_.clear();
     const vk::Extent2D e = swapchain_->extent();
     try {
+      if (shadowing_) {
+        const Camera c = orbit_ ? orbit_->camera() : Camera{};
+        shadow_ = std::make_unique<ShadowView>(gpu_, scene_, orbit_ ? &c : nullptr, e);
+        return;
+      }
       session_ = runner_.open({.scene = scene_,
                                .technique = techniques_[technique_],
                                .knobs = knobs(),
@@ -217,6 +209,7 @@ class Viewer : public Controls {
   // The image to present: the frame's, or a heat map of it (kept in view_image_).
   const ImageRGBA8& render() {
     const vk::Extent2D e = swapchain_->extent();
+    if (shadow_) return shadow_->render();
     if (!session_) {  // nothing to show: grey
       view_image_ = {e.width, e.height, std::vector<uint8_t>(size_t(e.width) * e.height * 4, 40)};
       return view_image_;
@@ -242,6 +235,14 @@ class Viewer : public Controls {
   }
 
   void update_title() {
+    if (shadowing_) {
+      const std::string t = shadow_ ? shadow_->title() : error_;
+      if (t.empty()) return;  // no frame since the last title
+      const std::string title = fmt::format("oitbench-view: {} / shadow | {}", scene_, t);
+      glfwSetWindowTitle(window_, title.c_str());
+      if (o_.frames > 0) std::cerr << title << "\n";
+      return;
+    }
     std::string title = fmt::format("oitbench-view: {} / {}", scene_, techniques_[technique_]);
     const Knobs& k = knobs();
     if (!k.empty()) {
@@ -312,6 +313,12 @@ class Viewer : public Controls {
       case GLFW_KEY_D:
         view_ = view_ == View::kDifference ? View::kImage : View::kDifference;
         break;
+      case GLFW_KEY_W:
+        set_shadowing(!shadowing_);
+        break;
+      case GLFW_KEY_V:
+        if (shadow_) shadow_->next_part();
+        break;
       case GLFW_KEY_C:
         view_ = view_ == View::kComplexity ? View::kImage : View::kComplexity;
         break;
@@ -366,6 +373,8 @@ class Viewer : public Controls {
   std::unique_ptr<Swapchain> swapchain_;
   std::unique_ptr<Overlay> overlay_;
   std::unique_ptr<Runner::Session> session_;
+  std::unique_ptr<ShadowView> shadow_;  // the shadowing workload, in place of session_
+  bool shadowing_ = false;
   std::optional<Result> last_;  // the last measurement, for the panel
   std::deque<float> gpu_history_, cpu_history_;
   bool show_panel_ = true, reshuffle_ = false;

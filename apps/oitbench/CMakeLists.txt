@@ -1,4 +1,4 @@
-add_executable(oitbench main.cpp list.cpp render.cpp info.cpp bench.cpp report.cpp)
+add_executable(oitbench main.cpp list.cpp render.cpp shadow.cpp info.cpp bench.cpp report.cpp)
 # Scenes and techniques are object libraries linked directly: their self-registration objects
 # must not be dropped as unreferenced archive members.
 target_link_libraries(oitbench PRIVATE oit_cli_options oit_bench oit_run oit_techniques oit_scenes

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("oitbench ") + oit::git_revision());
   oit::cli::setup_list(app);
   oit::cli::setup_render(app);
+  oit::cli::setup_shadow(app);
   oit::cli::setup_info(app);
   oit::cli::setup_report(app);
   int exit_code = 0;

@@ -9,6 +9,7 @@ namespace oit::cli {
 
 void setup_list(CLI::App& app);
 void setup_render(CLI::App& app);
+void setup_shadow(CLI::App& app);
 void setup_info(CLI::App& app);
 void setup_bench(CLI::App& app, int& exit_code);  // bench and compare
 void setup_report(CLI::App& app);

@@ -1,4 +1,5 @@
 """Loading results: one Run per results file, its rows one per benchmark entry."""
+import copy
 import datetime
 import json
 import math
@@ -19,6 +20,13 @@ TALK_ROWS = [("Linked List", "linked-list"), ("Precalc", "precalc"),
 TALK_SCENES = [("Teapot", "teapot"), ("Dragon", "dragon")]
 # A technique "fails" a scene when more pixels than this are off by over 2/255.
 FAIL_FRACTION = 0.01
+# Workloads bench runs that are not OIT techniques: their entries' technique, the suites that
+# run them, and each one's passes in frame order (no registration names them). The OIT sections
+# read the runs without them (oit_runs); each has its own section (shadowing.py).
+WORKLOAD_TECHNIQUES = {"shadow"}
+WORKLOAD_SUITES = {"shadowing"}
+WORKLOAD_PASSES = {"shadow": ["gbuffer", "rsm", "grid build", "indirect", "rays", "composite",
+                              "untimed"]}
 
 
 def registry(run):
@@ -35,8 +43,9 @@ def extra_rows(runs):
     talk = {t for _, t in TALK_ROWS}
     names = set()
     for run in runs:
-        names |= set(registry(run)) or {r["technique"] for r in run.rows}
-    return sorted(names - talk)
+        if run.suite not in WORKLOAD_SUITES:
+            names |= set(registry(run)) or {r["technique"] for r in run.rows}
+    return sorted(names - talk - WORKLOAD_TECHNIQUES)
 
 
 def pass_order(registration):
@@ -149,7 +158,8 @@ class Row(dict):
                 if re.fullmatch(r"peel \d+", name):
                     name = "peel passes"
                 out[name] = out.get(name, 0.0) + v
-        order = pass_order(registry(self.run).get(self["technique"], {}))
+        order = (WORKLOAD_PASSES.get(self["technique"]) or
+                 pass_order(registry(self.run).get(self["technique"], {})))
         rank = {n: i for i, n in enumerate(order)}
         return dict(sorted(out.items(), key=lambda kv: (rank.get(kv[0], len(rank)), kv[0])))
 
@@ -283,6 +293,28 @@ def load(path):
         runs.sort(key=lambda r: (r.value("real_time") is None, r.value("real_time") or 0.0))
         rows.append(runs[len(runs) // 2])
     return Run(path, device, suite, rows, find_artifacts(path, context), context)
+
+
+def is_workload(row):
+    return row["technique"] in WORKLOAD_TECHNIQUES
+
+
+def oit_view(run):
+    """What the OIT sections read of a results file: the file itself, or a copy (the same
+    labels, the same rows) without the entries of workloads that are not OIT techniques; None
+    for a workload's own suite."""
+    if run.suite in WORKLOAD_SUITES:
+        return None
+    if not any(is_workload(r) for r in run.rows):
+        return run
+    view = copy.copy(run)
+    view.rows = [r for r in run.rows if not is_workload(r)]
+    return view
+
+
+def oit_runs(runs):
+    """The files as the OIT sections read them (oit_view), after provenance.label_runs."""
+    return [v for v in map(oit_view, runs) if v is not None]
 
 
 def devices(runs):

@@ -17,9 +17,9 @@ def layers(runs, out_dir):
     for run in runs:
         if not run.artifacts:
             continue
-        for key, s in sorted(run.artifacts["manifest"]["scenes"].items()):
+        for key, s in sorted(run.artifacts["manifest"].get("scenes", {}).items()):
             scene = key.rsplit("/", 1)[0]
-            if scene in seen:
+            if scene in seen or "complexity" not in s:
                 continue
             seen.add(scene)
             counts = np.array(Image.open(os.path.join(run.artifacts["dir"], s["complexity"])),
@@ -57,9 +57,10 @@ def gallery(runs, out_dir):
     reference, [(entry, image, diff, max difference, FLIP map or None, mean FLIP or None)])]),
     or (None, []) when no run has images."""
     for run in runs:
-        if not run.artifacts or not run.artifacts["manifest"]["entries"]:
+        m = run.artifacts["manifest"] if run.artifacts else {}
+        if not m.get("entries") or not m.get("scenes"):
             continue
-        m, src = run.artifacts["manifest"], run.artifacts["dir"]
+        src = run.artifacts["dir"]
         os.makedirs(os.path.join(out_dir, "gallery"), exist_ok=True)
         out = []
         for scene_key, s in sorted(m["scenes"].items()):
@@ -69,7 +70,7 @@ def gallery(runs, out_dir):
             Image.open(os.path.join(src, s["reference"])).save(os.path.join(out_dir, ref_file))
             items = []
             for name, e in sorted(m["entries"].items()):
-                if e["scene"] != scene_key:
+                if e.get("scene") != scene_key or "views" in e:  # views: indirect shadowing's
                     continue
                 img = Image.open(os.path.join(src, e["image"])).convert("RGBA")
                 img_file = f"gallery/{e['image']}"
@@ -102,7 +103,7 @@ def flicker_strips(runs, out_dir):
     for run in runs:
         if not run.artifacts:
             continue
-        entries = run.artifacts["manifest"]["entries"]
+        entries = run.artifacts["manifest"].get("entries", {})
         worst = {}
         for r in run.rows:
             frac = r.value("flicker_fraction")

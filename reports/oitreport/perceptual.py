@@ -33,11 +33,12 @@ def _paths(row):
     if run is None or not run.artifacts:
         return None
     m = run.artifacts["manifest"]
-    e = m["entries"].get(row["name"])
-    if not e or e.get("scene") not in m["scenes"]:
+    e = m.get("entries", {}).get(row["name"])
+    scene = m.get("scenes", {}).get(e.get("scene")) if e else None
+    if not scene or "reference" not in scene or "image" not in e:
         return None
     d = run.artifacts["dir"]
-    return os.path.join(d, e["image"]), os.path.join(d, m["scenes"][e["scene"]]["reference"])
+    return os.path.join(d, e["image"]), os.path.join(d, scene["reference"])
 
 
 def _rgb(path):

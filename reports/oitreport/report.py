@@ -5,9 +5,9 @@ import re
 import jinja2
 import markupsafe
 
-from . import charts, images, perceptual, provenance, sorts, tables
+from . import charts, images, perceptual, provenance, shadowing, sorts, tables
 from .cells import OLDER
-from .data import devices
+from .data import devices, oit_runs, oit_view
 
 TALK_NOTE = ("fps from GPU timestamps (our frame: the opaque pass plus the technique's passes, "
              "1024x768), the talk's fps (Radeon HD 5870 era), and in parentheses each one's ratio "
@@ -16,12 +16,28 @@ TALK_NOTE = ("fps from GPU timestamps (our frame: the opaque pass plus the techn
              f"{OLDER}: from an older revision (see Provenance).")
 
 
-def build(runs, out_dir):
-    provenance.label_runs(runs)
+def entry_tables(runs):
+    """(title, table) of every file: its OIT entries, and its indirect shadowing ones apart."""
+    out = []
+    for r in runs:
+        title, view, shadow = (f"{r.device}, {r.suite} suite, {provenance.source(r)}",
+                               oit_view(r), shadowing.shadow_rows(r))
+        if view is not None and (view.rows or not shadow):
+            out.append((title, tables.entries_table(view)))
+        if shadow:
+            out.append((title + ", indirect shadowing", shadowing.every_table(r)))
+    return out
+
+
+def build(all_runs, out_dir):
+    """The sections: provenance, indirect shadowing and Every entry from every file; the OIT
+    sections from the files without the workloads that are not OIT techniques (oit_runs)."""
+    provenance.label_runs(all_runs)
+    runs = oit_runs(all_runs)
     gallery_run, gallery = images.gallery(runs, out_dir)
     sections = {
-        "provenance": provenance.provenance_table(runs),
-        "provenance_notes": provenance.notes(runs),
+        "provenance": provenance.provenance_table(all_runs),
+        "provenance_notes": provenance.notes(all_runs),
         "scenes": tables.scenes_table(runs),
         "talk": tables.talk_table(runs),
         "extra": tables.talk_table(runs, extra=True),
@@ -47,9 +63,9 @@ def build(runs, out_dir):
         "flip_note": perceptual.note(),
         "gallery_source": (f"{gallery_run.device}, {provenance.source(gallery_run)}"
                            if gallery_run else None),
-        "entries": [(f"{r.device}, {r.suite} suite, {provenance.source(r)}",
-                     tables.entries_table(r)) for r in runs],
-        "devices": devices(runs),
+        "shadowing": shadowing.section(all_runs, out_dir),
+        "entries": entry_tables(all_runs),
+        "devices": devices(all_runs),
     }
     return sections
 
@@ -114,6 +130,7 @@ def markdown(s):
             out.append(f"- `{name}` (max difference {255 * mx:.0f}/255{said}): ![{name}]({img}) "
                        f"![difference]({diff})" + (f" ![FLIP]({flip})" if flip else ""))
         out.append("")
+    out += shadowing.markdown(s["shadowing"])
     out.append("## Every entry\n")
     for title, t in s["entries"]:
         out += [f"### {title}\n", t.markdown()]
@@ -134,7 +151,8 @@ def render_html(s):
         autoescape=jinja2.select_autoescape(["html", "j2"]), undefined=jinja2.StrictUndefined)
     env.filters["code"] = code
     return env.get_template("report.html.j2").render(s=s, talk_note=TALK_NOTE,
-                                                     scenes_intro=tables.SCENES_INTRO)
+                                                     scenes_intro=tables.SCENES_INTRO,
+                                                     shadowing_intro=shadowing.INTRO)
 
 
 def write(path, text):

@@ -1,0 +1,35 @@
+#include "bench/shadow_entry.hpp"
+
+#include <numbers>
+
+#include "scenes/catalog.hpp"
+#include "shadowing/shadow.hpp"
+
+namespace oit {
+
+void run_shadow_entry(const Gpu& gpu, const BenchEntry& e, const Suite& suite,
+                      benchmark::State& state, Artifacts* artifacts) {
+  const bool animated = e.animate_degrees != 0;
+  ShadowSession session(gpu, make_shadow_scene(make_scene(e.scene), animated), e.knobs, e.extent,
+                        e.animate_degrees);
+  // An animated entry turns the blockers before every frame, untimed: the frame rebuilds the
+  // grid from the moved geometry.
+  const float step = float(e.animate_degrees) * std::numbers::pi_v<float> / 180.0f;
+  int turn = 0;
+  const auto next = [&] {
+    if (animated) session.animate(step * float(++turn));
+  };
+  for (int i = 0; i < suite.warmup; ++i) next(), session.render(false);
+  std::vector<ShadowFrame> frames;
+  for (auto _ : state) {
+    next();
+    frames.push_back(session.render(false));
+    state.SetIterationTime(frames.back().frame_ms * 1e-3);
+  }
+  session.render(true);  // read back once, untimed, for the image and the grid's lists
+  const ShadowResult r = session.finish(frames);
+  for (const auto& [name, value] : r.counters()) state.counters[name] = value;
+  if (artifacts) artifacts->add_views(e, r.image, session.views());
+}
+
+}  // namespace oit

@@ -1,0 +1,94 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
+// Pass 5: for each (pixel, RSM sample) pair that carries light, a shadow ray through the grid
+// (Amanatides and Woo's 3D DDA over the cells the segment crosses, clipped to the grid), tested
+// against the triangles of each cell's list until one blocks it. Blocked light is summed per
+// pixel and each blocked ray's bit set; rays, triangle tests and cells are counted.
+#include "shadowing/grid.glsl"
+#include "shadowing/pixel.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+uint g_tests = 0u, g_cells = 0u;
+
+bool list_blocks(uint cell, vec3 o, vec3 d, float tmax) {
+  for (uint n = heads[cell]; n != kListEnd; n = nodes[n].next) {
+    const uint t = nodes[n].triangle;
+    ++g_tests;
+    if (shadow_hits(o, d, corners[3 * t].xyz, corners[3 * t + 1].xyz, corners[3 * t + 2].xyz, 0.0,
+                    tmax))
+      return true;
+  }
+  return false;
+}
+
+bool blocked_ray(vec3 o, vec3 d, float tmax) {
+  // The part of the segment inside the grid (slabs); outside it there are no blockers.
+  const vec3 inv = 1.0 / d;
+  const vec3 ta = (params.grid_lo.xyz - o) * inv, tb = (params.grid_hi.xyz - o) * inv;
+  const vec3 tn = min(ta, tb), tf = max(ta, tb);
+  const float t0 = max(0.0, max(tn.x, max(tn.y, tn.z)));
+  const float t1 = min(tmax, min(tf.x, min(tf.y, tf.z)));
+  if (!(t0 <= t1)) return false;
+  const ivec3 last = ivec3(params.grid_dims.xyz) - 1;
+  const vec3 start = (o + d * t0 - params.grid_lo.xyz) * params.grid_hi.w;
+  ivec3 cell = clamp(ivec3(floor(start)), ivec3(0), last);
+  const ivec3 step = ivec3(sign(d));
+  // t at the next cell boundary along each axis, and between boundaries.
+  const vec3 next = vec3(cell + max(step, ivec3(0))) * params.grid_lo.w + params.grid_lo.xyz;
+  vec3 t_next = mix((next - o) * inv, vec3(1e30), equal(step, ivec3(0)));
+  const vec3 t_delta = mix(abs(params.grid_lo.w * inv), vec3(1e30), equal(step, ivec3(0)));
+  const int most = last.x + last.y + last.z + 3;
+  for (int i = 0; i < most; ++i) {
+    ++g_cells;
+    if (list_blocks(grid_cell(uvec3(cell)), o, d, tmax)) return true;
+    // Into the neighbour across the nearest boundary, until past the segment's end.
+    int axis = t_next.x < t_next.y ? (t_next.x < t_next.z ? 0 : 2) : (t_next.y < t_next.z ? 1 : 2);
+    if (t_next[axis] > t1) return false;
+    cell[axis] += step[axis];
+    if (cell[axis] < 0 || cell[axis] > last[axis]) return false;
+    t_next[axis] += t_delta[axis];
+  }
+  return false;
+}
+
+void main() {
+  const uvec2 p = gl_GlobalInvocationID.xy;
+  const bool inside = p.x < params.view.y && p.y < params.view.z;
+  uint rays = 0u, hits = 0u, mask = 0u;
+  vec3 sum = vec3(0.0);
+  const vec4 x = inside ? texelFetch(gbuffer[0], ivec2(p), 0) : vec4(0.0);
+  if (x.w != 0.0) {
+    const vec3 n = texelFetch(gbuffer[1], ivec2(p), 0).xyz;
+    for (uint i = 0u; i < params.counts.z; ++i) {
+      const ivec2 s = ivec2(shadow_sample_texel(p, i));
+      const vec4 xp = texelFetch(rsm[0], s, 0);
+      if (xp.w == 0.0) continue;
+      const vec3 np = texelFetch(rsm[1], s, 0).xyz;
+      const float k = shadow_bounce(x.xyz, n, xp.xyz, np);
+      if (k == 0.0) continue;
+      vec3 o, d;
+      float tmax;
+      shadow_ray(x.xyz, n, xp.xyz, np, o, d, tmax);
+      ++rays;
+      if (blocked_ray(o, d, tmax)) {
+        ++hits;
+        mask |= 1u << i;
+        sum += k * texelFetch(rsm[2], s, 0).rgb;
+      }
+    }
+  }
+  if (inside) {
+    blocked[pixel_index(p)] = vec4(sum, 0.0);
+    masks[pixel_index(p)] = mask;
+  }
+  const uint slot = (gl_WorkGroupID.x + gl_WorkGroupID.y * 7u) % kShadowSlots;
+  const uvec4 sums = subgroupAdd(uvec4(rays, hits, g_tests, g_cells));
+  if (subgroupElect()) {
+    if (sums.x > 0u) atomicAdd(counters.rays_cast[slot], sums.x);
+    if (sums.y > 0u) atomicAdd(counters.rays_blocked, sums.y);
+    if (sums.z > 0u) atomicAdd(counters.tri_tests[slot], sums.z);
+    if (sums.w > 0u) atomicAdd(counters.cells_visited[slot], sums.w);
+  }
+}

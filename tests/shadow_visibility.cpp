@@ -1,0 +1,156 @@
+// The shadowing workload against its CPU reference: the same shadow rays (from the GPU's own
+// G-buffer and RSM) tested against every blocker triangle without a grid agree with the grid's
+// answer on at least 99.9% of rays, and every ray that disagrees passes within kEdgeEpsilon of
+// a triangle's edge (floating-point tests differ there: llvmpipe fuses multiply-adds); the
+// lighting image is within 2/255 on 99.9% of pixels. Also: overflow of the node pool is counted,
+// the counters are observed, animation rebuilds the grid.
+#include <cmath>
+#include <numbers>
+
+#include "reference/visibility.hpp"
+#include "scenes/catalog.hpp"
+#include "scenes/geometry.hpp"
+#include "shadowing/shadow.hpp"
+#include "tests/gpu_test.hpp"
+
+namespace oit::test {
+namespace {
+
+// Boxes over a floor, none touching another or the room, their faces at angles to the light and
+// to the walls: no grazing rays.
+Scene boxes() {
+  Scene s;
+  const uint32_t m = add_material(s, {.name = "box", .color = {0.8f, 0.8f, 0.7f}});
+  add_box(s, m, {-0.9f, 0.1f, -0.4f}, {-0.3f, 0.9f, 0.2f}, "box");
+  add_box(s, m, {0.2f, 0.3f, -0.2f}, {0.7f, 0.6f, 0.5f}, "box");
+  add_box(s, m, {-0.2f, 1.0f, 0.3f}, {0.3f, 1.2f, 0.6f}, "box");
+  const Bounds b = s.bounds();
+  add_floor(s, b);
+  frame_camera(s, b, {0.3f, 0.5f, 1.0f});
+  return s;
+}
+
+// In world units: a ten-thousandth of the test room's size (about 4 units).
+constexpr float kEdgeEpsilon = 4e-4f;
+
+struct Agreement {
+  uint64_t rays = 0, disagree = 0, far_from_edges = 0, blocked = 0;
+  float worst = 0;  // the largest edge margin among disagreeing rays
+};
+
+Agreement compare(const ShadowCapture& c, const std::vector<uint32_t>& cpu) {
+  Agreement a;
+  for (uint32_t y = 0; y < c.params.view.z; ++y)
+    for (uint32_t x = 0; x < c.params.view.y; ++x) {
+      const size_t p = size_t(y) * c.params.view.y + x;
+      for (uint32_t i = 0; i < c.params.counts.z; ++i) {
+        ShadowRay ray;
+        const bool cast = cpu_shadow_ray(c, x, y, i, ray);
+        const bool gpu_bit = c.masks[p] >> i & 1u, cpu_bit = cpu[p] >> i & 1u;
+        if (!cast) {
+          if (gpu_bit) ++a.disagree, ++a.far_from_edges;  // a ray the reference never cast
+          continue;
+        }
+        ++a.rays;
+        a.blocked += cpu_bit;
+        if (gpu_bit == cpu_bit) continue;
+        ++a.disagree;
+        const float margin = edge_margin(c, ray);
+        a.worst = std::max(a.worst, margin);
+        if (margin > kEdgeEpsilon) ++a.far_from_edges;
+      }
+    }
+  return a;
+}
+
+double fraction_within(const ImageRGBA8& a, const ImageRGBA8& b, int tolerance) {
+  size_t ok = 0;
+  for (size_t i = 0; i < a.pixels.size(); i += 4) {
+    bool within = true;
+    for (int k = 0; k < 3; ++k)
+      within &= std::abs(int(a.pixels[i + k]) - int(b.pixels[i + k])) <= tolerance;
+    ok += within;
+  }
+  return double(ok) / double(a.pixels.size() / 4);
+}
+
+class ShadowTest : public GpuTest, public ::testing::WithParamInterface<int> {};
+
+INSTANTIATE_TEST_SUITE_P(Grids, ShadowTest, ::testing::Values(4, 16, 64),
+                         [](const auto& info) { return "grid" + std::to_string(info.param); });
+
+TEST_P(ShadowTest, RaysAgreeWithEveryTriangleTestedWithoutAGrid) {
+  const Extent extent{96, 72};
+  ShadowSession session(gpu(), make_shadow_scene(boxes(), false),
+                        {{"grid", GetParam()}, {"rsm", 128}, {"samples", 16}}, extent);
+  const ShadowFrame frame = session.render(true);
+  const ShadowResult r = session.finish({frame});
+  const ShadowCapture c = session.capture();
+  const std::vector<uint32_t> cpu = cpu_blocked_masks(c);
+  const Agreement a = compare(c, cpu);
+  ASSERT_GT(a.rays, 20000u);
+  EXPECT_GT(a.blocked, a.rays / 50) << "the boxes block too little for the test to mean much";
+  EXPECT_LE(a.disagree, a.rays / 1000) << a.disagree << " of " << a.rays << " rays disagree";
+  EXPECT_EQ(a.far_from_edges, 0u) << "disagreeing rays far from any edge; the worst passes "
+                                  << a.worst << " away";
+  // The counters are the GPU's own: every ray it cast, every triangle it inserted.
+  EXPECT_NEAR(double(r.rays_cast), double(a.rays), double(a.rays) / 1000);
+  EXPECT_EQ(r.triangles_inserted, r.blocker_triangles);
+  EXPECT_EQ(r.blocker_triangles, 36u);
+  EXPECT_EQ(r.nodes_dropped, 0u);
+  EXPECT_GT(r.rays_blocked, 0u);
+  EXPECT_GT(r.tri_tests, 0u);
+  uint64_t cells = 0;
+  for (uint64_t n : r.lists.histogram) cells += n;
+  EXPECT_EQ(cells, r.lists.cells);
+  EXPECT_NEAR(r.lists.mean * double(r.lists.occupied), double(r.cell_entries), 0.5);
+  // The lighting image, composited on the CPU from the reference's rays.
+  const Vec4 bg = boxes().background;
+  const ImageRGBA8 lit = cpu_lighting(c, cpu, {bg.x, bg.y, bg.z});
+  EXPECT_GE(fraction_within(lit, c.image, 2), 0.999);
+  for (const PassTime& p : r.passes) EXPECT_GE(p.ms, 0.0) << p.name;
+  ASSERT_EQ(r.passes.size(), 6u);
+  EXPECT_EQ(r.passes[2].name, "grid build");
+}
+
+TEST_F(GpuTest, ShadowNodePoolOverflowIsCountedNeverSilent) {
+  ShadowSession session(gpu(), make_shadow_scene(boxes(), false),
+                        {{"grid", 128}, {"nodes", 1}, {"samples", 4}}, Extent{64, 48});
+  const ShadowResult r = session.finish({session.render(true)});
+  EXPECT_EQ(r.node_capacity, 1000u);
+  EXPECT_GT(r.cell_entries, r.node_capacity);
+  EXPECT_EQ(r.nodes_dropped, r.cell_entries - r.node_capacity);
+  EXPECT_LT(r.triangles_inserted, r.blocker_triangles);
+  EXPECT_NEAR(r.lists.mean * double(r.lists.occupied), double(r.node_capacity), 0.5);
+}
+
+TEST_F(GpuTest, ShadowAnimationRebuildsTheGridEveryFrame) {
+  ShadowSession session(gpu(), make_shadow_scene(boxes(), true), {{"grid", 32}, {"samples", 4}},
+                        Extent{64, 48}, 10);
+  const ShadowResult first = session.finish({session.render(true)});
+  session.animate(0.5f);
+  const ShadowResult turned = session.finish({session.render(true)});
+  EXPECT_FALSE(first.image == turned.image);
+  EXPECT_EQ(turned.triangles_inserted, turned.blocker_triangles);
+  EXPECT_EQ(turned.nodes_dropped, 0u);
+  const auto views = session.views();
+  ASSERT_EQ(views.size(), 4u);
+  EXPECT_EQ(views[0].first, "direct");
+  EXPECT_FALSE(views[0].second == views[1].second);
+  const ShadowResult again = session.finish({session.render(true)});  // views restored the frame
+  EXPECT_TRUE(again.image == turned.image);
+}
+
+TEST_F(GpuTest, ShadowBadInputIsAClearError) {
+  EXPECT_THROW(
+      ShadowSession(gpu(), make_shadow_scene(boxes(), false), {{"samples", 33}}, Extent{64, 48}),
+      std::invalid_argument);
+  EXPECT_THROW(
+      ShadowSession(gpu(), make_shadow_scene(boxes(), false), {{"bogus", 1}}, Extent{64, 48}),
+      std::invalid_argument);
+  EXPECT_THROW(ShadowSession(gpu(), make_shadow_scene(boxes(), false), {}, Extent{64, 48, 4}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace oit::test
