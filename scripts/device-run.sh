@@ -9,8 +9,8 @@
 # It builds the release binary at this revision, bundles it with its libraries
 # (scripts/device-bundle.sh), puts the dragon's tarball and the Vulkan loader and validation
 # layer packages beside it (.gl/, ignored by git), and prints the carry list and the command.
-# Results come back as SUITE.json (the suite's results), logs.txt and artifacts.tgz (the talk
-# suite's images and manifest: the report's gallery); scripts/device-results.sh puts the JSON
+# Results come back as SUITE.json (the suite's results), logs.txt and artifacts.tgz (the talk and
+# shadowing suites' images and manifests: the report's gallery); scripts/device-results.sh puts the JSON
 # into reports/results/<device>/ and the artifacts into out/<device>/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -68,7 +68,7 @@ done
 # tool's 600 s limit.
 # Files back: SUITE.json (or SUITE.incomplete.json and its journal), artifacts.tgz, logs.txt.
 loop="for r in$runs; do s=\${r%:validate}; n=\$s; v=; [ \$r != \$s ] && n=\$s-validate v=--validate;"
-loop+=' j=; [ -f $OUT/$n.partial.jsonl ] && j=--resume; a=; [ $n = talk ] && a=--artifacts=/tmp/a/$n.artifacts;'
+loop+=' j=; [ -f $OUT/$n.partial.jsonl ] && j=--resume; a=; case $n in talk|shadowing) a=--artifacts=/tmp/a/$n.artifacts;; esac;'
 loop+=' build/device/run.sh bench --suite $s $v $j $a --benchmark_out=$OUT/$n.json'
 loop+=' --benchmark_out_format=json >/tmp/a/$n.log 2>&1; rc=$?; tail -1 /tmp/a/$n.log;'
 # A suite stopped by the deadline exits 128 + SIGINT: the loop ends there too.
