@@ -21,9 +21,11 @@ struct ShadowRay {
 std::vector<uint32_t> cpu_blocked_masks(const ShadowCapture& c);
 // The shadow ray of a pixel's sample i, or false where none is cast (no surface, no light).
 bool cpu_shadow_ray(const ShadowCapture& c, uint32_t x, uint32_t y, uint32_t i, ShadowRay& ray);
-// How near the ray passes to deciding otherwise: the least distance, over every triangle whose
-// plane it crosses within its length, from the crossing to the triangle's edges or from the
-// triangle's plane to the segment's ends (world units; 0 for a ray in a triangle's plane).
+// How near the ray passes to deciding otherwise (world units): the least, over every triangle
+// whose plane it crosses within its length, of the crossing's distance to the triangle's edges
+// and the segment's ends' distances to the plane; over every triangle whose plane it crosses
+// just past an end (that end within 1% of the ray's length of the triangle), that end's
+// distance to the plane; 0 for a ray in a triangle's plane.
 float edge_margin(const ShadowCapture& c, const ShadowRay& ray);
 // The composite (direct light, shadowed by the RSM, plus the indirect less what `masks` block).
 ImageRGBA8 cpu_lighting(const ShadowCapture& c, const std::vector<uint32_t>& masks,

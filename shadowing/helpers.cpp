@@ -60,15 +60,16 @@ uint64_t cell_overlaps(const std::vector<shaderio::vec4>& corners,
   return n;
 }
 
-std::vector<uint8_t> read_bytes(const Gpu& gpu, const Buffer& src) {
-  Buffer dst = make_buffer(gpu, src.size, Usage::eTransferDst, "readback", MemoryUse::kReadback);
+std::vector<uint8_t> read_bytes(const Gpu& gpu, const Buffer& src, vk::DeviceSize bytes) {
+  const vk::DeviceSize size = bytes ? std::min(bytes, src.size) : src.size;
+  Buffer dst = make_buffer(gpu, size, Usage::eTransferDst, "readback", MemoryUse::kReadback);
   gpu.submit_and_wait([&](vk::CommandBuffer cmd) {
     memory_barrier(cmd, Stage::eAllCommands, Access::eMemoryWrite, Stage::eCopy,
                    Access::eTransferRead);
-    cmd.copyBuffer(*src, *dst, vk::BufferCopy{.size = src.size});
+    cmd.copyBuffer(*src, *dst, vk::BufferCopy{.size = size});
     memory_barrier(cmd, Stage::eCopy, Access::eTransferWrite, Stage::eHost, Access::eHostRead);
   });
-  std::vector<uint8_t> out(src.size);
+  std::vector<uint8_t> out(size);
   std::memcpy(out.data(), dst.mapped, out.size());
   return out;
 }

@@ -22,11 +22,13 @@ void ShadowSession::Impl::allocate() {
   // The grid: cubic cells, `grid` of them along the longest side of the blockers' box.
   const Vec3 size = scene.grid.hi - scene.grid.lo;
   const float longest = std::fmax(size.x, std::fmax(size.y, size.z));
-  const float cell = longest * 1.0001f / float(knobs.at("grid"));
-  const Vec3 lo = scene.grid.lo - Vec3{longest, longest, longest} * 0.00005f;
+  // A margin on every side, so no blocker face lies on the grid's boundary.
+  const float margin = 0.00005f * longest;
+  const float cell = (longest + 2 * margin) / float(knobs.at("grid"));
+  const Vec3 lo = scene.grid.lo - Vec3{margin, margin, margin};
   uint32_t dims[3];
   for (int a = 0; a < 3; ++a)
-    dims[a] = std::max(1u, uint32_t(std::ceil((&size.x)[a] * 1.0001f / cell)));
+    dims[a] = std::max(1u, uint32_t(std::ceil(((&size.x)[a] + 2 * margin) / cell)));
   const Vec3 hi = lo + Vec3{float(dims[0]), float(dims[1]), float(dims[2])} * cell;
   float area = 0;
   const Bounds room = s.bounds();
@@ -35,8 +37,8 @@ void ShadowSession::Impl::allocate() {
   const uint32_t samples = uint32_t(knobs.at("samples")), r = uint32_t(knobs.at("rsm"));
   // Direct shadows: a surface within two RSM texels (of its footprint) of the nearest one to
   // the light is lit, so sloped surfaces do not shadow themselves between texel centers.
-  const float texel = 2.0f * std::sqrt(area) / float(r);
-  params.eye = {s.camera.eye.x, s.camera.eye.y, s.camera.eye.z, texel};
+  const float bias = 2.0f * std::sqrt(area) / float(r);
+  params.eye = {s.camera.eye.x, s.camera.eye.y, s.camera.eye.z, bias};
   const Vec3 l = normalize(s.light.direction);
   params.light = {l.x, l.y, l.z, s.light.ambient};
   params.grid_lo = {lo.x, lo.y, lo.z, cell};
@@ -160,6 +162,8 @@ ShadowFrame ShadowSession::Impl::render(bool read_back) {
   vk::CommandBuffer c = *cmd;
   cmd.reset();
   c.begin({.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
+  // Between passes the recorder's stamp is a full dependency (harness/pass_timer.cpp): the
+  // barriers below order work inside a pass.
   FrameRecorder frame(gpu, scene_gpu, targets, extent, timer, c);
   frame.begin();
   // Passes 1 and 2: the G-buffer from the camera, the RSM from the light, all geometry opaque.
@@ -204,22 +208,15 @@ ShadowFrame ShadowSession::Impl::render(bool read_back) {
   const uint32_t gx = (extent.width + 7) / 8, gy = (extent.height + 7) / 8;
   // Pass 3: every head to end-of-list, the counters to zero, then each triangle into its cells.
   frame.pass("grid build", [&](vk::CommandBuffer c) {
-    memory_barrier(c, Stage::eComputeShader, Access::eShaderStorageRead, Stage::eClear,
-                   Access::eTransferWrite);
     c.fillBuffer(*heads, 0, VK_WHOLE_SIZE, shaderio::kListEnd);
     clear_counters(c, counters.device, Stage::eComputeShader);
     memory_barrier(c, Stage::eClear, Access::eTransferWrite, Stage::eComputeShader,
                    Access::eShaderStorageRead | Access::eShaderStorageWrite);
     bind(c, build);
     c.dispatch((params.counts.x + 63) / 64, 1, 1);
-    memory_barrier(c, Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eComputeShader,
-                   Access::eShaderStorageRead);
   });
   // Pass 4: the one-bounce light, nothing blocked.
   frame.pass("indirect", [&](vk::CommandBuffer c) {
-    memory_barrier(c, Stage::eFragmentShader | Stage::eCopy,
-                   Access::eShaderStorageRead | Access::eTransferRead, Stage::eComputeShader,
-                   Access::eShaderStorageWrite);
     bind(c, gather);
     c.dispatch(gx, gy, 1);
   });
@@ -227,9 +224,6 @@ ShadowFrame ShadowSession::Impl::render(bool read_back) {
   frame.pass("rays", [&](vk::CommandBuffer c) {
     bind(c, rays);
     c.dispatch(gx, gy, 1);
-    memory_barrier(c, Stage::eComputeShader, Access::eShaderStorageWrite,
-                   Stage::eFragmentShader | Stage::eCopy,
-                   Access::eShaderStorageRead | Access::eTransferRead);
   });
   // Pass 6: direct light plus the indirect less what was blocked.
   frame.pass("composite", [&](vk::CommandBuffer c) { record_composite(c); });
@@ -243,6 +237,11 @@ ShadowFrame ShadowSession::Impl::render(bool read_back) {
   const auto t1 = std::chrono::steady_clock::now();
   const FrameTimes times = timer.read();
   last = counters.read<shaderio::ShadowCounters>();
+  ++rendered;
+  if (read_back) {
+    image = {extent.width, extent.height, std::vector<uint8_t>(extent.pixels() * 4)};
+    std::memcpy(image.pixels.data(), readback.mapped, image.pixels.size());
+  }
   return {.passes = times.passes,
           .frame_ms = times.frame_ms,
           .untimed_ms = times.untimed_ms,
@@ -251,8 +250,9 @@ ShadowFrame ShadowSession::Impl::render(bool read_back) {
 
 ListStats ShadowSession::Impl::walk_lists() {
   const std::vector<uint32_t> h = as_vector<uint32_t>(read_bytes(gpu, heads));
-  const std::vector<shaderio::GridNode> n = as_vector<shaderio::GridNode>(read_bytes(gpu, nodes));
   const uint64_t written = std::min<uint64_t>(last.nodes_asked, params.counts.y);
+  const std::vector<shaderio::GridNode> n = as_vector<shaderio::GridNode>(
+      read_bytes(gpu, nodes, std::max<uint64_t>(written, 1) * sizeof(shaderio::GridNode)));
   ListStats s;
   s.cells = h.size();
   uint64_t total = 0;

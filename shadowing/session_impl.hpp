@@ -33,7 +33,8 @@ Mat4 light_projection(const Bounds& b, Vec3 towards_light, float& area);
 uint64_t cell_overlaps(const std::vector<shaderio::vec4>& corners, const shaderio::ShadowParams& p);
 // Host-visible copies of a device buffer or image, outside any frame: measurement, not part of
 // the workload, so not in its ledger. Images are left as they were (shader-readable).
-std::vector<uint8_t> read_bytes(const Gpu& gpu, const Buffer& src);
+// `bytes`: the first that many (0: all).
+std::vector<uint8_t> read_bytes(const Gpu& gpu, const Buffer& src, vk::DeviceSize bytes = 0);
 std::vector<uint8_t> read_image_bytes(const Gpu& gpu, const Image& image, size_t texel_bytes);
 template <class T>
 std::vector<T> as_vector(const std::vector<uint8_t>& bytes) {
@@ -66,6 +67,8 @@ struct ShadowSession::Impl {
   Pipeline gbuffer, rsm, build, gather, rays, composite;
   vk::raii::CommandBuffer cmd;
   shaderio::ShadowCounters last{};
+  uint64_t rendered = 0;  // frames so far; views and captures need one
+  ImageRGBA8 image;       // the last frame read back
 
   Impl(const Gpu& g, ShadowScene s, const Knobs& k, Extent e, int animate)
       : gpu(g),
@@ -99,6 +102,7 @@ struct ShadowSession::Impl {
   void allocate();
   void upload_triangles();
   void record_composite(vk::CommandBuffer c);
+  ImageRGBA8 part(uint32_t view);
   ShadowFrame render(bool read_back);
   ListStats walk_lists();
 };

@@ -1,5 +1,6 @@
 // The shadowing session's interface: frames, animation, the summary of a run, the parts of its
 // image and the capture the CPU reference checks.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -50,7 +51,8 @@ ShadowResult ShadowSession::finish(const std::vector<ShadowFrame>& frames) {
   r.blocker_triangles = m.params.counts.x;
   const shaderio::ShadowCounters& c = m.last;
   r.triangles_inserted = c.triangles_inserted;
-  r.cell_entries = c.nodes_asked;
+  // Every entry either took a node (at most the capacity) or was dropped.
+  r.cell_entries = std::min<uint64_t>(c.nodes_asked, m.params.counts.y) + c.nodes_dropped;
   r.node_capacity = m.params.counts.y;
   r.nodes_dropped = c.nodes_dropped;
   r.rays_blocked = c.rays_blocked;
@@ -61,39 +63,51 @@ ShadowResult ShadowSession::finish(const std::vector<ShadowFrame>& frames) {
   }
   r.lists = m.walk_lists();
   for (int a = 0; a < 3; ++a) r.grid_dims[a] = (&m.params.grid_dims.x)[a];
-  r.image = {m.extent.width, m.extent.height, std::vector<uint8_t>(m.extent.pixels() * 4)};
-  std::memcpy(r.image.pixels.data(), m.readback.mapped, r.image.pixels.size());
+  r.image = m.image;
   return r;
 }
 
-std::vector<std::pair<std::string, ImageRGBA8>> ShadowSession::views() {
-  Impl& m = *impl_;
-  std::vector<std::pair<std::string, ImageRGBA8>> out;
-  const std::pair<const char*, uint32_t> parts[] = {
-      {"direct", shaderio::kShadowViewDirect},
-      {"indirect", shaderio::kShadowViewIndirect},
-      {"blocked", shaderio::kShadowViewBlocked},
-      {"difference", shaderio::kShadowViewDifference}};
-  for (const auto& [name, view] : parts) {
-    shaderio::ShadowParams p = m.params;
-    p.view.x = view;
-    m.gpu.submit_and_wait([&](vk::CommandBuffer c) {
-      update_uniform(c, m.params_buffer, &p, sizeof(p), Stage::eAllCommands);
-      m.record_composite(c);
-      copy_final_color(c, m.targets, m.readback);
-    });
-    ImageRGBA8 image{m.extent.width, m.extent.height, std::vector<uint8_t>(m.extent.pixels() * 4)};
-    std::memcpy(image.pixels.data(), m.readback.mapped, image.pixels.size());
-    out.emplace_back(name, std::move(image));
-  }
-  m.gpu.submit_and_wait([&](vk::CommandBuffer c) {
-    update_uniform(c, m.params_buffer, &m.params, sizeof(m.params), Stage::eAllCommands);
+namespace {
+constexpr std::pair<const char*, uint32_t> kParts[] = {
+    {"direct", shaderio::kShadowViewDirect},
+    {"indirect", shaderio::kShadowViewIndirect},
+    {"blocked", shaderio::kShadowViewBlocked},
+    {"difference", shaderio::kShadowViewDifference}};
+}  // namespace
+
+// The last frame's images composited again with another view, then the frame's view restored.
+ImageRGBA8 ShadowSession::Impl::part(uint32_t view) {
+  if (rendered == 0) throw std::logic_error("shadow: no frame rendered yet");
+  shaderio::ShadowParams p = params;
+  p.view.x = view;
+  gpu.submit_and_wait([&](vk::CommandBuffer c) {
+    update_uniform(c, params_buffer, &p, sizeof(p), Stage::eAllCommands);
+    record_composite(c);
+    copy_final_color(c, targets, readback);
+    update_uniform(c, params_buffer, &params, sizeof(params), Stage::eAllCommands);
   });
+  ImageRGBA8 out{extent.width, extent.height, std::vector<uint8_t>(extent.pixels() * 4)};
+  std::memcpy(out.pixels.data(), readback.mapped, out.pixels.size());
   return out;
 }
 
+std::vector<std::pair<std::string, ImageRGBA8>> ShadowSession::views() {
+  std::vector<std::pair<std::string, ImageRGBA8>> out;
+  for (const auto& [name, view] : kParts) out.emplace_back(name, impl_->part(view));
+  return out;
+}
+
+ImageRGBA8 ShadowSession::view(const std::string& name) {
+  for (const auto& [n, view] : kParts)
+    if (n == name) return impl_->part(view);
+  throw std::invalid_argument("shadow: no part named " + name);
+}
+
+const ImageRGBA8& ShadowSession::image() const { return impl_->image; }
+
 ShadowCapture ShadowSession::capture() {
   Impl& m = *impl_;
+  if (m.rendered == 0) throw std::logic_error("shadow: no frame rendered yet");
   ShadowCapture c{.params = m.params};
   c.gbuffer_position = as_vector<float>(read_image_bytes(m.gpu, m.g_position, 16));
   c.gbuffer_normal = as_vector<float>(read_image_bytes(m.gpu, m.g_normal, 16));
@@ -105,8 +119,7 @@ ShadowCapture ShadowSession::capture() {
   c.indirect = as_vector<float>(read_bytes(m.gpu, m.indirect));
   c.blocked = as_vector<float>(read_bytes(m.gpu, m.blocked));
   c.corners = blocker_corners(m.scene);
-  c.image = {m.extent.width, m.extent.height, std::vector<uint8_t>(m.extent.pixels() * 4)};
-  std::memcpy(c.image.pixels.data(), m.readback.mapped, c.image.pixels.size());
+  c.image = m.image;
   return c;
 }
 

@@ -104,6 +104,9 @@ class ShadowSession {
   ShadowResult finish(const std::vector<ShadowFrame>& frames);
   // The last frame's parts, each composited again untimed: direct, indirect, blocked, difference.
   std::vector<std::pair<std::string, ImageRGBA8>> views();
+  ImageRGBA8 view(const std::string& name);  // one of them
+  // The image of the last frame read back (render(true)).
+  const ImageRGBA8& image() const;
   ShadowCapture capture();
 
  private:

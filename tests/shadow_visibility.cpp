@@ -4,7 +4,9 @@
 // a triangle's edge (floating-point tests differ there: llvmpipe fuses multiply-adds); the
 // lighting image is within 2/255 on 99.9% of pixels. Also: overflow of the node pool is counted,
 // the counters are observed, animation rebuilds the grid.
+#include <bit>
 #include <cmath>
+#include <iostream>
 #include <numbers>
 
 #include "reference/visibility.hpp"
@@ -16,14 +18,18 @@
 namespace oit::test {
 namespace {
 
-// Boxes over a floor, none touching another or the room, their faces at angles to the light and
-// to the walls: no grazing rays.
+// Boxes over a floor, none touching another or the room: three square to the room and one
+// turned about an oblique axis (sloped faces, whose bounding boxes span several cells). Their
+// faces meet the light and the rays at angles: no grazing rays.
 Scene boxes() {
   Scene s;
   const uint32_t m = add_material(s, {.name = "box", .color = {0.8f, 0.8f, 0.7f}});
   add_box(s, m, {-0.9f, 0.1f, -0.4f}, {-0.3f, 0.9f, 0.2f}, "box");
   add_box(s, m, {0.2f, 0.3f, -0.2f}, {0.7f, 0.6f, 0.5f}, "box");
   add_box(s, m, {-0.2f, 1.0f, 0.3f}, {0.3f, 1.2f, 0.6f}, "box");
+  const size_t turned = add_box(s, m, {-0.2f, -0.2f, -0.2f}, {0.2f, 0.2f, 0.2f}, "box");
+  transform_mesh(s.meshes[turned],
+                 translate({0.9f, 1.0f, -0.3f}) * rotate(normalize({1.0f, 2.0f, 0.5f}), 0.7f));
   const Bounds b = s.bounds();
   add_floor(s, b);
   frame_camera(s, b, {0.3f, 0.5f, 1.0f});
@@ -74,15 +80,28 @@ double fraction_within(const ImageRGBA8& a, const ImageRGBA8& b, int tolerance) 
   return double(ok) / double(a.pixels.size() / 4);
 }
 
-class ShadowTest : public GpuTest, public ::testing::WithParamInterface<int> {};
+uint64_t popcount(const std::vector<uint32_t>& masks) {
+  uint64_t n = 0;
+  for (uint32_t m : masks) n += uint64_t(std::popcount(m));
+  return n;
+}
 
-INSTANTIATE_TEST_SUITE_P(Grids, ShadowTest, ::testing::Values(4, 16, 64),
-                         [](const auto& info) { return "grid" + std::to_string(info.param); });
+// (grid, ray): cells a side, and the ray length bound (100: none).
+class ShadowTest : public GpuTest, public ::testing::WithParamInterface<std::pair<int, int>> {};
+
+INSTANTIATE_TEST_SUITE_P(Grids, ShadowTest,
+                         ::testing::Values(std::pair{4, 100}, std::pair{16, 100},
+                                           std::pair{64, 100}, std::pair{16, 25}),
+                         [](const auto& info) {
+                           return "grid" + std::to_string(info.param.first) + "_ray" +
+                                  std::to_string(info.param.second);
+                         });
 
 TEST_P(ShadowTest, RaysAgreeWithEveryTriangleTestedWithoutAGrid) {
   const Extent extent{96, 72};
+  const auto [grid, ray] = GetParam();
   ShadowSession session(gpu(), make_shadow_scene(boxes(), false),
-                        {{"grid", GetParam()}, {"rsm", 128}, {"samples", 16}}, extent);
+                        {{"grid", grid}, {"ray", ray}, {"rsm", 128}, {"samples", 16}}, extent);
   const ShadowFrame frame = session.render(true);
   const ShadowResult r = session.finish({frame});
   const ShadowCapture c = session.capture();
@@ -94,9 +113,16 @@ TEST_P(ShadowTest, RaysAgreeWithEveryTriangleTestedWithoutAGrid) {
   EXPECT_EQ(a.far_from_edges, 0u) << "disagreeing rays far from any edge; the worst passes "
                                   << a.worst << " away";
   // The counters are the GPU's own: every ray it cast, every triangle it inserted.
+  std::cout << "shadow: grid " << grid << ", ray " << ray << ": " << a.disagree << " of " << a.rays
+            << " rays disagree (worst margin " << a.worst << "), " << a.blocked << " blocked, "
+            << r.tri_tests << " triangle tests, " << r.cells_visited << " cells visited\n";
   EXPECT_NEAR(double(r.rays_cast), double(a.rays), double(a.rays) / 1000);
+  EXPECT_EQ(r.rays_blocked, popcount(c.masks));
   EXPECT_EQ(r.triangles_inserted, r.blocker_triangles);
-  EXPECT_EQ(r.blocker_triangles, 36u);
+  EXPECT_EQ(r.blocker_triangles, 48u);
+  EXPECT_GT(r.cells_visited, r.rays_cast);
+  // The grid culls: a fine one tests a ray against a few triangles, not all 48.
+  if (grid >= 16) EXPECT_LT(r.tri_tests, r.rays_cast * 8);
   EXPECT_EQ(r.nodes_dropped, 0u);
   EXPECT_GT(r.rays_blocked, 0u);
   EXPECT_GT(r.tri_tests, 0u);
@@ -133,6 +159,12 @@ TEST_F(GpuTest, ShadowAnimationRebuildsTheGridEveryFrame) {
   EXPECT_FALSE(first.image == turned.image);
   EXPECT_EQ(turned.triangles_inserted, turned.blocker_triangles);
   EXPECT_EQ(turned.nodes_dropped, 0u);
+  // The rays meet the turned blockers: the grid was built from them, not left from before.
+  const ShadowCapture c = session.capture();
+  const Agreement a = compare(c, cpu_blocked_masks(c));
+  EXPECT_GT(a.blocked, 0u);
+  EXPECT_LE(a.disagree, a.rays / 1000);
+  EXPECT_EQ(a.far_from_edges, 0u);
   const auto views = session.views();
   ASSERT_EQ(views.size(), 4u);
   EXPECT_EQ(views[0].first, "direct");

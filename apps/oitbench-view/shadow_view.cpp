@@ -17,15 +17,9 @@ ShadowView::ShadowView(const Gpu& gpu, const std::string& spec, const Camera* ca
 const ImageRGBA8& ShadowView::render() {
   frames_.push_back(session_->render(true));
   if (frames_.size() > 16) frames_.erase(frames_.begin());
-  const ShadowResult r = session_->finish({frames_.back()});
-  if (part_ == 0) {
-    image_ = r.image;
-    part_name_ = "lighting";
-  } else {
-    auto views = session_->views();
-    image_ = std::move(views[size_t(part_ - 1)].second);
-    part_name_ = views[size_t(part_ - 1)].first;
-  }
+  static const char* const kNames[] = {"lighting", "direct", "indirect", "blocked", "difference"};
+  part_name_ = kNames[part_];
+  image_ = part_ == 0 ? session_->image() : session_->view(part_name_);
   return image_;
 }
 

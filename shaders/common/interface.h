@@ -362,9 +362,10 @@ OIT_CONST kShadowViewIndirect = 2u;    // indirect light, nothing blocked
 OIT_CONST kShadowViewBlocked = 3u;     // indirect light with blocking
 OIT_CONST kShadowViewDifference = 4u;  // the indirect light the blockers took
 OIT_CONST kShadowMaxSamples = 32u;     // a pixel's rays are the bits of one mask word
-OIT_CONST kShadowSlots = 32u;          // per-workgroup sums spread over slots: no 32-bit wrap
+OIT_CONST kShadowSlots =
+    32u;  // per-workgroup sums over 32 slots: each wraps past 2^32, 2^37 in all
 struct ShadowCounters {
-  uint nodes_asked;         // cell entries asked for (may exceed the capacity)
+  uint nodes_asked;         // nodes taken from the pool (past the capacity by those in flight)
   uint nodes_dropped;       // entries past the capacity: lost, counted
   uint triangles_inserted;  // triangles whose every entry found a node
   uint rays_blocked;

@@ -4,7 +4,8 @@
 // Pass 3: each blocker triangle goes into the list of every cell its bounding box overlaps (the
 // box padded by a thousandth of a cell, so a ray the DDA walks within rounding of a cell edge
 // still meets it). A node is taken from the one counter and exchanged into the cell's head: the
-// fragment lists' primitive. Past the capacity an entry is dropped and counted.
+// fragment lists' primitive. Past the capacity an entry is dropped and counted: the entries
+// asked for are the nodes taken (at most the capacity) and those dropped.
 #include "shadowing/grid.glsl"
 
 layout(local_size_x = 64) in;
@@ -24,7 +25,11 @@ void main() {
     for (int z = c0.z; z <= c1.z; ++z)
       for (int y = c0.y; y <= c1.y; ++y)
         for (int x = c0.x; x <= c1.x; ++x) {
-          const uint n = atomicAdd(counters.nodes_asked, 1u);
+          // Once the pool is full the counter is left alone, so it cannot wrap into nodes in
+          // use however many entries are asked for.
+          const uint n = counters.nodes_asked < params.counts.y
+                             ? atomicAdd(counters.nodes_asked, 1u)
+                             : params.counts.y;
           if (n >= params.counts.y) {
             atomicAdd(counters.nodes_dropped, 1u);
             inserted = false;

@@ -12,8 +12,11 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 uint g_tests = 0u, g_cells = 0u;
 
+// A list is walked at most `capacity` nodes deep: a cycle (which a correct build never makes)
+// cannot hang the pass.
 bool list_blocks(uint cell, vec3 o, vec3 d, float tmax) {
-  for (uint n = heads[cell]; n != kListEnd; n = nodes[n].next) {
+  uint n = heads[cell];
+  for (uint k = 0u; n != kListEnd && k < params.counts.y; ++k, n = nodes[n].next) {
     const uint t = nodes[n].triangle;
     ++g_tests;
     if (shadow_hits(o, d, corners[3 * t].xyz, corners[3 * t + 1].xyz, corners[3 * t + 2].xyz, 0.0,
@@ -24,21 +27,36 @@ bool list_blocks(uint cell, vec3 o, vec3 d, float tmax) {
 }
 
 bool blocked_ray(vec3 o, vec3 d, float tmax) {
-  // The part of the segment inside the grid (slabs); outside it there are no blockers.
-  const vec3 inv = 1.0 / d;
-  const vec3 ta = (params.grid_lo.xyz - o) * inv, tb = (params.grid_hi.xyz - o) * inv;
-  const vec3 tn = min(ta, tb), tf = max(ta, tb);
-  const float t0 = max(0.0, max(tn.x, max(tn.y, tn.z)));
-  const float t1 = min(tmax, min(tf.x, min(tf.y, tf.z)));
+  // The part of the segment inside the grid (slabs); outside it there are no blockers. An axis
+  // the ray does not move along is decided by one test (d == 0), never by 0 * inf.
+  float t0 = 0.0, t1 = tmax;
+  vec3 inv = vec3(0.0);
+  ivec3 step = ivec3(0);
+  for (int a = 0; a < 3; ++a) {
+    if (d[a] == 0.0) {
+      if (o[a] < params.grid_lo[a] || o[a] > params.grid_hi[a]) return false;
+      continue;
+    }
+    inv[a] = 1.0 / d[a];
+    step[a] = d[a] > 0.0 ? 1 : -1;
+    const float ta = (params.grid_lo[a] - o[a]) * inv[a], tb = (params.grid_hi[a] - o[a]) * inv[a];
+    t0 = max(t0, min(ta, tb));
+    t1 = min(t1, max(ta, tb));
+  }
   if (!(t0 <= t1)) return false;
   const ivec3 last = ivec3(params.grid_dims.xyz) - 1;
   const vec3 start = (o + d * t0 - params.grid_lo.xyz) * params.grid_hi.w;
   ivec3 cell = clamp(ivec3(floor(start)), ivec3(0), last);
-  const ivec3 step = ivec3(sign(d));
-  // t at the next cell boundary along each axis, and between boundaries.
-  const vec3 next = vec3(cell + max(step, ivec3(0))) * params.grid_lo.w + params.grid_lo.xyz;
-  vec3 t_next = mix((next - o) * inv, vec3(1e30), equal(step, ivec3(0)));
-  const vec3 t_delta = mix(abs(params.grid_lo.w * inv), vec3(1e30), equal(step, ivec3(0)));
+  // t at the next cell boundary along each axis, and between boundaries (none where step = 0).
+  vec3 t_next = vec3(1e30), t_delta = vec3(1e30);
+  for (int a = 0; a < 3; ++a) {
+    if (step[a] == 0) continue;
+    const float next = float(cell[a] + max(step[a], 0)) * params.grid_lo.w + params.grid_lo[a];
+    t_next[a] = (next - o[a]) * inv[a];
+    t_delta[a] = abs(params.grid_lo.w * inv[a]);
+  }
+  // A segment crosses at most one cell per boundary it passes, dims.x + dims.y + dims.z - 2 in
+  // all; the bound only keeps rounding from looping.
   const int most = last.x + last.y + last.z + 3;
   for (int i = 0; i < most; ++i) {
     ++g_cells;
