@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace oit {
@@ -87,6 +88,13 @@ FrameTimes PassTimer::read() const {
   for (uint32_t i = 0; i + 1 < stamps_; ++i)
     if (!covered[i]) out.untimed_ms += ms(i, i + 1);
   return out;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 }  // namespace oit

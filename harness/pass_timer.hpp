@@ -26,6 +26,9 @@ struct FrameTimes {
   double untimed_ms = 0;         // stamp intervals inside the frame that no pass covers
 };
 
+// The median of per-frame values (0 for none): what results report of timed frames.
+double median(std::vector<double> v);
+
 class PassTimer {
  public:
   // Enough for a frame of 512 peel passes, each with its readback wait, and the rest.

@@ -47,17 +47,6 @@ struct Runner::Prepared {
   }
 };
 
-namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-}  // namespace
-
 Runner::Runner(const Gpu& gpu) : gpu_(gpu) {}
 Runner::~Runner() = default;
 

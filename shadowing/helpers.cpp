@@ -94,11 +94,4 @@ std::vector<uint8_t> read_image_bytes(const Gpu& gpu, const Image& image, size_t
   return out;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 }  // namespace oit::shadow_detail

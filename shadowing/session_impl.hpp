@@ -42,7 +42,6 @@ std::vector<T> as_vector(const std::vector<uint8_t>& bytes) {
   std::memcpy(out.data(), bytes.data(), out.size() * sizeof(T));
   return out;
 }
-double median(std::vector<double> v);
 
 }  // namespace oit::shadow_detail
 

@@ -17,7 +17,7 @@
 #include "harness/pass_timer.hpp"
 #include "harness/scene_gpu.hpp"
 #include "scenes/scene.hpp"
-#include "shaders/common/interface.h"
+#include "shaders/shadowing/interface.h"
 #include "techniques/technique.hpp"
 
 namespace oit {

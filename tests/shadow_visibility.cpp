@@ -122,7 +122,9 @@ TEST_P(ShadowTest, RaysAgreeWithEveryTriangleTestedWithoutAGrid) {
   EXPECT_EQ(r.blocker_triangles, 48u);
   EXPECT_GT(r.cells_visited, r.rays_cast);
   // The grid culls: a fine one tests a ray against a few triangles, not all 48.
-  if (grid >= 16) EXPECT_LT(r.tri_tests, r.rays_cast * 8);
+  if (grid >= 16) {
+    EXPECT_LT(r.tri_tests, r.rays_cast * 8);
+  }
   EXPECT_EQ(r.nodes_dropped, 0u);
   EXPECT_GT(r.rays_blocked, 0u);
   EXPECT_GT(r.tri_tests, 0u);

@@ -19,6 +19,9 @@ struct GLFWwindow;
 
 namespace oit::view {
 
+// Frames of the frame clock history the panel plots.
+inline constexpr size_t kHistory = 120;
+
 enum class View { kImage, kDifference, kComplexity };
 
 // What the widgets change. Scripted runs (--control) call the same functions.
@@ -49,7 +52,7 @@ struct PanelState {
   bool reshuffle = false;
   std::optional<Result> result;      // the last measurement (medians over the frames since)
   std::string error;                 // why the selection could not run
-  std::deque<float> gpu_ms, cpu_ms;  // frame clock history, oldest first
+  std::deque<float> gpu_ms, cpu_ms;  // frame clock history, oldest first, kHistory at most
 };
 
 class Overlay {

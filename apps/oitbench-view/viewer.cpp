@@ -23,9 +23,6 @@
 namespace oit::view {
 namespace {
 
-// The frame clock history the panel plots.
-constexpr size_t kHistory = 120;
-
 class Viewer : public Controls {
  public:
   Viewer(const Options& o, GLFWwindow* window, const Gpu& gpu)
@@ -237,11 +234,8 @@ class Viewer : public Controls {
   void update_title() {
     if (shadowing_) {
       const std::string t = shadow_ ? shadow_->title() : error_;
-      if (t.empty()) return;  // no frame since the last title
-      const std::string title = fmt::format("oitbench-view: {} / shadow | {}", scene_, t);
-      glfwSetWindowTitle(window_, title.c_str());
-      if (o_.frames > 0) std::cerr << title << "\n";
-      return;
+      if (!t.empty()) show_title(fmt::format("oitbench-view: {} / shadow | {}", scene_, t));
+      return;  // empty: no frame since the last title
     }
     std::string title = fmt::format("oitbench-view: {} / {}", scene_, techniques_[technique_]);
     const Knobs& k = knobs();
@@ -270,6 +264,10 @@ class Viewer : public Controls {
                                             : "";
       frames_.clear();
     }
+    show_title(title);
+  }
+
+  void show_title(const std::string& title) {
     glfwSetWindowTitle(window_, title.c_str());
     if (o_.frames > 0) std::cerr << title << "\n";  // scripted runs: progress on stderr
   }

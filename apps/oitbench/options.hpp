@@ -7,6 +7,9 @@
 
 namespace oit::cli {
 
+// --frames (timed, medians reported) and --warmup, as render and shadow take them.
+void add_frame_options(CLI::App& cmd, int& frames, int& warmup);
+
 void setup_list(CLI::App& app);
 void setup_render(CLI::App& app);
 void setup_shadow(CLI::App& app);

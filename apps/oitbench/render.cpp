@@ -49,18 +49,22 @@ void render(const RenderOptions& o) {
 
 }  // namespace
 
+void add_frame_options(CLI::App& cmd, int& frames, int& warmup) {
+  cmd.add_option("--frames", frames, "timed frames (medians are reported)")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  cmd.add_option("--warmup", warmup, "frames rendered before timing")
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
+}
+
 void setup_render(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", "render one frame of a scene with a technique");
   add_selection_options(*cmd, o->selection);
   cmd->add_option("--out", o->out, "write the image (.png, .exr, ...)");
   cmd->add_flag("--json", o->json, "print one JSON object with timings, memory, stats and error");
-  cmd->add_option("--frames", o->frames, "timed frames (medians are reported)")
-      ->check(CLI::Range(1, 10000))
-      ->capture_default_str();
-  cmd->add_option("--warmup", o->warmup, "frames rendered before timing")
-      ->check(CLI::Range(0, 10000))
-      ->capture_default_str();
+  add_frame_options(*cmd, o->frames, o->warmup);
   cmd->add_flag("--reverse", o->reverse, "submit transparent draws and triangles in reverse order");
   cmd->add_flag("--no-compare", o->no_compare, "skip the reference image and error metrics");
   add_extent_options(*cmd, o->extent);

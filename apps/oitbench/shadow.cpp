@@ -88,12 +88,7 @@ void setup_shadow(CLI::App& app) {
   cmd->add_option("--out", o->out, "write the lighting image (.png, .exr, ...)");
   cmd->add_option("--views", o->views,
                   "folder for the image's parts: direct, indirect, blocked, difference (.png)");
-  cmd->add_option("--frames", o->frames, "timed frames (medians are reported)")
-      ->check(CLI::Range(1, 10000))
-      ->capture_default_str();
-  cmd->add_option("--warmup", o->warmup, "frames rendered before timing")
-      ->check(CLI::Range(0, 10000))
-      ->capture_default_str();
+  add_frame_options(*cmd, o->frames, o->warmup);
   add_extent_options(*cmd, o->extent);
   add_device_options(*cmd, o->device);
   cmd->footer("Knobs:" + knobs);

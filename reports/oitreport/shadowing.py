@@ -268,8 +268,13 @@ def fps_grid_chart(run, out_dir):
     ax.minorticks_off()
     if spans_decades([f for pts in lines.values() for _, f in pts]):
         ax.set_yscale("log")
-    ax.set_xlabel("grid: cells per side (log2)")
-    ax.set_ylabel("fps (GPU frame time)")
+    return finish(fig, ax, chart, out_dir, "grid: cells per side (log2)", "fps (GPU frame time)")
+
+
+def finish(fig, ax, chart, out_dir, xlabel, ylabel):
+    """Both charts' labels, legend and title, then the files."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
     ax.legend(fontsize=7, loc="best")
     fig.suptitle(chart.title, fontsize=9)
     return save(fig, out_dir, chart)
@@ -302,11 +307,7 @@ def rays_chart(run, out_dir):
         ax.set_xscale("log")
     if spans_decades([y for _, y, _ in pts] + [TALK_RAYS]):
         ax.set_yscale("log")
-    ax.set_xlabel("triangles in the scene")
-    ax.set_ylabel("rays per second")
-    ax.legend(fontsize=7, loc="best")
-    fig.suptitle(chart.title, fontsize=9)
-    return save(fig, out_dir, chart)
+    return finish(fig, ax, chart, out_dir, "triangles in the scene", "rays per second")
 
 
 def views(run, out_dir):

@@ -3,26 +3,17 @@
 // here on the CPU, operation for operation.
 #ifndef OIT_SHADOW_GLSL
 #define OIT_SHADOW_GLSL
-#include "common/interface.h"
+#include "common/hash.glsl"
+#include "shadowing/interface.h"
 
 layout(std140, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_SHADOW_PARAMS) uniform ParamsBlock {
   ShadowParams params;
 };
 
-// An integer hash (Wellons' lowbias32): the same bits on every device and on the CPU.
-uint shadow_hash(uint x) {
-  x ^= x >> 16;
-  x *= 0x7feb352du;
-  x ^= x >> 15;
-  x *= 0x846ca68bu;
-  x ^= x >> 16;
-  return x;
-}
-
 // RSM texel of a pixel's sample i: a 2D additive recurrence (R2, in 16-bit fixed point) rotated
 // per pixel by a hash. All integer, so the GPU and the CPU pick the same texels.
 uvec2 shadow_sample_texel(uvec2 pixel, uint i) {
-  const uint h = shadow_hash(pixel.x + pixel.y * 65536u);
+  const uint h = hash(pixel.x + pixel.y * 65536u);
   const uint sx = ((h & 0xffffu) + i * 49471u) & 0xffffu;  // 0.7548777 * 65536
   const uint sy = ((h >> 16) + i * 37345u) & 0xffffu;      // 0.5698403 * 65536
   const uint r = params.counts.w;

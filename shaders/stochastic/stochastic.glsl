@@ -4,6 +4,7 @@
 // random subset of the pixel's samples, each with probability a, or (stratified, after Laine and
 // Karras 2011) exactly floor(a * S + u) of them for a random u, at a random rotation.
 #include "common/frame.glsl"
+#include "common/hash.glsl"
 
 layout(set = OIT_SET_TECHNIQUE,
        binding = OIT_BINDING_STOCHASTIC_OPAQUE_DEPTH) uniform sampler2D opaque_depth;
@@ -16,17 +17,6 @@ layout(constant_id = OIT_SPEC_STOCHASTIC_STRATIFIED) const uint kStratified = 0;
 
 bool behind_opaque() {
   return gl_FragCoord.z >= texelFetch(opaque_depth, ivec2(gl_FragCoord.xy), 0).r;
-}
-
-// A 32-bit integer hash (lowbias32, by Chris Wellons): deterministic noise, so a still frame
-// draws the same masks every time.
-uint hash(uint x) {
-  x ^= x >> 16;
-  x *= 0x7feb352du;
-  x ^= x >> 15;
-  x *= 0x846ca68bu;
-  x ^= x >> 16;
-  return x;
 }
 
 float unit(uint h) { return float(h >> 8) * (1.0 / 16777216.0); }
