@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Prepares a run of suites on a GPU machine that has a Vulkan driver and nothing else (the team's
 # device tool runs a command over a copy of this checkout there), and prints what to hand it.
-# Usage: scripts/device-run.sh [--validate] [--resume DIR] SUITE[:validate]...
+# Usage: scripts/device-run.sh [--validate] [--repetitions N] [--resume DIR] SUITE[:validate]...
 #   --validate    run every suite with the validation layers too (SUITE-validate.json);
 #                 SUITE:validate asks it of one suite alone
+#   --repetitions N  time every entry of the suites N times (--benchmark_repetitions=N; the
+#                 report keeps each entry's median); validation runs stay at one
 #   --resume DIR  a folder holding what an earlier, cut-off call brought back: its journals
 #                 (SUITE.partial.jsonl) travel along and the suites resume from them
 # It builds the release binary at this revision, bundles it with its libraries
@@ -16,17 +18,20 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 validate=0
 resume=""
+reps=1
 suites=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --validate) validate=1 ;;
     --resume) resume="$2"; shift ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    --repetitions) reps="$2"; shift ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     -*) echo "device-run: unknown option $1" >&2; exit 1 ;;
     *) suites+=("$1") ;;
   esac
   shift
 done
+[[ "$reps" =~ ^[1-9][0-9]?$ ]] || { echo "device-run: --repetitions takes 1..99" >&2; exit 1; }
 [ ${#suites[@]} -gt 0 ] || { echo "device-run: name at least one suite (talk knobs ...)" >&2; exit 1; }
 if [ -n "$(git status --porcelain --untracked-files=no)" ]; then
   echo "device-run: the tree has uncommitted changes; results must name a clean revision" >&2
@@ -67,7 +72,8 @@ done
 # writes what finished, and the loop ends), so the artifacts and logs are packed before the
 # tool's 600 s limit.
 # Files back: SUITE.json (or SUITE.incomplete.json and its journal), artifacts.tgz, logs.txt.
-loop="for r in$runs; do s=\${r%:validate}; n=\$s; v=; [ \$r != \$s ] && n=\$s-validate v=--validate;"
+loop="for r in$runs; do s=\${r%:validate}; n=\$s; v=--benchmark_repetitions=$reps;"
+loop+=' [ $r != $s ] && n=$s-validate v=--validate;'
 loop+=' j=; [ -f $OUT/$n.partial.jsonl ] && j=--resume; a=; case $n in talk|shadowing) a=--artifacts=/tmp/a/$n.artifacts;; esac;'
 loop+=' build/device/run.sh bench --suite $s $v $j $a --benchmark_out=$OUT/$n.json'
 loop+=' --benchmark_out_format=json >/tmp/a/$n.log 2>&1; rc=$?; tail -1 /tmp/a/$n.log;'
