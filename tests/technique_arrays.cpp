@@ -1,4 +1,6 @@
 // The array techniques and the aggregated counter against the linked-list reference.
+#include <fmt/format.h>
+
 #include <cctype>
 
 #include "reference/cpu_rasterizer.hpp"
@@ -130,10 +132,11 @@ class ResolveCapTest : public GpuTest {
                          .frames = 1,
                          .compare = false});
   }
-  // llvmpipe (Mesa 22.3) composites fewer fragments than it should in precalc's pixels a few
-  // hundred deep, and in any walk of a few thousand steps (README, notes on lavapipe). Its
-  // counters show that loss, so there such a loss (`llvmpipe_loses`) is held to at least the
-  // CPU's excess. Everything else is exact.
+  // llvmpipe (Mesa 22.3) ends a shader's loops after 65535 iterations an invocation, all loops
+  // together (common/oit.glsl): a walk of d fragments in chunks takes about d * d / 16 steps, so
+  // there pixels past about 1000 fragments composite fewer than the cap. Its counters show that
+  // loss, so there such a loss (`llvmpipe_loses`) is held to at least the CPU's excess.
+  // Everything else is exact.
   void expect_counts(const Result& r, uint64_t fragments, uint64_t lost, const char* t,
                      bool llvmpipe_loses) {
     EXPECT_EQ(r.stats.fragments, fragments) << t;
@@ -143,16 +146,35 @@ class ResolveCapTest : public GpuTest {
       EXPECT_EQ(r.stats.dropped, lost) << t;
     }
   }
+  static Knobs whole_pixel(const std::string& t) {
+    return t == "precalc" ? Knobs{} : reference_knobs();
+  }
 };
 
-TEST_F(ResolveCapTest, DeeperThanTheResolveArrayIsCountedAsLost) {
+// Pixels hundreds deep composite every fragment, on llvmpipe too: its loop limit counted each
+// step of the chunk's insertion network while that was a loop, and pixels of 300 composited 256
+// (the old cap), 1000 only 48. Held to the CPU rasterizer's image as well as to the counts.
+TEST_F(ResolveCapTest, PixelsHundredsDeepCompositeEveryFragment) {
   const Extent e{32, 24};
-  const std::string scene = "layers:n=300";
+  for (const uint32_t n : {300u, 700u}) {
+    const std::string scene = fmt::format("layers:n={}", n);
+    const CpuFrame cpu = render_cpu_reference(make_scene(scene), e.width, e.height);
+    for (const char* t : {"precalc", "linked-list", "linked-list-aggregated"}) {
+      const Result r = run(scene, t, whole_pixel(t), e);
+      expect_counts(r, uint64_t(n) * e.pixels(), 0, t, false);
+      EXPECT_EQ(compare_images(r.image, cpu.image).pixels_over, 0u) << scene << " " << t;
+    }
+  }
+}
+
+TEST_F(ResolveCapTest, DeeperThanTheResolveArrayIsCountedAsLost) {
+  const Extent e{8, 6};
+  const std::string scene = "layers:n=1100";
   const uint64_t lost = cpu_excess(scene, e, shaderio::kMaxResolveArray);
-  ASSERT_EQ(lost, uint64_t(300 - 256) * e.pixels());
+  ASSERT_EQ(lost, uint64_t(1100 - shaderio::kMaxResolveArray) * e.pixels());
   for (const char* t : {"precalc", "linked-list", "linked-list-aggregated"}) {
-    const Result r = run(scene, t, t == std::string("precalc") ? Knobs{} : reference_knobs(), e);
-    expect_counts(r, 300u * e.pixels(), lost, t, t == std::string("precalc"));
+    const Result r = run(scene, t, whole_pixel(t), e);
+    expect_counts(r, 1100u * e.pixels(), lost, t, true);
   }
 }
 
@@ -163,7 +185,7 @@ TEST_F(ResolveCapTest, AListLongerThanTheWalkBoundCountsItsUnseenTailAsLost) {
   const std::string scene = "layers:n=5000";
   const uint64_t lost = cpu_excess(scene, e, shaderio::kResolveChunk);
   const Result r = run(scene, "linked-list", reference_knobs(), e);
-  expect_counts(r, 5000u * e.pixels(), lost, "linked-list", true);
+  expect_counts(r, 5000u * e.pixels(), lost, "linked-list", false);
   // The walk sees kMaxResolveWalk nodes of each list; the rest were never offered.
   uint64_t array = 0;
   for (const auto& [name, value] : r.stats.counters)

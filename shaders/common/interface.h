@@ -91,11 +91,13 @@ OIT_CONST kNodeIndexEnd = (1u << kNodeIndexBits) - 1u;
 OIT_CONST_FLOAT kResolveBinDepth = 0.125;
 
 // Most fragments a resolve composites per pixel, the reference included (array_size knob up to
-// this; 0 means this); beyond it fragments are counted as overflow.
-OIT_CONST kMaxResolveArray = 256u;
+// this; 0 means this); beyond it fragments are counted as overflow. A pixel of d fragments walks
+// its fragments d / kResolveChunk times: at 1024, 64 walks, and about the 65535 loop iterations
+// llvmpipe allows an invocation (common/oit.glsl), which cuts deeper pixels there short.
+OIT_CONST kMaxResolveArray = 1024u;
 // Private sort array of the resolves. Deeper pixels are resolved in chunks of this many
-// nearest fragments, walking the pixel's fragments again for each chunk: private arrays past
-// 30 entries miscompile on llvmpipe (Mesa 22.3) and spill to memory on GPUs.
+// nearest fragments, walking the pixel's fragments again for each chunk (common/oit.glsl, whose
+// unrolled steps are written for 16).
 OIT_CONST kResolveChunk = 16u;
 // Longest walk a resolve takes over one pixel's fragments. It only bounds damage: a list made
 // cyclic by a broken build still ends, its rest counted as dropped, instead of hanging the GPU.
@@ -337,6 +339,7 @@ struct BucketCounters {
 static_assert(sizeof(FrameData) == 112);
 static_assert(sizeof(DrawPush) == 48);
 static_assert(sizeof(ListNode) == 12, "the talk's node is 12 bytes");
+static_assert(kResolveChunk == 16, "common/oit.glsl unrolls the chunk with OIT_REP16");
 static_assert(sizeof(ListCounters) == 16);
 static_assert(sizeof(ListParams) == 16);
 static_assert(sizeof(PageHeader) == 8);

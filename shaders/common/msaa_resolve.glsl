@@ -37,11 +37,13 @@ SampleAccumulations no_samples() {
   [[unroll]] for (uint i = 0u; i < 8u; ++i) a.s[i] = vec4(0.0);
   return a;
 }
+// Per composited fragment, so unrolled by the preprocessor (common/unroll.glsl says why).
+#define OIT_SAMPLE_OVER_(I, A, C, COVERAGE, u0) \
+  if (((COVERAGE) & (1u << (I))) != 0u) A.s[I] = composite_front_to_back(A.s[I], C);
 SampleAccumulations composite_samples(SampleAccumulations a, uvec3 key) {
   const vec4 c = unpackUnorm4x8(key.y);
   const uint coverage = key.z >> 24u;
-  [[unroll]] for (uint i = 0u; i < 8u; ++i) if ((coverage & (1u << i)) != 0u) a.s[i] =
-      composite_front_to_back(a.s[i], c);
+  OIT_REP8(OIT_SAMPLE_OVER_, a, c, coverage, 0)
   return a;
 }
 #endif

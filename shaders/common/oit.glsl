@@ -6,6 +6,7 @@
 #extension GL_KHR_shader_subgroup_ballot : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #include "common/interface.h"
+#include "common/unroll.glsl"
 
 // Adds N (one value per invocation) to the uint COUNTER with one atomic add per subgroup: what
 // a resolve observed, tallied without an atomic per pixel. Helper invocations add nothing and
@@ -46,13 +47,31 @@ vec4 composite_front_to_back(vec4 acc, vec4 premultiplied) {
 // chunk. LIMIT caps the fragments composited (0: all); DROPPED gets those the walk saw and left
 // out, COMPOSITED those composited: what the technique reports as stored (OIT_TALLY).
 //
-// The shape is chosen for llvmpipe, which miscompiled every other form tried: insertion is a
-// branch-free compare-and-select network, unrolled so the chunk lives in registers (data-
-// dependent private-array loops ran 10-40x slower); a gather-then-sort form gave wrong images
-// along intersection lines; and a chunk loop around the walk loop skipped later chunks in whole
-// 8-lane groups. So there is one loop, the walk, and everything inside it is unrolled. A walk
-// longer than kMaxResolveWalk ends the resolve (the rest is dropped), so no list hangs it.
+// The shape is chosen for llvmpipe: insertion is a branch-free compare-and-select network,
+// unrolled by the preprocessor (common/unroll.glsl) so the chunk lives in registers; a chunk
+// loop around the walk loop skipped later chunks in whole 8-lane groups. So there is one loop,
+// the walk, and nothing inside it loops. A walk longer than kMaxResolveWalk ends the resolve
+// (the rest is dropped), so no list hangs it. On llvmpipe every step of the walk, over every
+// chunk, counts against its 65535 loop iterations an invocation: a pixel of d fragments takes
+// about d * d / kResolveChunk, so past about 1000 fragments the driver ends the walk early
+// (counted as dropped, like any fragment the resolve did not composite).
 const uvec3 kKeyMax = uvec3(0xFFFFFFFFu);
+
+// The chunk's steps, for kResolveChunk == 16 (interface.h checks it).
+#define OIT_CHUNK_CLEAR_(I, CHUNK, u0, u1, u2) CHUNK[I] = kKeyMax;
+#define OIT_CHUNK_INSERT_(I, CHUNK, KEY, u1, u2)                                           \
+  {                                                                                        \
+    const uint at_ = kResolveChunk - 1u - (I); /* from the back, so each key moves once */ \
+    if (at_ > 0u) {                                                                        \
+      const uvec3 lo_ = CHUNK[at_ > 0u ? at_ - 1u : 0u], hi_ = CHUNK[at_];                 \
+      CHUNK[at_] = key_less(KEY, lo_) ? lo_ : (key_less(KEY, hi_) ? KEY : hi_);            \
+    }                                                                                      \
+  }
+#define OIT_CHUNK_TAKE_(I, CHUNK, TAKE, ACC, AFTER) \
+  if ((I) < (TAKE)) {                               \
+    OIT_COMPOSITE(ACC, CHUNK[I]);                   \
+    AFTER = CHUNK[I];                               \
+  }
 
 // What a chunk's fragment does to the accumulation, and its type: by default one premultiplied
 // color composited under the rest. Multisampled resolves define these before including this file
@@ -75,7 +94,7 @@ bool oit_tallies() { return true; }
   {                                                                                         \
     const uint limit_ = (LIMIT) == 0u ? kMaxResolveArray : min(LIMIT, kMaxResolveArray);    \
     uvec3 chunk_[kResolveChunk];                                                            \
-    [[unroll]] for (uint i_ = 0u; i_ < kResolveChunk; ++i_) chunk_[i_] = kKeyMax;           \
+    OIT_REP16(OIT_CHUNK_CLEAR_, chunk_, 0, 0, 0)                                            \
     uvec3 after_ = uvec3(0u);                                                               \
     bool started_ = false;                                                                  \
     uint seen_ = 0u, done_ = 0u, count_ = 0u, steps_ = 0u;                                  \
@@ -88,28 +107,20 @@ bool oit_tallies() { return true; }
         seen_ += started_ ? 0u : 1u;                                                        \
         if (!started_ || key_less(after_, key_)) {                                          \
           ++count_;                                                                         \
-          [[unroll]] for (uint i_ = kResolveChunk - 1u; i_ > 0u; --i_) {                    \
-            const uvec3 lo_ = chunk_[i_ - 1u], hi_ = chunk_[i_];                            \
-            chunk_[i_] = key_less(key_, lo_) ? lo_ : (key_less(key_, hi_) ? key_ : hi_);    \
-          }                                                                                 \
+          OIT_REP16(OIT_CHUNK_INSERT_, chunk_, key_, 0, 0)                                  \
           if (key_less(key_, chunk_[0])) chunk_[0] = key_;                                  \
         }                                                                                   \
         CURSOR = (NEXT);                                                                    \
       } else {                                                                              \
         const uint take_ = min(min(count_, kResolveChunk), limit_ - done_);                 \
-        [[unroll]] for (uint i_ = 0u; i_ < kResolveChunk; ++i_) {                           \
-          if (i_ < take_) {                                                                 \
-            OIT_COMPOSITE(acc_, chunk_[i_]);                                                \
-            after_ = chunk_[i_];                                                            \
-          }                                                                                 \
-        }                                                                                   \
+        OIT_REP16(OIT_CHUNK_TAKE_, chunk_, take_, acc_, after_)                             \
         started_ = true;                                                                    \
         done_ += take_;                                                                     \
         /* Fragments behind this chunk were offered past its capacity: walk again. */       \
         if (count_ <= kResolveChunk || done_ >= limit_ || steps_ >= kMaxResolveWalk) break; \
         count_ = 0u;                                                                        \
         steps_ = 0u;                                                                        \
-        [[unroll]] for (uint i_ = 0u; i_ < kResolveChunk; ++i_) chunk_[i_] = kKeyMax;       \
+        OIT_REP16(OIT_CHUNK_CLEAR_, chunk_, 0, 0, 0)                                        \
         CURSOR = (FIRST);                                                                   \
       }                                                                                     \
     }                                                                                       \
