@@ -21,6 +21,9 @@ layout(constant_id = OIT_SPEC_MOMENT_BIAS) const uint kBiasBits = 0x3506AD01u;  
 // The Hankel (power) or Toeplitz (trigonometric) matrix is n x n; n points carry the canonical
 // representation.
 const int kN = OIT_MOMENTS / 2 + 1;
+// Every loop here and in trigonometric.glsl counts up to a constant, with guards: llvmpipe left
+// loops that count down or stop at another loop's counter as loops (common/unroll.glsl), and
+// they cost this pass half its time there.
 const float kOverestimation = 0.25;  // the share of the fragment's own absorbance in front of it
 
 // The roots of the complex polynomial c0 + c1 t + ... + c_{kN-1} t^(kN-1), by Durand-Kerner's
@@ -37,9 +40,9 @@ void durand_kerner(vec2 c[kN], out vec2 r[kN - 1]) {
   for (int it = 0; it < 32; ++it) {
     [[unroll]] for (int i = 0; i < kN - 1; ++i) {
       vec2 v = a[kN - 1];  // Horner
-      [[unroll]] for (int k = kN - 2; k >= 0; --k) v = cmul(v, r[i]) + a[k];
+      [[unroll]] for (int k = 1; k < kN; ++k) v = cmul(v, r[i]) + a[kN - 1 - k];
       vec2 den = vec2(1.0, 0.0);
-      [[unroll]] for (int j = 0; j < kN - 1; ++j) if (j != i) den = cmul(den, r[i] - r[j]);
+      [[unroll]] for (int j = 0; j < kN - 1; ++j) den = j != i ? cmul(den, r[i] - r[j]) : den;
       if (dot(den, den) > 0.0) r[i] -= cdiv(v, den);
     }
   }
@@ -95,12 +98,14 @@ float transmittance(float b0, float m[OIT_MOMENTS], float z) {
   float l[kN][kN], d[kN];
   [[unroll]] for (int j = 0; j < kN; ++j) {
     float djj = b[2 * j];
-    [[unroll]] for (int k = 0; k < j; ++k) djj -= l[j][k] * l[j][k] * d[k];
+    [[unroll]] for (int k = 0; k < kN; ++k) if (k < j) djj -= l[j][k] * l[j][k] * d[k];
     d[j] = djj;
-    [[unroll]] for (int i = j + 1; i < kN; ++i) {
-      float lij = b[i + j];
-      [[unroll]] for (int k = 0; k < j; ++k) lij -= l[i][k] * l[j][k] * d[k];
-      l[i][j] = lij / djj;
+    [[unroll]] for (int i = 0; i < kN; ++i) {
+      if (i > j) {
+        float lij = b[i + j];
+        [[unroll]] for (int k = 0; k < kN; ++k) if (k < j) lij -= l[i][k] * l[j][k] * d[k];
+        l[i][j] = lij / djj;
+      }
     }
   }
   // Solve H c = (1, z, z^2, ...): the polynomial whose roots with z support the canonical
@@ -109,13 +114,15 @@ float transmittance(float b0, float m[OIT_MOMENTS], float z) {
   float zk = 1.0;
   [[unroll]] for (int i = 0; i < kN; ++i) {
     float v = zk;
-    [[unroll]] for (int k = 0; k < i; ++k) v -= l[i][k] * c[k];
+    [[unroll]] for (int k = 0; k < kN; ++k) if (k < i) v -= l[i][k] * c[k];
     c[i] = v;
     zk *= z;
   }
   [[unroll]] for (int i = 0; i < kN; ++i) c[i] /= d[i];
-  [[unroll]] for (int i = kN - 1; i >= 0; --i) [[unroll]] for (int k = i + 1; k < kN; ++k) c[i] -=
-      l[k][i] * c[k];
+  [[unroll]] for (int n = 0; n < kN; ++n) {
+    const int i = kN - 1 - n;
+    [[unroll]] for (int k = 0; k < kN; ++k) if (k > i) c[i] -= l[k][i] * c[k];
+  }
   float r[kN - 1];
   roots(c, r);
   // The polynomial through (z, overestimation) and (root, root < z ? 1 : 0), by Newton's divided
@@ -127,12 +134,20 @@ float transmittance(float b0, float m[OIT_MOMENTS], float z) {
     x[i] = r[i - 1];
     f[i] = r[i - 1] < z ? 1.0 : 0.0;
   }
-  [[unroll]] for (int j = 1; j < kN; ++j) [[unroll]] for (int i = kN - 1; i >= j; --i) f[i] =
-      (f[i] - f[i - 1]) / (x[i] - x[i - j]);
+  [[unroll]] for (int j = 1; j < kN; ++j) {
+    [[unroll]] for (int n = 0; n < kN; ++n) {
+      const int i = kN - 1 - n;
+      if (i >= j) f[i] = (f[i] - f[i - 1]) / (x[i] - x[i - j]);
+    }
+  }
   float poly[kN];  // monomial coefficients, from the Newton form by Horner
   [[unroll]] for (int i = 0; i < kN; ++i) poly[i] = 0.0;
-  [[unroll]] for (int i = kN - 1; i >= 0; --i) {
-    [[unroll]] for (int k = kN - 1; k > 0; --k) poly[k] = poly[k - 1] - x[i] * poly[k];
+  [[unroll]] for (int n = 0; n < kN; ++n) {
+    const int i = kN - 1 - n;
+    [[unroll]] for (int m = 1; m < kN; ++m) {
+      const int k = kN - m;
+      poly[k] = poly[k - 1] - x[i] * poly[k];
+    }
     poly[0] = f[i] - x[i] * poly[0];
   }
   float absorbance_in_front = 0.0;

@@ -31,12 +31,15 @@ float transmittance(float b0, vec2 m[kN - 1], float z) {
   float d[kN];
   [[unroll]] for (int j = 0; j < kN; ++j) {
     float djj = 1.0;
-    [[unroll]] for (int k = 0; k < j; ++k) djj -= d[k] * dot(l[j][k], l[j][k]);
+    [[unroll]] for (int k = 0; k < kN; ++k) if (k < j) djj -= d[k] * dot(l[j][k], l[j][k]);
     d[j] = djj;
-    [[unroll]] for (int i = j + 1; i < kN; ++i) {
-      vec2 lij = b[i - j];
-      [[unroll]] for (int k = 0; k < j; ++k) lij -= d[k] * cmul(l[i][k], conj(l[j][k]));
-      l[i][j] = lij / djj;
+    [[unroll]] for (int i = 0; i < kN; ++i) {
+      if (i > j) {
+        vec2 lij = b[i - j];
+        [[unroll]] for (int k = 0; k < kN; ++k) if (k < j) lij -=
+            d[k] * cmul(l[i][k], conj(l[j][k]));
+        l[i][j] = lij / djj;
+      }
     }
   }
   // Solve T c = (1, w, w^2, ...) for the circle point w of z.
@@ -45,13 +48,15 @@ float transmittance(float b0, vec2 m[kN - 1], float z) {
   vec2 wk = vec2(1.0, 0.0);
   [[unroll]] for (int i = 0; i < kN; ++i) {
     vec2 v = wk;
-    [[unroll]] for (int k = 0; k < i; ++k) v -= cmul(l[i][k], c[k]);
+    [[unroll]] for (int k = 0; k < kN; ++k) if (k < i) v -= cmul(l[i][k], c[k]);
     c[i] = v;
     wk = cmul(wk, w);
   }
   [[unroll]] for (int i = 0; i < kN; ++i) c[i] /= d[i];
-  [[unroll]] for (int i = kN - 1; i >= 0; --i) [[unroll]] for (int k = i + 1; k < kN; ++k) c[i] -=
-      cmul(conj(l[k][i]), c[k]);
+  [[unroll]] for (int n = 0; n < kN; ++n) {
+    const int i = kN - 1 - n;
+    [[unroll]] for (int k = 0; k < kN; ++k) if (k > i) c[i] -= cmul(conj(l[k][i]), c[k]);
+  }
   // The kernel polynomial's roots: the support of the canonical representation, with w.
   vec2 coeffs[kN], r[kN - 1];
   [[unroll]] for (int i = 0; i < kN; ++i) coeffs[i] = conj(c[i]);
@@ -67,12 +72,20 @@ float transmittance(float b0, vec2 m[kN - 1], float z) {
     x[i] = r[i - 1];
     f[i] = vec2(root_weight(at, circle_to_parameter(normalize(r[i - 1]))), 0.0);
   }
-  [[unroll]] for (int j = 1; j < kN; ++j) [[unroll]] for (int i = kN - 1; i >= j; --i) f[i] =
-      cdiv(f[i] - f[i - 1], x[i] - x[i - j]);
+  [[unroll]] for (int j = 1; j < kN; ++j) {
+    [[unroll]] for (int n = 0; n < kN; ++n) {
+      const int i = kN - 1 - n;
+      if (i >= j) f[i] = cdiv(f[i] - f[i - 1], x[i] - x[i - j]);
+    }
+  }
   vec2 poly[kN];
   [[unroll]] for (int i = 0; i < kN; ++i) poly[i] = vec2(0.0);
-  [[unroll]] for (int i = kN - 1; i >= 0; --i) {
-    [[unroll]] for (int k = kN - 1; k > 0; --k) poly[k] = poly[k - 1] - cmul(x[i], poly[k]);
+  [[unroll]] for (int n = 0; n < kN; ++n) {
+    const int i = kN - 1 - n;
+    [[unroll]] for (int m = 1; m < kN; ++m) {
+      const int k = kN - m;
+      poly[k] = poly[k - 1] - cmul(x[i], poly[k]);
+    }
     poly[0] = f[i] - cmul(x[i], poly[0]);
   }
   float absorbance_in_front = 0.0;
