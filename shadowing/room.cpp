@@ -120,6 +120,7 @@ std::vector<std::pair<std::string, double>> ShadowResult::counters() const {
       {"animate_degrees", double(animate_degrees)},
       {"rays_cast", double(rays_cast)},
       {"rays_blocked", double(rays_blocked)},
+      {"pixels_unfinished", double(pixels_unfinished)},
       {"rays_per_s", rays_per_s()},
       {"tri_tests", double(tri_tests)},
       {"cells_visited", double(cells_visited)},

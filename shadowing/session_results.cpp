@@ -56,6 +56,7 @@ ShadowResult ShadowSession::finish(const std::vector<ShadowFrame>& frames) {
   r.node_capacity = m.params.counts.y;
   r.nodes_dropped = c.nodes_dropped;
   r.rays_blocked = c.rays_blocked;
+  r.pixels_unfinished = c.pixels_unfinished;
   for (uint32_t i = 0; i < shaderio::kShadowSlots; ++i) {
     r.rays_cast += c.rays_cast[i];
     r.tri_tests += c.tri_tests[i];

@@ -70,7 +70,8 @@ struct ShadowResult {
   // Observed on the GPU in the last frame.
   uint64_t triangles_inserted = 0, cell_entries = 0, node_capacity = 0, nodes_dropped = 0;
   uint64_t rays_cast = 0, rays_blocked = 0, tri_tests = 0, cells_visited = 0;
-  ListStats lists;  // walked on the CPU from the last frame's grid
+  uint64_t pixels_unfinished = 0;  // pixels whose rays did not all finish (shaders/shadowing)
+  ListStats lists;                 // walked on the CPU from the last frame's grid
   uint32_t grid_dims[3] = {0, 0, 0};
   ImageRGBA8 image;  // the final lighting
   double pass_ms(const std::string& name) const;

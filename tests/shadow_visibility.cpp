@@ -118,6 +118,7 @@ TEST_P(ShadowTest, RaysAgreeWithEveryTriangleTestedWithoutAGrid) {
             << r.tri_tests << " triangle tests, " << r.cells_visited << " cells visited\n";
   EXPECT_NEAR(double(r.rays_cast), double(a.rays), double(a.rays) / 1000);
   EXPECT_EQ(r.rays_blocked, popcount(c.masks));
+  EXPECT_EQ(r.pixels_unfinished, 0u);
   EXPECT_EQ(r.triangles_inserted, r.blocker_triangles);
   EXPECT_EQ(r.blocker_triangles, 48u);
   EXPECT_GT(r.cells_visited, r.rays_cast);
@@ -173,6 +174,31 @@ TEST_F(GpuTest, ShadowAnimationRebuildsTheGridEveryFrame) {
   EXPECT_FALSE(views[0].second == views[1].second);
   const ShadowResult again = session.finish({session.render(true)});  // views restored the frame
   EXPECT_TRUE(again.image == turned.image);
+}
+
+// A coarse grid makes long lists: the dragon at 4 cells a side tests about 2000 triangles a ray.
+// Every ray either finishes, and then the coarse grid's rays are the fine grid's, or its pixel
+// is counted as unfinished (llvmpipe stops an invocation's loops after 65535 iterations in all,
+// and did here before they were counted: rays went missing without a word).
+TEST_F(GpuTest, ShadowRaysCutShortAreCountedNeverTakenAsClear) {
+  const Extent e{64, 48};
+  const uint32_t samples = 8;
+  auto run = [&](int grid) {
+    ShadowSession session(gpu(), make_shadow_scene(make_scene("dragon:res=3"), false),
+                          {{"grid", grid}, {"samples", int(samples)}}, e);
+    return session.finish({session.render(true)});
+  };
+  const ShadowResult fine = run(64), coarse = run(4);
+  ASSERT_EQ(fine.pixels_unfinished, 0u);
+  ASSERT_GT(fine.rays_cast, 1000u);
+  EXPECT_GT(coarse.tri_tests, coarse.rays_cast * 100) << "the lists are not long";
+  std::cout << "shadow: grid 4: " << coarse.rays_cast << " of " << fine.rays_cast << " rays cast, "
+            << coarse.pixels_unfinished << " pixels unfinished\n";
+  const double cut = double(coarse.pixels_unfinished) * samples;
+  const double tolerance = double(fine.rays_cast) / 1000;  // rays grazing an edge
+  EXPECT_LE(coarse.rays_cast, fine.rays_cast);
+  EXPECT_LE(double(fine.rays_cast - coarse.rays_cast), cut);
+  EXPECT_LE(std::abs(double(fine.rays_blocked) - double(coarse.rays_blocked)), cut + tolerance);
 }
 
 TEST_F(GpuTest, ShadowBadInputIsAClearError) {

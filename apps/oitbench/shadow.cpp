@@ -59,6 +59,9 @@ void shadow(const ShadowOptions& o) {
                r.lists.cells, r.lists.mean, r.lists.max);
     fmt::print("  rays: {} cast ({:.3g}/s), {} blocked, {} triangle tests, {} cells visited\n",
                r.rays_cast, r.rays_per_s(), r.rays_blocked, r.tri_tests, r.cells_visited);
+    if (r.pixels_unfinished > 0)
+      fmt::print("  {} pixels' rays did not finish (a loop ended early: not trusted)\n",
+                 r.pixels_unfinished);
     fmt::print("  memory {}\n", format_bytes(r.memory.total()));
   }
   gpu.check_validation();

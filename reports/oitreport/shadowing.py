@@ -173,11 +173,21 @@ def device_table(run):
 
 
 def warnings(run):
-    """A sentence per entry that dropped list nodes: never hidden."""
-    return [f"Nodes dropped: `{r['name']}` asked for {num(r.value('cell_entries'), '.0f')} list "
-            f"nodes and the pool held {num(r.value('node_capacity'), '.0f')}: "
-            f"{dropped(r):.0f} dropped, so its grid misses triangles and its blocked light is "
-            f"too little." for r in ordered(shadow_rows(run)) if dropped(r)]
+    """A sentence per entry that dropped list nodes or whose rays did not all finish: never
+    hidden."""
+    out = []
+    for r in ordered(shadow_rows(run)):
+        if dropped(r):
+            out.append(f"Nodes dropped: `{r['name']}` asked for "
+                       f"{num(r.value('cell_entries'), '.0f')} list nodes and the pool held "
+                       f"{num(r.value('node_capacity'), '.0f')}: {dropped(r):.0f} dropped, so its "
+                       f"grid misses triangles and its blocked light is too little.")
+        if r.value("pixels_unfinished"):
+            out.append(f"Rays cut short: `{r['name']}`: the rays of "
+                       f"{r.value('pixels_unfinished'):.0f} pixels did not all finish (a loop "
+                       f"ended before its own exits, as llvmpipe's limit of 65535 loop iterations "
+                       f"an invocation ends them), so their blocked light is not trusted.")
+    return out
 
 
 def buckets(r):

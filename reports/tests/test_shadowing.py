@@ -62,6 +62,14 @@ class TableTest(unittest.TestCase):
         self.run = load()
         self.t = by_knobs(shadowing.device_table(self.run))
 
+    def test_unfinished_rays_are_flagged(self):
+        (r,) = [r for r in shadowing.shadow_rows(self.run) if r["name"] == VIEWED]
+        self.assertEqual(len(shadowing.warnings(self.run)), 1)  # nodes dropped only
+        r["pixels_unfinished"] = 50
+        (w,) = [w for w in shadowing.warnings(self.run) if w.startswith("Rays cut short")]
+        self.assertIn(f"`{VIEWED}`", w)
+        self.assertIn("50 pixels", w)
+
     def test_failed_entry_is_failed_never_zeros(self):
         row = self.t[("dragon", "grid=128")]
         self.assertEqual(row["fps"], "FAILED: grid node pool of 2048 MiB is past "

@@ -44,6 +44,9 @@ struct ShadowCounters {
   uint nodes_dropped;       // entries past the capacity: lost, counted
   uint triangles_inserted;  // triangles whose every entry found a node
   uint rays_blocked;
+  // Pixels whose rays did not all finish: a loop ended before its own exits (a cell list or the
+  // DDA past its bound, or a driver's loop limit, as llvmpipe's); their results are not trusted.
+  uint pixels_unfinished;
   uint rays_cast[kShadowSlots];  // summed over slots on the CPU
   uint tri_tests[kShadowSlots];
   uint cells_visited[kShadowSlots];
@@ -63,7 +66,7 @@ struct ShadowCounters {
 #ifdef __cplusplus
 static_assert(sizeof(GridNode) == 8);
 static_assert(sizeof(ShadowParams) == 192);
-static_assert(sizeof(ShadowCounters) == 16 + 3 * 4 * kShadowSlots);
+static_assert(sizeof(ShadowCounters) == 20 + 3 * 4 * kShadowSlots);
 }  // namespace oit::shaderio
 #endif
 

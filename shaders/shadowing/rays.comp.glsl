@@ -4,7 +4,11 @@
 // Pass 5: for each (pixel, RSM sample) pair that carries light, a shadow ray through the grid
 // (Amanatides and Woo's 3D DDA over the cells the segment crosses, clipped to the grid), tested
 // against the triangles of each cell's list until one blocks it. Blocked light is summed per
-// pixel and each blocked ray's bit set; rays, triangle tests and cells are counted.
+// pixel and each blocked ray's bit set; rays, triangle tests and cells are counted. A loop can end
+// without reaching one of its own exits (its bound, or a driver's limit on loop iterations:
+// llvmpipe stops every loop of an invocation after 65535 iterations in all and goes on after
+// it): each function says so (kUnfinished) and such pixels are counted, never taken as clear.
+const int kClear = 0, kBlocked = 1, kUnfinished = 2;
 #include "shadowing/grid.glsl"
 #include "shadowing/pixel.glsl"
 
@@ -14,19 +18,19 @@ uint g_tests = 0u, g_cells = 0u;
 
 // A list is walked at most `capacity` nodes deep: a cycle (which a correct build never makes)
 // cannot hang the pass.
-bool list_blocks(uint cell, vec3 o, vec3 d, float tmax) {
+int list_blocks(uint cell, vec3 o, vec3 d, float tmax) {
   uint n = heads[cell];
   for (uint k = 0u; n != kListEnd && k < params.counts.y; ++k, n = nodes[n].next) {
     const uint t = nodes[n].triangle;
     ++g_tests;
     if (shadow_hits(o, d, corners[3 * t].xyz, corners[3 * t + 1].xyz, corners[3 * t + 2].xyz, 0.0,
                     tmax))
-      return true;
+      return kBlocked;
   }
-  return false;
+  return n == kListEnd ? kClear : kUnfinished;
 }
 
-bool blocked_ray(vec3 o, vec3 d, float tmax) {
+int blocked_ray(vec3 o, vec3 d, float tmax) {
   // The part of the segment inside the grid (slabs); outside it there are no blockers. An axis
   // the ray does not move along is decided by one test (d == 0), never by 0 * inf.
   float t0 = 0.0, t1 = tmax;
@@ -34,7 +38,7 @@ bool blocked_ray(vec3 o, vec3 d, float tmax) {
   ivec3 step = ivec3(0);
   for (int a = 0; a < 3; ++a) {
     if (d[a] == 0.0) {
-      if (o[a] < params.grid_lo[a] || o[a] > params.grid_hi[a]) return false;
+      if (o[a] < params.grid_lo[a] || o[a] > params.grid_hi[a]) return kClear;
       continue;
     }
     inv[a] = 1.0 / d[a];
@@ -43,7 +47,7 @@ bool blocked_ray(vec3 o, vec3 d, float tmax) {
     t0 = max(t0, min(ta, tb));
     t1 = min(t1, max(ta, tb));
   }
-  if (!(t0 <= t1)) return false;
+  if (!(t0 <= t1)) return kClear;
   const ivec3 last = ivec3(params.grid_dims.xyz) - 1;
   const vec3 start = (o + d * t0 - params.grid_lo.xyz) * params.grid_hi.w;
   ivec3 cell = clamp(ivec3(floor(start)), ivec3(0), last);
@@ -60,21 +64,23 @@ bool blocked_ray(vec3 o, vec3 d, float tmax) {
   const int most = last.x + last.y + last.z + 3;
   for (int i = 0; i < most; ++i) {
     ++g_cells;
-    if (list_blocks(grid_cell(uvec3(cell)), o, d, tmax)) return true;
+    const int hit = list_blocks(grid_cell(uvec3(cell)), o, d, tmax);
+    if (hit != kClear) return hit;
     // Into the neighbour across the nearest boundary, until past the segment's end.
     int axis = t_next.x < t_next.y ? (t_next.x < t_next.z ? 0 : 2) : (t_next.y < t_next.z ? 1 : 2);
-    if (t_next[axis] > t1) return false;
+    if (t_next[axis] > t1) return kClear;
     cell[axis] += step[axis];
-    if (cell[axis] < 0 || cell[axis] > last[axis]) return false;
+    if (cell[axis] < 0 || cell[axis] > last[axis]) return kClear;
     t_next[axis] += t_delta[axis];
   }
-  return false;
+  return kUnfinished;
 }
 
 void main() {
   const uvec2 p = gl_GlobalInvocationID.xy;
   const bool inside = p.x < params.view.y && p.y < params.view.z;
-  uint rays = 0u, hits = 0u, mask = 0u;
+  uint rays = 0u, hits = 0u, mask = 0u, samples_done = 0u;
+  bool unfinished = false;
   vec3 sum = vec3(0.0);
   const vec4 x = inside ? texelFetch(gbuffer[0], ivec2(p), 0) : vec4(0.0);
   if (x.w != 0.0) {
@@ -82,20 +88,24 @@ void main() {
     for (uint i = 0u; i < params.counts.z; ++i) {
       const ivec2 s = ivec2(shadow_sample_texel(p, i));
       const vec4 xp = texelFetch(rsm[0], s, 0);
-      if (xp.w == 0.0) continue;
       const vec3 np = texelFetch(rsm[1], s, 0).xyz;
-      const float k = shadow_bounce(x.xyz, n, xp.xyz, np);
-      if (k == 0.0) continue;
-      vec3 o, d;
-      float tmax;
-      shadow_ray(x.xyz, n, xp.xyz, np, o, d, tmax);
-      ++rays;
-      if (blocked_ray(o, d, tmax)) {
-        ++hits;
-        mask |= 1u << i;
-        sum += k * texelFetch(rsm[2], s, 0).rgb;
+      const float k = xp.w == 0.0 ? 0.0 : shadow_bounce(x.xyz, n, xp.xyz, np);
+      if (k != 0.0) {
+        vec3 o, d;
+        float tmax;
+        shadow_ray(x.xyz, n, xp.xyz, np, o, d, tmax);
+        ++rays;
+        const int hit = blocked_ray(o, d, tmax);
+        unfinished = unfinished || hit == kUnfinished;
+        if (hit == kBlocked) {
+          ++hits;
+          mask |= 1u << i;
+          sum += k * texelFetch(rsm[2], s, 0).rgb;
+        }
       }
+      ++samples_done;  // last in the body: a loop cut short leaves it behind
     }
+    unfinished = unfinished || samples_done != params.counts.z;
   }
   if (inside) {
     blocked[pixel_index(p)] = vec4(sum, 0.0);
@@ -103,7 +113,9 @@ void main() {
   }
   const uint slot = (gl_WorkGroupID.x + gl_WorkGroupID.y * 7u) % kShadowSlots;
   const uvec4 sums = subgroupAdd(uvec4(rays, hits, g_tests, g_cells));
+  const uint cut = subgroupAdd(unfinished ? 1u : 0u);
   if (subgroupElect()) {
+    if (cut > 0u) atomicAdd(counters.pixels_unfinished, cut);
     if (sums.x > 0u) atomicAdd(counters.rays_cast[slot], sums.x);
     if (sums.y > 0u) atomicAdd(counters.rays_blocked, sums.y);
     if (sums.z > 0u) atomicAdd(counters.tri_tests[slot], sums.z);
