@@ -3,25 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "shaders/common/hash.h"
+
 namespace oit {
 namespace {
 
 Vec3 xyz(const float* p) { return {p[0], p[1], p[2]}; }
 Vec3 xyz(const shaderio::vec4& v) { return {v.x, v.y, v.z}; }
 
-// shaders/common/hash.glsl's lowbias32.
-uint32_t hash(uint32_t x) {
-  x ^= x >> 16;
-  x *= 0x7feb352du;
-  x ^= x >> 15;
-  x *= 0x846ca68bu;
-  x ^= x >> 16;
-  return x;
-}
-
 // shaders/shadowing/shadow.glsl's shadow_sample_texel.
 uint32_t sample_texel(const ShadowCapture& c, uint32_t x, uint32_t y, uint32_t i) {
-  const uint32_t h = hash(x + y * 65536u);
+  const uint32_t h = shaderio::hash(x + y * 65536u);
   const uint32_t sx = ((h & 0xffffu) + i * 49471u) & 0xffffu;
   const uint32_t sy = ((h >> 16) + i * 37345u) & 0xffffu;
   const uint32_t r = c.params.counts.w;

@@ -17,7 +17,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 
-from oitreport import data, provenance, shadowing, tables  # noqa: E402
+from oitreport import data, provenance, shadowing, shadowing_charts, tables  # noqa: E402
 from oitreport.report import write_report  # noqa: E402
 from test_report import fixture, read, write_artifacts  # noqa: E402
 
@@ -119,7 +119,7 @@ class TableTest(unittest.TestCase):
         self.assertEqual(shadowing.bucket_cell(r, 64), "0")
 
     def test_lines_of_entries_that_differ_only_in_grid(self):
-        lines, left_out = shadowing.grid_lines(self.run)
+        lines, left_out = shadowing_charts.grid_lines(self.run)
         self.assertEqual(lines, {"dragon 1024x768": [(16, 160), (32, 125), (64, 80)],
                                  "mecha:units=8 512x384": [(32, 200), (64, 160)]})
         self.assertEqual(left_out, [FAILED])

@@ -57,7 +57,8 @@ vec4 composite_front_to_back(vec4 acc, vec4 premultiplied) {
 // (counted as dropped, like any fragment the resolve did not composite).
 const uvec3 kKeyMax = uvec3(0xFFFFFFFFu);
 
-// The chunk's steps, for kResolveChunk == 16 (interface.h checks it).
+// The chunk's steps, for kResolveChunk == 16 (interface.h checks it). The insert's clamped index
+// only keeps glslang from rejecting CHUNK[-1] in the branch that never runs (at_ == 0).
 #define OIT_CHUNK_CLEAR_(I, CHUNK, u0, u1, u2) CHUNK[I] = kKeyMax;
 #define OIT_CHUNK_INSERT_(I, CHUNK, KEY, u1, u2)                                           \
   {                                                                                        \

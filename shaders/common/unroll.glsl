@@ -12,16 +12,7 @@
   OIT_REP4_AT_(M, O, A, B, C, D) OIT_REP4_AT_(M, (O) + 4u, A, B, C, D)
 #define OIT_REP16_AT_(M, O, A, B, C, D) \
   OIT_REP8_AT_(M, O, A, B, C, D) OIT_REP8_AT_(M, (O) + 8u, A, B, C, D)
-#define OIT_REP32_AT_(M, O, A, B, C, D) \
-  OIT_REP16_AT_(M, O, A, B, C, D) OIT_REP16_AT_(M, (O) + 16u, A, B, C, D)
-#define OIT_REP64_AT_(M, O, A, B, C, D) \
-  OIT_REP32_AT_(M, O, A, B, C, D) OIT_REP32_AT_(M, (O) + 32u, A, B, C, D)
-
 #define OIT_REP8(M, A, B, C, D) OIT_REP8_AT_(M, 0u, A, B, C, D)
 #define OIT_REP16(M, A, B, C, D) OIT_REP16_AT_(M, 0u, A, B, C, D)
-#define OIT_REP32(M, A, B, C, D) OIT_REP32_AT_(M, 0u, A, B, C, D)
-#define OIT_REP64(M, A, B, C, D) OIT_REP64_AT_(M, 0u, A, B, C, D)
-// OIT_REP(N, ...) for a literal N of 8, 16, 32 or 64.
-#define OIT_REP(N, M, A, B, C, D) OIT_REP##N(M, A, B, C, D)
 
 #endif

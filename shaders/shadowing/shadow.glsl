@@ -3,7 +3,7 @@
 // here on the CPU, operation for operation.
 #ifndef OIT_SHADOW_GLSL
 #define OIT_SHADOW_GLSL
-#include "common/hash.glsl"
+#include "common/hash.h"
 #include "shadowing/interface.h"
 
 layout(std140, set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_SHADOW_PARAMS) uniform ParamsBlock {

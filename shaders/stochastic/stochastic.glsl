@@ -4,7 +4,7 @@
 // random subset of the pixel's samples, each with probability a, or (stratified, after Laine and
 // Karras 2011) exactly floor(a * S + u) of them for a random u, at a random rotation.
 #include "common/frame.glsl"
-#include "common/hash.glsl"
+#include "common/hash.h"
 
 layout(set = OIT_SET_TECHNIQUE,
        binding = OIT_BINDING_STOCHASTIC_OPAQUE_DEPTH) uniform sampler2D opaque_depth;
