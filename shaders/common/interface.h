@@ -210,10 +210,11 @@ struct WeightedCounters {
 
 // ---- Moment-based OIT ---------------------------------------------------------------------------
 #define OIT_BINDING_MOMENTS_COUNTERS 0  // MomentCounters
-#define OIT_BINDING_MOMENTS_B0 1        // sampler2D: the zeroth moment, total absorbance
+#define OIT_BINDING_MOMENTS_B0 1        // sampler2D: the zeroth moment, total absorbance (32-bit)
 #define OIT_BINDING_MOMENTS_LOW 2       // sampler2D: moments 1-4, absorbance-weighted
 #define OIT_BINDING_MOMENTS_HIGH 3      // sampler2D: moments 5-6 or 5-8 (six or eight only)
 #define OIT_BINDING_MOMENTS_LIGHT 4     // sampler2D: sum of transmittance-weighted color, alpha
+#define OIT_BINDING_MOMENTS_PACKED 5    // storage=16: b0 and 16-bit moments (packed.glsl)
 #define OIT_SPEC_MOMENT_BIAS 0          // the paper's moment bias, as float bits
 // Trigonometric moments: the wrapping zone's constants (the paper's wrapping_zone_parameters
 // y, z, w), as float bits.

@@ -10,12 +10,16 @@ layout(early_fragment_tests) in;
 layout(location = 0) in vec3 in_normal;
 layout(location = 1) in vec3 in_world;
 layout(location = 0) out vec4 out_light;
+#ifdef OIT_MOMENTS_16
+#include "moment_based/packed.glsl"
+#else
 layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_MOMENTS_B0) uniform sampler2D b0_tex;
 layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_MOMENTS_LOW) uniform sampler2D low_tex;
 #if OIT_MOMENTS > 4
 layout(set = OIT_SET_TECHNIQUE, binding = OIT_BINDING_MOMENTS_HIGH) uniform sampler2D high_tex;
 #endif
-// The paper's bias (its supplementary material's values for 32-bit storage) as float bits.
+#endif
+// The paper's bias (its supplementary material's values for 32- or 16-bit storage) as float bits.
 layout(constant_id = OIT_SPEC_MOMENT_BIAS) const uint kBiasBits = 0x3506AD01u;  // 5e-7
 
 // The Hankel (power) or Toeplitz (trigonometric) matrix is n x n; n points carry the canonical
@@ -157,38 +161,43 @@ float transmittance(float b0, float m[OIT_MOMENTS], float z) {
 
 #endif
 
-void main() {
-  const ivec2 p = ivec2(gl_FragCoord.xy);
+// The pixel's zeroth moment and its normalized moments b_k / b0, in the order z, z^2, ... (power)
+// or (re, im) of exp(i k phase), k = 1, 2, ... (trigonometric).
+float load_moments(ivec2 p, out float b[OIT_MOMENTS]) {
+#ifdef OIT_MOMENTS_16
+  load_packed(p, b);
+  storage_offset(b, -1.0);
+  from_storage_basis(b);
+  return load_b0(p);
+#else
   const float b0 = texelFetch(b0_tex, p, 0).r;
   const vec4 low = texelFetch(low_tex, p, 0) / b0;
+  b[0] = low.x;
+  b[1] = low.y;
+  b[2] = low.z;
+  b[3] = low.w;
 #if OIT_MOMENTS > 4
   const vec4 high = texelFetch(high_tex, p, 0) / b0;
+  b[4] = high.x;
+  b[5] = high.y;
 #endif
+#if OIT_MOMENTS > 6
+  b[6] = high.z;
+  b[7] = high.w;
+#endif
+  return b0;
+#endif
+}
+
+void main() {
+  float b[OIT_MOMENTS];
+  const float b0 = load_moments(ivec2(gl_FragCoord.xy), b);
 #ifdef OIT_TRIGONOMETRIC
   vec2 m[OIT_MOMENTS / 2];
-  m[0] = low.xy;
-  m[1] = low.zw;
-#if OIT_MOMENTS > 4
-  m[2] = high.xy;
-#endif
-#if OIT_MOMENTS > 6
-  m[3] = high.zw;
-#endif
-#else
-  float m[OIT_MOMENTS];
-  m[0] = low.x;
-  m[1] = low.y;
-  m[2] = low.z;
-  m[3] = low.w;
-#if OIT_MOMENTS > 4
-  m[4] = high.x;
-  m[5] = high.y;
-#endif
-#if OIT_MOMENTS > 6
-  m[6] = high.z;
-  m[7] = high.w;
-#endif
-#endif
+  [[unroll]] for (int k = 0; k < OIT_MOMENTS / 2; ++k) m[k] = vec2(b[2 * k], b[2 * k + 1]);
   out_light = shade(in_normal, in_world) * transmittance(b0, m, warped_depth());
+#else
+  out_light = shade(in_normal, in_world) * transmittance(b0, b, warped_depth());
+#endif
   OIT_TALLY(counters.composited, 1u)
 }

@@ -1,5 +1,6 @@
 // moment-based: moment-based OIT (Münstermann, Krumpen, Klein and Peters, I3D 2018) with 4, 6
-// or 8 power moments, or 2, 3 or 4 trigonometric moments, in 32-bit float targets. A first
+// or 8 power moments, or 2, 3 or 4 trigonometric moments, in 32-bit float targets or, with
+// storage=16, in 16 bits a moment (below). A first
 // geometry pass adds each fragment's absorbance and its absorbance-weighted moments of depth;
 // a second renders the geometry again and weights each fragment by the transmittance in front
 // of it, estimated from the moments (the bound of the Hamburger or, on the circle, the
@@ -10,13 +11,19 @@
 // Where this differs from the paper: depth is the window depth mapped to [-1, 1] (the paper
 // warps the view depth logarithmically between near and far planes); the roots of the cubic
 // and quartic kernels of 3 and 4 trigonometric and 8 power moments come from Durand-Kerner's
-// iteration, not the paper's closed forms; the 16-bit storage (which the paper builds on
-// rasterizer-ordered views, renormalizing in place) is not built.
+// iteration, not the paper's closed forms.
+//
+// storage=16 is the paper's variant on rasterizer-ordered views: the moments, normalized by b0
+// and mapped into [0, 1] (shaders/moment_based/quantize.h), are UNORM16 pairs in a buffer that
+// each fragment updates inside the pixel's critical section (VK_EXT_fragment_shader_interlock),
+// renormalizing as it adds; b0 stays a 32-bit float (4 + 2N bytes a pixel). Without interlock
+// (lavapipe) it says "not supported", as mlab does.
 #include <fmt/format.h>
 
 #include <bit>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
@@ -30,8 +37,10 @@ constexpr auto kSampled = vk::ImageLayout::eShaderReadOnlyOptimal;
 constexpr auto kLightFormat = vk::Format::eR16G16B16A16Sfloat;
 constexpr int kTrigonometric = 1;  // the basis knob's value for trigonometric moments
 
-// The paper's moment bias for 32-bit storage (its supplementary material), by real moments kept.
-float moment_bias(int moments, bool trigonometric) {
+// The paper's moment bias (its supplementary material), by real moments kept and storage bits.
+float moment_bias(int moments, bool trigonometric, bool half) {
+  if (half && trigonometric) return moments == 4 ? 4e-4f : moments == 6 ? 6.5e-4f : 8.5e-4f;
+  if (half) return moments == 4 ? 6e-5f : moments == 6 ? 6e-4f : 2.5e-3f;
   if (trigonometric) return moments == 4 ? 4e-7f : moments == 6 ? 8e-7f : 1.5e-6f;
   return moments == 4 ? 5e-7f : moments == 6 ? 5e-6f : 5e-5f;
 }
@@ -61,78 +70,63 @@ class MomentBased : public Technique {
     require_single_sample(s, "its moment targets are single-sampled");
     moments_ = s.knobs.at("moments");
     trigonometric_ = s.knobs.at("basis") == kTrigonometric;
-    const bool high = moments_ > 4;
-    const auto high_format =
-        moments_ == 6 ? vk::Format::eR32G32Sfloat : vk::Format::eR32G32B32A32Sfloat;
+    half_ = s.knobs.at("storage") == 16;
+    if (half_ && !gpu.pixel_interlock())
+      throw DeviceError(
+          "not supported: storage=16 needs fragment shader interlock "
+          "(VK_EXT_fragment_shader_interlock)");
     const auto usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
-    b0_ = s.memory.image(vk::Format::eR32Sfloat, s.extent.size(), usage, "zeroth moment");
-    low_ = s.memory.image(vk::Format::eR32G32B32A32Sfloat, s.extent.size(), usage, "moments 1-4");
-    if (high)
-      high_ = s.memory.image(high_format, s.extent.size(), usage,
-                             fmt::format("moments 5-{}", moments_));
     light_ = s.memory.image(kLightFormat, s.extent.size(), usage, "light");
     counters_ = s.memory.counters(sizeof(shaderio::MomentCounters));
     sampler_ = make_nearest_sampler(gpu);
-    const auto frag = vk::ShaderStageFlagBits::eFragment;
-    const auto sampled = vk::DescriptorType::eCombinedImageSampler;
-    std::vector bindings{
-        binding(OIT_BINDING_MOMENTS_COUNTERS, vk::DescriptorType::eStorageBuffer, frag),
-        binding(OIT_BINDING_MOMENTS_B0, sampled, frag),
-        binding(OIT_BINDING_MOMENTS_LOW, sampled, frag),
-        binding(OIT_BINDING_MOMENTS_LIGHT, sampled, frag)};
-    if (high) bindings.push_back(binding(OIT_BINDING_MOMENTS_HIGH, sampled, frag));
-    set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
-    set_->write(OIT_BINDING_MOMENTS_COUNTERS, counters_.device);
-    set_->write(OIT_BINDING_MOMENTS_B0, b0_, kSampled, *sampler_);
-    set_->write(OIT_BINDING_MOMENTS_LOW, low_, kSampled, *sampler_);
-    set_->write(OIT_BINDING_MOMENTS_LIGHT, light_, kSampled, *sampler_);
-    if (high) set_->write(OIT_BINDING_MOMENTS_HIGH, high_, kSampled, *sampler_);
-
-    const std::vector layouts{s.scene.frame_layout(), set_->layout()};
-    const auto add = blend_sum();
-    const std::string variant = fmt::format("{}{}", trigonometric_ ? "trig" : "power", moments_);
+    const std::vector layouts{s.scene.frame_layout(), make_set(gpu, s)};
+    const std::string variant =
+        fmt::format("{}{}{}", half_ ? "16_" : "_", trigonometric_ ? "trig" : "power", moments_);
     SpecConstants constants = trigonometric_ ? wrapping_zone() : SpecConstants{};
-    GraphicsPipelineDesc generate{
-        .fragment = "moment_based/generate_" + variant + ".frag",
-        .set_layouts = layouts,
-        .color_formats = {vk::Format::eR32Sfloat, vk::Format::eR32G32B32A32Sfloat},
-        .blends = {add, add},
-        .depth_format = kDepthFormat,
-        .depth_test = true,
-        .fragment_constants = constants};
-    if (high) {
-      generate.color_formats.push_back(high_format);
-      generate.blends.push_back(add);
+    const auto add = blend_sum();
+    GraphicsPipelineDesc generate{.fragment = "moment_based/generate" + variant + ".frag",
+                                  .set_layouts = layouts,
+                                  .depth_format = kDepthFormat,
+                                  .depth_test = true,
+                                  .fragment_constants = constants};
+    if (!half_) {
+      generate.color_formats = {vk::Format::eR32Sfloat, vk::Format::eR32G32B32A32Sfloat};
+      if (high_format()) generate.color_formats.push_back(*high_format());
+      generate.blends.assign(generate.color_formats.size(), add);
     }
     generate_ = make_graphics_pipeline(gpu, generate);
-    const float bias = moment_bias(moments_, trigonometric_);
+    const float bias = moment_bias(moments_, trigonometric_, half_);
     constants.push_back({OIT_SPEC_MOMENT_BIAS, std::bit_cast<uint32_t>(bias)});
-    resolve_ = make_graphics_pipeline(gpu, {.fragment = "moment_based/resolve_" + variant + ".frag",
+    resolve_ = make_graphics_pipeline(gpu, {.fragment = "moment_based/resolve" + variant + ".frag",
                                             .set_layouts = layouts,
                                             .color_formats = {kLightFormat},
                                             .blends = {add},
                                             .depth_format = kDepthFormat,
                                             .depth_test = true,
                                             .fragment_constants = constants});
-    composite_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
-                                              .fragment = "moment_based/composite.frag",
-                                              .set_layouts = layouts,
-                                              .color_formats = {kColorFormat},
-                                              .blends = {blend_over()}});
+    composite_ = make_graphics_pipeline(
+        gpu, {.vertex = "common/fullscreen.vert",
+              .fragment = half_ ? "moment_based/composite16.frag" : "moment_based/composite.frag",
+              .set_layouts = layouts,
+              .color_formats = {kColorFormat},
+              .blends = {blend_over()}});
     fragments_ = s.complexity.total;  // the harness's count, to set what it composited beside
   }
 
   void record(FrameRecorder& frame) override {
     frame.read_back(counters_);
-    std::vector<ColorTarget> moments{cleared(b0_), cleared(low_)};
-    if (moments_ > 4) moments.push_back(cleared(high_));
-    frame.geometry("moments", {.pipeline = &generate_,
-                               .set = set_->set(),
-                               .colors = moments,
-                               .before = [&](vk::CommandBuffer cmd) {
-                                 clear_counters(cmd, counters_.device,
-                                                vk::PipelineStageFlagBits2::eFragmentShader);
-                               }});
+    const auto before = [&](vk::CommandBuffer cmd) {
+      if (half_) cmd.fillBuffer(*packed_, 0, VK_WHOLE_SIZE, 0);  // b0 = 0: every pixel empty
+      clear_counters(cmd, counters_.device, vk::PipelineStageFlagBits2::eFragmentShader);
+    };
+    std::vector<ColorTarget> moments;
+    if (!half_) {
+      moments = {cleared(b0_), cleared(low_)};
+      if (moments_ > 4) moments.push_back(cleared(high_));
+    }
+    frame.geometry(
+        "moments",
+        {.pipeline = &generate_, .set = set_->set(), .colors = moments, .before = before});
     frame.geometry("resolve",
                    {.pipeline = &resolve_, .set = set_->set(), .colors = {cleared(light_)}});
     frame.composite("composite", composite_, set_->set());
@@ -146,13 +140,62 @@ class MomentBased : public Technique {
             .passes = 2,
             .counters = {{"moments", uint64_t(moments_)},
                          {"trigonometric", trigonometric_ ? 1u : 0u},
+                         {"storage_bits", half_ ? 16u : 32u},
                          {"moment_fragments", c.generated}}};
   }
 
  private:
+  // 32-bit storage: the third target, for moments past the fourth.
+  std::optional<vk::Format> high_format() const {
+    if (moments_ == 4) return std::nullopt;
+    return moments_ == 6 ? vk::Format::eR32G32Sfloat : vk::Format::eR32G32B32A32Sfloat;
+  }
+
+  // The moments' storage (32-bit targets, or the 16-bit buffer) and the set that reads it.
+  vk::DescriptorSetLayout make_set(const Gpu& gpu, const TechniqueSetup& s) {
+    const auto frag = vk::ShaderStageFlagBits::eFragment;
+    const auto sampled = vk::DescriptorType::eCombinedImageSampler;
+    std::vector bindings{
+        binding(OIT_BINDING_MOMENTS_COUNTERS, vk::DescriptorType::eStorageBuffer, frag),
+        binding(OIT_BINDING_MOMENTS_LIGHT, sampled, frag)};
+    if (half_) {
+      const uint64_t words = 1 + uint64_t(moments_) / 2;  // b0, then two moments a word
+      packed_ = s.memory.buffer(
+          uint64_t(s.extent.pixels()) * words * 4,
+          vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferDst,
+          fmt::format("b0 and {} 16-bit moments", moments_));
+      bindings.push_back(
+          binding(OIT_BINDING_MOMENTS_PACKED, vk::DescriptorType::eStorageBuffer, frag));
+    } else {
+      const auto usage =
+          vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
+      b0_ = s.memory.image(vk::Format::eR32Sfloat, s.extent.size(), usage, "zeroth moment");
+      low_ = s.memory.image(vk::Format::eR32G32B32A32Sfloat, s.extent.size(), usage, "moments 1-4");
+      bindings.push_back(binding(OIT_BINDING_MOMENTS_B0, sampled, frag));
+      bindings.push_back(binding(OIT_BINDING_MOMENTS_LOW, sampled, frag));
+      if (high_format()) {
+        high_ = s.memory.image(*high_format(), s.extent.size(), usage,
+                               fmt::format("moments 5-{}", moments_));
+        bindings.push_back(binding(OIT_BINDING_MOMENTS_HIGH, sampled, frag));
+      }
+    }
+    set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
+    set_->write(OIT_BINDING_MOMENTS_COUNTERS, counters_.device);
+    set_->write(OIT_BINDING_MOMENTS_LIGHT, light_, kSampled, *sampler_);
+    if (half_) {
+      set_->write(OIT_BINDING_MOMENTS_PACKED, packed_);
+    } else {
+      set_->write(OIT_BINDING_MOMENTS_B0, b0_, kSampled, *sampler_);
+      set_->write(OIT_BINDING_MOMENTS_LOW, low_, kSampled, *sampler_);
+      if (high_format()) set_->write(OIT_BINDING_MOMENTS_HIGH, high_, kSampled, *sampler_);
+    }
+    return set_->layout();
+  }
+
   int moments_ = 4;
-  bool trigonometric_ = false;
+  bool trigonometric_ = false, half_ = false;
   Image b0_, low_, high_, light_;
+  Buffer packed_;
   Counters counters_;
   vk::raii::Sampler sampler_{nullptr};
   std::unique_ptr<DescriptorSet> set_;
@@ -174,8 +217,9 @@ OIT_REGISTER_TECHNIQUE(
                 4,
                 1,
                 0,
-                "real moments kept per pixel beside b0 (32-bit floats): 4 (20 bytes a pixel), 6 "
-                "(28) or 8 (36); trigonometric: 2, 3 or 4 complex moments",
+                "real moments kept per pixel beside b0: 4 (20 bytes a pixel in 32-bit floats, 12 "
+                "at storage=16), 6 (28, 16) or 8 (36, 20); trigonometric: 2, 3 or 4 complex "
+                "moments",
                 {4, 6, 8},
                 {{"4", 4}, {"6", 6}, {"8", 8}}},
                {"basis",
@@ -184,7 +228,16 @@ OIT_REGISTER_TECHNIQUE(
                 0,
                 "power (z^k) or trigonometric (exp(i k phase(z))) moments",
                 {0, kTrigonometric},
-                {{"power", 0}, {"trigonometric", kTrigonometric}}}},
+                {{"power", 0}, {"trigonometric", kTrigonometric}}},
+               {"storage",
+                32,
+                1,
+                0,
+                "bits a moment: 32 (float targets, additive blending) or 16 (UNORM16 in the "
+                "paper's [0, 1] basis, renormalized in a critical section: needs fragment shader "
+                "interlock)",
+                {16},
+                {{"32", 32}, {"16", 16}}}},
      .passes = {"moments", "resolve", "composite"},
      // Measured on lavapipe at 160x120 with 4 power moments (README), as weighted-blended's: 1.3x
      // the RMSE and the fraction seen plus 1%; one layer is exact (its own absorbance is all there
