@@ -36,9 +36,10 @@ void main() {
 #endif
   to_storage_basis(fresh);
   // The interlock's calls may not sit in control flow: the test for a fragment that adds
-  // nothing (alpha 0, whose renormalization would divide by zero) is inside.
+  // (next to) nothing is inside. Alpha 0 would divide by zero when renormalizing a pixel's first
+  // fragment, and a tiny one could flush fresh * a to zero while b0 grows.
   beginInvocationInterlockARB();
-  if (a > 0.0) {
+  if (a > 1e-7) {
     const float b0 = load_b0(p), total = b0 + a;
     float q[OIT_MOMENTS];
     load_packed(p, q);

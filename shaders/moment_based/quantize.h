@@ -123,5 +123,6 @@ OIT_QUANTIZE_INLINE void offset_power8(OIT_INOUT float b[8], float sign) {
 }  // namespace oit::shaderio
 #endif
 #undef OIT_INOUT
+#undef OIT_QUANTIZE_INLINE
 
 #endif  // OIT_MOMENT_QUANTIZE_H

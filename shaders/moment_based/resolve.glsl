@@ -55,8 +55,16 @@ void durand_kerner(vec2 c[kN], out vec2 r[kN - 1]) {
 #ifdef OIT_TRIGONOMETRIC
 #include "moment_based/trigonometric.glsl"
 #else
-// The paper's bias vectors: the moments of a distribution the estimate is pulled towards.
-#if OIT_MOMENTS == 4
+// The paper's bias vectors: the moments of a distribution the estimate is pulled towards (its
+// own for 16-bit storage, where the bias is stronger).
+#if defined(OIT_MOMENTS_16) && OIT_MOMENTS == 4
+const float kBiasVector[4] = float[4](0.0, 0.628, 0.0, 0.628);
+#elif defined(OIT_MOMENTS_16) && OIT_MOMENTS == 6
+const float kBiasVector[6] = float[6](0.0, 0.5566, 0.0, 0.489, 0.0, 0.47869382);
+#elif defined(OIT_MOMENTS_16)
+const float kBiasVector[8] =
+    float[8](0.0, 0.42474916, 0.0, 0.22407803, 0.0, 0.15369231, 0.0, 0.12900441);
+#elif OIT_MOMENTS == 4
 const float kBiasVector[4] = float[4](0.0, 0.375, 0.0, 0.375);
 #elif OIT_MOMENTS == 6
 const float kBiasVector[6] = float[6](0.0, 0.48, 0.0, 0.451, 0.0, 0.45);
