@@ -1,11 +1,16 @@
 #!/usr/bin/env bash
 # Prepares a run of suites on a GPU machine that has a Vulkan driver and nothing else (the team's
 # device tool runs a command over a copy of this checkout there), and prints what to hand it.
-# Usage: scripts/device-run.sh [--validate] [--repetitions N] [--resume DIR] SUITE[:validate]...
+# Usage: scripts/device-run.sh [--validate] [--repetitions N] [--deadline S] [--resume DIR]
+#        SUITE[:validate]...
+#   SUITE         a suite's name, or a suite file in this checkout (tests/data/moment-bounds.json:
+#                 its results come back as moment-bounds.json)
 #   --validate    run every suite with the validation layers too (SUITE-validate.json);
 #                 SUITE:validate asks it of one suite alone
 #   --repetitions N  time every entry of the suites N times (--benchmark_repetitions=N; the
 #                 report keeps each entry's median); validation runs stay at one
+#   --deadline S  seconds the suites may run in all (default 480; less when the device time left
+#                 is short: the call must also start the machine and pack the results)
 #   --resume DIR  a folder holding what an earlier, cut-off call brought back: its journals
 #                 (SUITE.partial.jsonl) travel along and the suites resume from them
 # It builds the release binary at this revision, bundles it with its libraries
@@ -19,19 +24,23 @@ cd "$(dirname "$0")/.."
 validate=0
 resume=""
 reps=1
+deadline=480
 suites=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --validate) validate=1 ;;
     --resume) resume="$2"; shift ;;
     --repetitions) reps="$2"; shift ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    --deadline) deadline="$2"; shift ;;
+    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
     -*) echo "device-run: unknown option $1" >&2; exit 1 ;;
     *) suites+=("$1") ;;
   esac
   shift
 done
 [[ "$reps" =~ ^[1-9][0-9]?$ ]] || { echo "device-run: --repetitions takes 1..99" >&2; exit 1; }
+[[ "$deadline" =~ ^[1-9][0-9]{1,2}$ ]] && [ "$deadline" -le 560 ] ||
+  { echo "device-run: --deadline takes 10..560 seconds" >&2; exit 1; }
 [ ${#suites[@]} -gt 0 ] || { echo "device-run: name at least one suite (talk knobs ...)" >&2; exit 1; }
 if [ -n "$(git status --porcelain --untracked-files=no)" ]; then
   echo "device-run: the tree has uncommitted changes; results must name a clean revision" >&2
@@ -68,11 +77,11 @@ for s in "${suites[@]}"; do
     *) runs+=" $s"; [ "$validate" = 1 ] && runs+=" $s:validate" ;;
   esac
 done
-# The suites run under one deadline (SIGINT at 480 s: bench stops after the entry in flight and
-# writes what finished, and the loop ends), so the artifacts and logs are packed before the
-# tool's 600 s limit.
+# The suites run under one deadline (SIGINT at --deadline, 480 s by default: bench stops after
+# the entry in flight and writes what finished, and the loop ends), so the artifacts and logs are
+# packed before the tool's 600 s limit.
 # Files back: SUITE.json (or SUITE.incomplete.json and its journal), artifacts.tgz, logs.txt.
-loop="for r in$runs; do s=\${r%:validate}; n=\$s; v=--benchmark_repetitions=$reps;"
+loop="for r in$runs; do s=\${r%:validate}; n=\${s##*/}; n=\${n%.json}; v=--benchmark_repetitions=$reps;"
 loop+=' [ $r != $s ] && n=$s-validate v=--validate;'
 loop+=' j=; [ -f $OUT/$n.partial.jsonl ] && j=--resume; a=; case $n in talk|shadowing) a=--artifacts=/tmp/a/$n.artifacts;; esac;'
 loop+=' build/device/run.sh bench --suite $s $v $j $a --benchmark_out=$OUT/$n.json'
@@ -85,7 +94,7 @@ cmd+=' export XDG_CACHE_HOME=/tmp/cache OUT; mkdir -p $XDG_CACHE_HOME/oitbench /
 cmd+=' cp build/device/models/*.tgz $XDG_CACHE_HOME/oitbench/ && scripts/fetch-models.sh >/dev/null &&'
 cmd+=' cp build/device/resume/*.partial.jsonl $OUT/ 2>/dev/null;'
 cmd+=' [ -f build/device/resume/artifacts.tgz ] && tar xzf build/device/resume/artifacts.tgz -C /tmp/a;'
-cmd+=" timeout -s INT 480 bash -c '$loop';"
+cmd+=" timeout -s INT $deadline bash -c '$loop';"
 cmd+=' (cd /tmp/a && tar czf $OUT/artifacts.tgz --exclude="*.log" --exclude=status.txt .);'
 cmd+=' cat /tmp/a/status.txt /tmp/a/*.log >$OUT/logs.txt 2>/dev/null; ls $OUT'
 
