@@ -82,7 +82,7 @@ done
 # packed before the tool's 600 s limit.
 # Files back: SUITE.json (or SUITE.incomplete.json and its journal), artifacts.tgz, logs.txt.
 loop="for r in$runs; do s=\${r%:validate}; n=\${s##*/}; n=\${n%.json}; v=--benchmark_repetitions=$reps;"
-loop+=' [ $r != $s ] && n=$s-validate v=--validate;'
+loop+=' [ $r != $s ] && n=$n-validate v=--validate;'
 loop+=' j=; [ -f $OUT/$n.partial.jsonl ] && j=--resume; a=; case $n in talk|shadowing) a=--artifacts=/tmp/a/$n.artifacts;; esac;'
 loop+=' build/device/run.sh bench --suite $s $v $j $a --benchmark_out=$OUT/$n.json'
 loop+=' --benchmark_out_format=json >/tmp/a/$n.log 2>&1; rc=$?; tail -1 /tmp/a/$n.log;'
