@@ -98,6 +98,16 @@ struct UnsupportedError : DeviceError {
   using DeviceError::DeviceError;
 };
 
+// For the techniques that order a pixel's fragments in a critical section: throws DeviceError
+// ("not supported: no fragment shader interlock ...", naming `what` needs it) where the device
+// lacks VK_EXT_fragment_shader_interlock, never a spinlock that could hang a lane group.
+inline void require_interlock(const Gpu& gpu, const std::string& what) {
+  if (!gpu.pixel_interlock())
+    throw DeviceError(
+        "not supported: no fragment shader interlock (VK_EXT_fragment_shader_interlock), which " +
+        what + " needs");
+}
+
 // Exact: composites every fragment in depth order where it loses nothing (counted where it
 // does); approximate: bounded memory, an error it reports; baseline: not OIT, for comparison.
 enum class TechniqueKind { kExact, kApproximate, kBaseline };

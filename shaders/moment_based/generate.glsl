@@ -18,24 +18,13 @@ layout(location = 2) out vec4 out_high;  // b5..b8: power, or trigonometric 3, 4
 void main() {
   const float a = absorbance(shade(in_normal, in_world).a);
   out_b0 = a;
-#ifdef OIT_TRIGONOMETRIC
-  const vec2 w = circle_point(warped_depth());
-  const vec2 w2 = cmul(w, w);
-  out_low = a * vec4(w, w2);
+  float m[OIT_MOMENTS];
+  fragment_moments(m);
+  out_low = a * vec4(m[0], m[1], m[2], m[3]);
 #if OIT_MOMENTS == 6
-  out_high = a * cmul(w2, w);
+  out_high = a * vec2(m[4], m[5]);
 #elif OIT_MOMENTS == 8
-  out_high = a * vec4(cmul(w2, w), cmul(w2, w2));
-#endif
-#else
-  const float z = warped_depth();
-  const float z2 = z * z, z4 = z2 * z2;
-  out_low = a * vec4(z, z2, z2 * z, z4);
-#if OIT_MOMENTS == 6
-  out_high = a * vec2(z4 * z, z4 * z2);
-#elif OIT_MOMENTS == 8
-  out_high = a * vec4(z4 * z, z4 * z2, z4 * z2 * z, z4 * z4);
-#endif
+  out_high = a * vec4(m[4], m[5], m[6], m[7]);
 #endif
   OIT_TALLY(counters.generated, 1u)
 }

@@ -17,23 +17,8 @@ layout(location = 1) in vec3 in_world;
 void main() {
   const ivec2 p = ivec2(gl_FragCoord.xy);
   const float a = absorbance(shade(in_normal, in_world).a);
-  float fresh[OIT_MOMENTS];  // this fragment's moments, weight 1, in the storage basis
-#ifdef OIT_TRIGONOMETRIC
-  const vec2 w = circle_point(warped_depth());
-  vec2 wk = w;
-  [[unroll]] for (int k = 0; k < OIT_MOMENTS / 2; ++k) {
-    fresh[2 * k] = wk.x;
-    fresh[2 * k + 1] = wk.y;
-    wk = cmul(wk, w);
-  }
-#else
-  const float z = warped_depth();
-  float zk = z;
-  [[unroll]] for (int k = 0; k < OIT_MOMENTS; ++k) {
-    fresh[k] = zk;
-    zk *= z;
-  }
-#endif
+  float fresh[OIT_MOMENTS];  // this fragment's moments, weight 1, then in the storage basis
+  fragment_moments(fresh);
   to_storage_basis(fresh);
   // The interlock's calls may not sit in control flow: the test for a fragment that adds
   // (next to) nothing is inside. Alpha 0 would divide by zero when renormalizing a pixel's first

@@ -39,3 +39,43 @@ vec2 circle_point(float z) {
   return vec2(cos(phase), sin(phase));
 }
 #endif
+
+#ifdef OIT_MOMENTS
+// This fragment's moments of depth, weight 1, in the order both storages keep them: z, z^2, ...,
+// z^N (power), or (re, im) of w, w^2, ..., w^(N/2) for w = circle_point(z) (trigonometric).
+void fragment_moments(out float m[OIT_MOMENTS]) {
+#ifdef OIT_TRIGONOMETRIC
+  const vec2 w = circle_point(warped_depth());
+  const vec2 w2 = cmul(w, w);
+  m[0] = w.x;
+  m[1] = w.y;
+  m[2] = w2.x;
+  m[3] = w2.y;
+#if OIT_MOMENTS > 4
+  const vec2 w3 = cmul(w2, w);
+  m[4] = w3.x;
+  m[5] = w3.y;
+#endif
+#if OIT_MOMENTS > 6
+  const vec2 w4 = cmul(w2, w2);
+  m[6] = w4.x;
+  m[7] = w4.y;
+#endif
+#else
+  const float z = warped_depth();
+  const float z2 = z * z, z4 = z2 * z2;
+  m[0] = z;
+  m[1] = z2;
+  m[2] = z2 * z;
+  m[3] = z4;
+#if OIT_MOMENTS > 4
+  m[4] = z4 * z;
+  m[5] = z4 * z2;
+#endif
+#if OIT_MOMENTS > 6
+  m[6] = z4 * z2 * z;
+  m[7] = z4 * z4;
+#endif
+#endif
+}
+#endif

@@ -23,9 +23,7 @@ class Adaptive : public Technique {
  public:
   void allocate(const Gpu& gpu, const TechniqueSetup& s) override {
     require_single_sample(s, "its visibility functions are per pixel");
-    if (!gpu.pixel_interlock())
-      throw DeviceError(
-          "not supported: no fragment shader interlock (VK_EXT_fragment_shader_interlock)");
+    require_interlock(gpu, "its visibility functions' critical section");
     nodes_count_ = uint32_t(s.knobs.at("nodes"));
     nodes_ = s.memory.buffer(uint64_t(s.extent.pixels()) * nodes_count_ * 8,
                              Usage::eStorageBuffer | Usage::eTransferDst, "visibility nodes");

@@ -21,9 +21,7 @@ class Mlab : public Technique {
  public:
   void allocate(const Gpu& gpu, const TechniqueSetup& s) override {
     require_single_sample(s, "its layers hold one depth per pixel");
-    if (!gpu.pixel_interlock())
-      throw DeviceError(
-          "not supported: no fragment shader interlock (VK_EXT_fragment_shader_interlock)");
+    require_interlock(gpu, "its layers' critical section");
     k_ = uint32_t(s.knobs.at("layers"));
     layers_ = s.memory.buffer(uint64_t(s.extent.pixels()) * k_ * 8,
                               Usage::eStorageBuffer | Usage::eTransferDst, "layers");

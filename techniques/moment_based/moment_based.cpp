@@ -71,10 +71,7 @@ class MomentBased : public Technique {
     moments_ = s.knobs.at("moments");
     trigonometric_ = s.knobs.at("basis") == kTrigonometric;
     half_ = s.knobs.at("storage") == 16;
-    if (half_ && !gpu.pixel_interlock())
-      throw DeviceError(
-          "not supported: storage=16 needs fragment shader interlock "
-          "(VK_EXT_fragment_shader_interlock)");
+    if (half_) require_interlock(gpu, "storage=16");
     const auto usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
     light_ = s.memory.image(kLightFormat, s.extent.size(), usage, "light");
     counters_ = s.memory.counters(sizeof(shaderio::MomentCounters));
@@ -122,7 +119,7 @@ class MomentBased : public Technique {
     std::vector<ColorTarget> moments;
     if (!half_) {
       moments = {cleared(b0_), cleared(low_)};
-      if (moments_ > 4) moments.push_back(cleared(high_));
+      if (high_format()) moments.push_back(cleared(high_));
     }
     frame.geometry(
         "moments",
