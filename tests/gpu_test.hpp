@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <memory>
+#include <string>
 
 #include "harness/gpu.hpp"
 #include "harness/run.hpp"
@@ -12,6 +14,14 @@
 namespace oit::test {
 
 const Gpu& gpu();
+
+// A test's name from its scene: gtest takes letters, digits and '_' only ("layers:n=24" is
+// layers_n_24).
+inline std::string scene_test_name(const ::testing::TestParamInfo<const char*>& info) {
+  std::string n = info.param;
+  for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return n;
+}
 
 class GpuTest : public ::testing::Test {
  protected:

@@ -1,5 +1,4 @@
 // The GPU reference (linked-list, exact) against the independent CPU rasterizer.
-#include <cctype>
 
 #include "reference/cpu_rasterizer.hpp"
 #include "scenes/catalog.hpp"
@@ -18,11 +17,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceTest,
                                            "dense", "many-draws:count=300", "particles:count=300",
                                            "foliage:count=60", "glass",
                                            "teapot:tess=4,palette=uniform"),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           for (char& c : n) c = std::isalnum(c) ? c : '_';
-                           return n;
-                         });
+                         scene_test_name);
 
 TEST_P(ReferenceTest, LinkedListMatchesCpuRasterizer) {
   const Extent extent{256, 192};

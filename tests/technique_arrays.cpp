@@ -1,8 +1,6 @@
 // The array techniques and the aggregated counter against the linked-list reference.
 #include <fmt/format.h>
 
-#include <cctype>
-
 #include "reference/cpu_rasterizer.hpp"
 #include "scenes/catalog.hpp"
 #include "tests/gpu_test.hpp"
@@ -33,12 +31,7 @@ class ArrayTechniqueTest : public GpuTest, public ::testing::WithParamInterface<
   }
 };
 
-INSTANTIATE_TEST_SUITE_P(Scenes, ArrayTechniqueTest, ::testing::ValuesIn(kScenes),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           for (char& c : n) c = std::isalnum(c) ? c : '_';
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Scenes, ArrayTechniqueTest, ::testing::ValuesIn(kScenes), scene_test_name);
 
 TEST_P(ArrayTechniqueTest, AggregatedCounterMatchesTheReference) {
   // Sized exactly, like the reference (a fixed or auto pool would be a different test).

@@ -1,7 +1,6 @@
 // Bucket depth peeling, uniform and adaptive, against the linked-list reference: exact where no
 // bucket is shared, every lost fragment counted, the adaptive scheme losing fewer on clustered
 // depths, and images that do not depend on draw order.
-#include <cctype>
 
 #include "tests/gpu_test.hpp"
 
@@ -74,19 +73,13 @@ TEST_F(BucketPeelingTest, OneBucketKeepsOneFragmentPerPixel) {
   }
 }
 
-std::string test_name(const ::testing::TestParamInfo<const char*>& info) {
-  std::string n = info.param;
-  for (char& c : n) c = std::isalnum(c) ? c : '_';
-  return n;
-}
-
 class BucketPeelingSceneTest : public BucketPeelingTest,
                                public ::testing::WithParamInterface<const char*> {};
 
 INSTANTIATE_TEST_SUITE_P(Scenes, BucketPeelingSceneTest,
                          ::testing::Values("quads", "teapot", "layers:n=24", "intersecting",
                                            "coplanar", "dense"),
-                         test_name);
+                         scene_test_name);
 
 TEST_P(BucketPeelingSceneTest, ExactWhereNothingIsLostAndOrderIndependent) {
   for (const char* t : {kUniform, kAdaptive}) {

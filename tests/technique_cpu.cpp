@@ -6,7 +6,6 @@
 // more than kMaxError; where its image departs further, it reports a loss or fragments it
 // composited in an order it could not control (unordered).
 #include <algorithm>
-#include <cctype>
 #include <map>
 
 #include "reference/cpu_rasterizer.hpp"
@@ -41,11 +40,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, CpuExactTest,
                                            "intersecting", "many-draws:count=300", "faint", "dense",
                                            "mecha:units=4", "particles:count=300",
                                            "foliage:count=60", "glass"),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           for (char& c : n) c = std::isalnum(c) ? c : '_';
-                           return n;
-                         });
+                         scene_test_name);
 
 uint64_t sum(const std::vector<uint32_t>& v) {
   uint64_t s = 0;
@@ -89,11 +84,7 @@ class CpuSortTest : public CpuTest {};
 
 INSTANTIATE_TEST_SUITE_P(Scenes, CpuSortTest,
                          ::testing::Values("intersecting", "particles:count=300", "layers:n=70"),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           for (char& c : n) c = std::isalnum(c) ? c : '_';
-                           return n;
-                         });
+                         scene_test_name);
 
 TEST_P(CpuSortTest, EverySortMatchesTheCpuAndTheNetwork) {
   const CpuFrame cpu = render_cpu_reference(make_scene(GetParam()), kExtent.width, kExtent.height);

@@ -3,7 +3,6 @@
 // technique either exact against the 4-sample reference or saying it is not supported, and what
 // coverage costs the node.
 #include <algorithm>
-#include <cctype>
 
 #include "reference/cpu_rasterizer.hpp"
 #include "scenes/catalog.hpp"
@@ -13,12 +12,6 @@ namespace oit::test {
 namespace {
 
 const Extent kExtent{256, 192, 4};
-
-std::string test_name(const ::testing::TestParamInfo<const char*>& info) {
-  std::string n = info.param;
-  for (char& c : n) c = std::isalnum(c) ? c : '_';
-  return n;
-}
 
 class MsaaTest : public GpuTest, public ::testing::WithParamInterface<const char*> {
  protected:
@@ -36,7 +29,7 @@ class MsaaTest : public GpuTest, public ::testing::WithParamInterface<const char
 // Scenes with edges against the background, against the opaque floor and between layers.
 INSTANTIATE_TEST_SUITE_P(Scenes, MsaaTest,
                          ::testing::Values("quads", "teapot:tess=4", "intersecting", "dense"),
-                         test_name);
+                         scene_test_name);
 
 TEST_P(MsaaTest, PerSampleResolveMatchesTheCpuRasterizerAtFourSamples) {
   const CpuFrame cpu =

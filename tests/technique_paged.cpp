@@ -1,7 +1,6 @@
 // linked-list page=2|4|8: the paged list holds what the list of one-fragment nodes holds (the
 // same image to the bit and the same counts, under each sort), counts what a short pool drops,
 // grows its pool when sized automatically, and says "not supported" where it cannot run.
-#include <cctype>
 
 #include "tests/gpu_test.hpp"
 
@@ -33,11 +32,7 @@ class PagedListTest : public GpuTest, public ::testing::WithParamInterface<const
 // Intersection lines, pixels of every depth up to past 64 (the sorts' tiers and the network).
 INSTANTIATE_TEST_SUITE_P(Scenes, PagedListTest,
                          ::testing::Values("intersecting", "particles:count=300", "layers:n=70"),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           for (char& c : n) c = std::isalnum(c) ? c : '_';
-                           return n;
-                         });
+                         scene_test_name);
 
 TEST_P(PagedListTest, HoldsWhatOneFragmentNodesHold) {
   const Result nodes = run(GetParam(), kLossless);

@@ -1,6 +1,5 @@
 // Depth peeling against the linked-list reference: exact with enough passes, except where
 // fragments share a depth (the method's limit, counted as unpeeled), and exact counts under a cap.
-#include <cctype>
 
 #include "tests/gpu_test.hpp"
 
@@ -8,12 +7,6 @@ namespace oit::test {
 namespace {
 
 const Extent kExtent{256, 192};
-
-std::string test_name(const ::testing::TestParamInfo<const char*>& info) {
-  std::string n = info.param;
-  for (char& c : n) c = std::isalnum(c) ? c : '_';
-  return n;
-}
 
 class PeelingTest : public GpuTest, public ::testing::WithParamInterface<const char*> {
  protected:
@@ -33,7 +26,7 @@ INSTANTIATE_TEST_SUITE_P(DistinctDepths, PeelingTest,
                          ::testing::Values("quads", "teapot", "mecha:units=4", "layers:n=24",
                                            "intersecting", "many-draws:count=800", "faint",
                                            "dense"),
-                         test_name);
+                         scene_test_name);
 
 TEST_P(PeelingTest, DepthPeelingWithEnoughPassesMatchesTheReference) {
   const Result r = run("depth-peeling");
@@ -123,7 +116,7 @@ class PeelingLimitTest : public PeelingTest {};
 
 // Coplanar quads by design, and the decimated dragon's coincident triangles.
 INSTANTIATE_TEST_SUITE_P(EqualDepths, PeelingLimitTest,
-                         ::testing::Values("coplanar", "dragon:res=4"), test_name);
+                         ::testing::Values("coplanar", "dragon:res=4"), scene_test_name);
 
 TEST_P(PeelingLimitTest, DualDepthPeelingBlendsEveryTiedFragment) {
   // Fragments tied at the nearest or farthest depth are all blended (this implementation's
