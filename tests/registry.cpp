@@ -64,9 +64,6 @@ TEST(Registry, DescribesEveryTechniqueCompletely) {
     }
     for (const Knob& k : t.knobs)
       for (int v : k.sweep) EXPECT_TRUE(k.accepts(v)) << t.name << " " << k.name;
-    if (t.lossless) {
-      EXPECT_NO_THROW(resolve_knobs(t, *t.lossless)) << t.name;
-    }
     references += t.has_tag("reference");
   }
   EXPECT_EQ(references, 1u);

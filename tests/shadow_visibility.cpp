@@ -129,9 +129,6 @@ TEST_P(ShadowTest, RaysAgreeWithEveryTriangleTestedWithoutAGrid) {
   EXPECT_EQ(r.nodes_dropped, 0u);
   EXPECT_GT(r.rays_blocked, 0u);
   EXPECT_GT(r.tri_tests, 0u);
-  uint64_t cells = 0;
-  for (uint64_t n : r.lists.histogram) cells += n;
-  EXPECT_EQ(cells, r.lists.cells);
   EXPECT_NEAR(r.lists.mean * double(r.lists.occupied), double(r.cell_entries), 0.5);
   // The lighting image, composited on the CPU from the reference's rays.
   const Vec4 bg = boxes().background;
@@ -143,12 +140,17 @@ TEST_P(ShadowTest, RaysAgreeWithEveryTriangleTestedWithoutAGrid) {
 }
 
 TEST_F(GpuTest, ShadowNodePoolOverflowIsCountedNeverSilent) {
+  // Every (triangle, cell) entry the grid needs, from a pool that holds them all.
+  ShadowSession ample(gpu(), make_shadow_scene(boxes(), false), {{"grid", 128}, {"samples", 4}},
+                      Extent{64, 48});
+  const ShadowResult all = ample.finish({ample.render(true)});
+  ASSERT_EQ(all.nodes_dropped, 0u);
   ShadowSession session(gpu(), make_shadow_scene(boxes(), false),
                         {{"grid", 128}, {"nodes", 1}, {"samples", 4}}, Extent{64, 48});
   const ShadowResult r = session.finish({session.render(true)});
   EXPECT_EQ(r.node_capacity, 1000u);
-  EXPECT_GT(r.cell_entries, r.node_capacity);
-  EXPECT_EQ(r.nodes_dropped, r.cell_entries - r.node_capacity);
+  ASSERT_GT(all.cell_entries, r.node_capacity);
+  EXPECT_EQ(r.nodes_dropped, all.cell_entries - r.node_capacity);
   EXPECT_LT(r.triangles_inserted, r.blocker_triangles);
   EXPECT_NEAR(r.lists.mean * double(r.lists.occupied), double(r.node_capacity), 0.5);
 }

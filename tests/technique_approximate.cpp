@@ -33,8 +33,12 @@ TEST_F(GpuTest, ApproximateTechniquesStayWithinTheirStatedErrorBounds) {
                           .warmup = 0,
                           .frames = 1});
       } catch (const DeviceError& e) {  // a feature this device lacks: said, as data
-        ASSERT_TRUE(std::string(e.what()).starts_with("not supported"))
-            << t.name << knobs_text(t, b.knobs) << ": " << e.what();
+        const std::string why = e.what();
+        ASSERT_TRUE(why.starts_with("not supported"))
+            << t.name << knobs_text(t, b.knobs) << ": " << why;
+        if (why.find("interlock") != std::string::npos) {  // only where the device has none
+          EXPECT_FALSE(gpu().pixel_interlock()) << t.name << knobs_text(t, b.knobs) << ": " << why;
+        }
         std::cout << t.name << " on " << b.scene << knobs_text(t, b.knobs) << ": " << e.what()
                   << "\n";
         continue;  // the technique's other bounds may not need it (a knob's value may)

@@ -88,6 +88,8 @@ TEST_P(BucketPeelingSceneTest, ExactWhereNothingIsLostAndOrderIndependent) {
     EXPECT_EQ(r.stats.fragments, r.scene_stats.fragments) << t;  // its count, the harness's
     if (r.stats.dropped == 0) {
       EXPECT_LE(r.error->max, 1.0 / 255.0) << t;
+    } else {  // a lost fragment spoils its own pixel only: the reference shares the rasterizer
+      EXPECT_LE(r.error->pixels_over, r.stats.dropped) << t;
     }
     std::cout << GetParam() << " " << t << ": lost " << r.stats.dropped << " of "
               << r.scene_stats.fragments << ", max error " << r.error->max << "\n";

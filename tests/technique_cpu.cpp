@@ -48,20 +48,30 @@ uint64_t sum(const std::vector<uint32_t>& v) {
   return s;
 }
 
-// The rule above, for one run of `technique`.
-void expect_cpu_match(const Result& r, const CpuFrame& cpu, const std::string& technique) {
+// The rule above, for one run of `technique`. At its lossless setting a technique must lose
+// nothing and match; elsewhere what it reports lost or unordered must account for every pixel
+// that is off (a fragment spoils only its own pixel; 0.1% more for the rasterizers' edges).
+void expect_cpu_match(const Result& r, const CpuFrame& cpu, const std::string& technique,
+                      bool lossless) {
   const uint64_t fragments = sum(cpu.depth_complexity);
   const ImageError e = compare_images(r.image, cpu.image);
   std::cout << technique << ": " << e.pixels_over << " pixels over 2/255, max " << e.max
-            << ", lost " << r.stats.dropped << "\n";
+            << ", lost " << r.stats.dropped << ", unordered " << r.stats.unordered << "\n";
   // The technique's own count of what it saw agrees with the CPU's (within edge pixels).
   EXPECT_NEAR(double(r.stats.stored + r.stats.dropped), double(fragments),
               0.002 * double(fragments) + 2)
       << technique;
   const bool matches = e.fraction_over <= 0.001 && e.max <= kMaxError;
-  EXPECT_TRUE(matches || r.stats.dropped > 0 || r.stats.unordered > 0)
-      << technique << " reports nothing lost or unordered but is off on " << e.pixels_over
-      << " pixels, max " << e.max;
+  if (lossless) {
+    EXPECT_EQ(r.stats.dropped, 0u) << technique << " loses fragments at its lossless setting";
+    EXPECT_TRUE(matches || r.stats.unordered > 0)
+        << technique << " reports nothing unordered but is off on " << e.pixels_over
+        << " pixels, max " << e.max;
+  } else {
+    const uint64_t pixels = uint64_t(kExtent.width) * kExtent.height;
+    EXPECT_LE(e.pixels_over, r.stats.dropped + r.stats.unordered + pixels / 1000)
+        << technique << " is off on more pixels than it reports lost or unordered";
+  }
 }
 
 TEST_P(CpuExactTest, MatchesTheCpuRasterizerWhereNothingIsLost) {
@@ -71,7 +81,7 @@ TEST_P(CpuExactTest, MatchesTheCpuRasterizerWhereNothingIsLost) {
   for (const TechniqueInfo& info : technique_registry()) {
     if (info.kind != TechniqueKind::kExact) continue;
     const Result r = run_once(GetParam(), info.name, info.lossless.value_or(Knobs{}));
-    expect_cpu_match(r, cpu, info.name);
+    expect_cpu_match(r, cpu, info.name, info.lossless.has_value());
   }
 }
 
@@ -101,7 +111,8 @@ TEST_P(CpuSortTest, EverySortMatchesTheCpuAndTheNetwork) {
       knobs["sort"] = value;
       const Result r = run_once(GetParam(), info.name, knobs);
       const std::string label = info.name + " sort=" + name;
-      expect_cpu_match(r, cpu, label);
+      // The count rule only: FreePipe's lossless k=64 is short of layers:n=70.
+      expect_cpu_match(r, cpu, label, false);
       EXPECT_EQ(compare_images(r.image, network.image).max, 0.0) << label;
       EXPECT_EQ(r.stats.stored, network.stats.stored) << label;
       EXPECT_EQ(r.stats.dropped, network.stats.dropped) << label;

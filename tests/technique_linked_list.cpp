@@ -63,10 +63,21 @@ TEST_F(LinkedListTest, SmallResolveArrayDropsTheFarthestFragments) {
 }
 
 TEST_F(LinkedListTest, NodeBufferPastStorageBufferRangeWorksThroughItsAddress) {
-  // 12 Mi nodes = 144 MiB, past lavapipe's 128 MiB maxStorageBufferRange.
-  const Result r = run_linked_list(runner(), {{"node_capacity", 12 << 20}});
+  // layers:n=256 at 256x192 stores 12.6M fragments: 151 MB of 12-byte nodes, the last 1.4M of
+  // them past lavapipe's 128 MiB maxStorageBufferRange, written and read through the address.
+  const char* scene = "layers:n=256";
+  const Result r = runner().run({.scene = scene,
+                                 .technique = "linked-list",
+                                 .knobs = {{"node_capacity", 13 << 20}, {"array_size", 0}},
+                                 .extent = kExtent,
+                                 .warmup = 0,
+                                 .frames = 1,
+                                 .compare = false});
   EXPECT_EQ(r.stats.dropped, 0u);
-  EXPECT_GT(r.memory.total(), uint64_t(gpu().limits().maxStorageBufferRange));
+  EXPECT_GT(r.stats.stored * 12, uint64_t(gpu().limits().maxStorageBufferRange));
+  const CpuFrame cpu = render_cpu_reference(make_scene(scene), kExtent.width, kExtent.height);
+  const ImageError e = compare_images(r.image, cpu.image);
+  EXPECT_EQ(e.pixels_over, 0u) << "max " << e.max;
 }
 
 TEST_F(LinkedListTest, NodeBufferPastTheAllocationLimitIsRefused) {
