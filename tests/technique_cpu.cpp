@@ -1,10 +1,11 @@
 // Every technique that claims exactness, checked directly against the independent CPU
 // rasterizer (not through the GPU reference, whose resolve the array techniques share), on the
 // talk's scenes and every stress scene but coplanar (equal depths: the CPU does not reproduce
-// the GPU's depth rounding, reference_cpu.cpp says why). The rule: where a technique reports
-// nothing lost, at least 99.9% of its pixels are within 2/255 of the CPU's and none is off by
-// more than kMaxError; where its image departs further, it reports a loss or fragments it
-// composited in an order it could not control (unordered).
+// the GPU's depth rounding, reference_cpu.cpp says why). The rule: at its lossless setting a
+// technique loses nothing, and at least 99.9% of its pixels are within 2/255 of the CPU's and
+// none is off by more than kMaxError unless it reports fragments it composited in an order it
+// could not control (unordered); a technique without one may lose fragments, but every pixel
+// off by more than 2/255 is one it reports a fragment lost or unordered in.
 #include <algorithm>
 #include <map>
 
@@ -48,9 +49,8 @@ uint64_t sum(const std::vector<uint32_t>& v) {
   return s;
 }
 
-// The rule above, for one run of `technique`. At its lossless setting a technique must lose
-// nothing and match; elsewhere what it reports lost or unordered must account for every pixel
-// that is off (a fragment spoils only its own pixel; 0.1% more for the rasterizers' edges).
+// The rule above, for one run of `technique` (a fragment spoils only its own pixel; 0.1% of
+// the pixels more for the rasterizers' edges).
 void expect_cpu_match(const Result& r, const CpuFrame& cpu, const std::string& technique,
                       bool lossless) {
   const uint64_t fragments = sum(cpu.depth_complexity);

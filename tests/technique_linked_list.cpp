@@ -74,7 +74,8 @@ TEST_F(LinkedListTest, NodeBufferPastStorageBufferRangeWorksThroughItsAddress) {
                                  .frames = 1,
                                  .compare = false});
   EXPECT_EQ(r.stats.dropped, 0u);
-  EXPECT_GT(r.stats.stored * 12, uint64_t(gpu().limits().maxStorageBufferRange));
+  EXPECT_GT(r.stats.stored * sizeof(shaderio::ListNode),
+            uint64_t(gpu().limits().maxStorageBufferRange));
   const CpuFrame cpu = render_cpu_reference(make_scene(scene), kExtent.width, kExtent.height);
   const ImageError e = compare_images(r.image, cpu.image);
   EXPECT_EQ(e.pixels_over, 0u) << "max " << e.max;
