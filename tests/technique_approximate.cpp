@@ -24,6 +24,7 @@ TEST_F(GpuTest, ApproximateTechniquesStayWithinTheirStatedErrorBounds) {
   for (const TechniqueInfo& t : technique_registry()) {
     if (t.kind != TechniqueKind::kApproximate) continue;
     for (const ErrorBound& b : t.error_bounds) {
+      const std::string what = t.name + " on " + b.scene + knobs_text(t, b.knobs);
       Result r;
       try {
         r = runner().run({.scene = b.scene,
@@ -34,16 +35,13 @@ TEST_F(GpuTest, ApproximateTechniquesStayWithinTheirStatedErrorBounds) {
                           .frames = 1});
       } catch (const DeviceError& e) {  // a feature this device lacks: said, as data
         const std::string why = e.what();
-        ASSERT_TRUE(why.starts_with("not supported"))
-            << t.name << knobs_text(t, b.knobs) << ": " << why;
+        ASSERT_TRUE(why.starts_with("not supported")) << what << ": " << why;
         if (why.find("interlock") != std::string::npos) {  // only where the device has none
-          EXPECT_FALSE(gpu().pixel_interlock()) << t.name << knobs_text(t, b.knobs) << ": " << why;
+          EXPECT_FALSE(gpu().pixel_interlock()) << what << ": " << why;
         }
-        std::cout << t.name << " on " << b.scene << knobs_text(t, b.knobs) << ": " << e.what()
-                  << "\n";
+        std::cout << what << ": " << why << "\n";
         continue;  // the technique's other bounds may not need it (a knob's value may)
       }
-      const std::string what = t.name + " on " + b.scene + knobs_text(t, b.knobs);
       ASSERT_TRUE(r.error.has_value()) << what;
       EXPECT_LE(r.error->rms, b.rmse) << what;  // NaN fails too
       EXPECT_LE(r.error->fraction_over, b.over) << what;

@@ -68,8 +68,7 @@ void expect_cpu_match(const Result& r, const CpuFrame& cpu, const std::string& t
         << technique << " reports nothing unordered but is off on " << e.pixels_over
         << " pixels, max " << e.max;
   } else {
-    const uint64_t pixels = uint64_t(kExtent.width) * kExtent.height;
-    EXPECT_LE(e.pixels_over, r.stats.dropped + r.stats.unordered + pixels / 1000)
+    EXPECT_LE(e.pixels_over, r.stats.dropped + r.stats.unordered + kExtent.pixels() / 1000)
         << technique << " is off on more pixels than it reports lost or unordered";
   }
 }
