@@ -123,6 +123,11 @@ nlohmann::json to_json(const TechniqueInfo& t) {
                       {"rmse", b.rmse},
                       {"over", b.over},
                       {"knobs", knobs_json(t.name, resolve_knobs(t, b.knobs))}});
+  nlohmann::json needs = nlohmann::json::array();
+  for (const Requirement& r : t.needs)
+    needs.push_back({{"feature", r.feature.name},
+                     {"setting", requirement_setting(t, r)},
+                     {"reason", requirement_reason(t, r)}});
   return {{"name", t.name},
           {"summary", t.summary},
           {"paper", t.paper},
@@ -132,6 +137,7 @@ nlohmann::json to_json(const TechniqueInfo& t) {
           {"lossless", t.lossless ? nlohmann::json(*t.lossless) : nlohmann::json()},
           {"passes", t.passes},
           {"samples", t.samples},
+          {"needs", needs},
           {"error_bounds", bounds}};
 }
 

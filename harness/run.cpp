@@ -142,6 +142,9 @@ Runner::Session::Session(const Gpu& gpu, Prepared& p, const RunRequest& req,
              .knobs = knobs,
              .extent = req.extent,
              .device = gpu.info()};
+  // What the registration says this device lacks is refused here, as data, before allocate.
+  if (const Requirement* r = unmet_requirement(info, knobs, gpu))
+    throw DeviceError("not supported: " + requirement_reason(info, *r));
   technique_ = info.create();
   technique_->allocate(gpu, {.extent = req.extent,
                              .scene = p.gpu,

@@ -98,15 +98,27 @@ struct UnsupportedError : DeviceError {
   using DeviceError::DeviceError;
 };
 
-// For the techniques that order a pixel's fragments in a critical section: throws DeviceError
-// ("not supported: no fragment shader interlock ...", naming `what` needs it) where the device
-// lacks VK_EXT_fragment_shader_interlock, never a spinlock that could hang a lane group.
-inline void require_interlock(const Gpu& gpu, const std::string& what) {
-  if (!gpu.pixel_interlock())
-    throw DeviceError(
-        "not supported: no fragment shader interlock (VK_EXT_fragment_shader_interlock), which " +
-        what + " needs");
-}
+// A device capability some techniques (or some values of a knob) need, as users read it.
+struct DeviceFeature {
+  std::string name;
+  std::function<bool(const Gpu&)> present;
+};
+// VK_EXT_fragment_shader_interlock (pixel, ordered): for critical sections per pixel, never a
+// spinlock that could hang a lane group.
+DeviceFeature fragment_shader_interlock();
+DeviceFeature buffer_int64_atomics();    // shaderBufferInt64Atomics
+DeviceFeature sample_count(uint32_t n);  // rendering, depth and sampled depth at n samples
+
+// What a technique needs of the device, at every setting or at some values of one knob. The
+// harness refuses a run whose setting needs what the device lacks ("not supported: no FEATURE,
+// which WHY needs") before the technique allocates; `oitbench list` says what this device lacks.
+struct Requirement {
+  DeviceFeature feature;
+  std::string why = {};          // what needs it; empty: the knob setting
+  std::string knob = {};         // empty: every setting needs it
+  std::vector<int> values = {};  // the knob's values that need it
+  bool applies(const Knobs& knobs) const;
+};
 
 // Exact: composites every fragment in depth order where it loses nothing (counted where it
 // does); approximate: bounded memory, an error it reports; baseline: not OIT, for comparison.
@@ -139,6 +151,7 @@ struct TechniqueInfo {
   // Its timed passes, in order; "peel *" stands for "peel 0", "peel 1", ...
   std::vector<std::string> passes;
   std::vector<uint32_t> samples = {1};  // sample counts it runs at (others: UnsupportedError)
+  std::vector<Requirement> needs = {};  // device features it needs
   // Approximate techniques: the error each stated scene stays within (at least one). Exact and
   // baseline techniques have none: exact ones match the reference where they lose nothing.
   std::vector<ErrorBound> error_bounds = {};
@@ -166,6 +179,12 @@ Knobs parse_knobs(const std::string& owner, const std::vector<Knob>& knobs,
                   const std::vector<std::string>& pairs);
 // The value's text (its name where it has one) of a technique's knob.
 std::string knob_text(const TechniqueInfo& info, const std::string& knob, int value);
+// A requirement's knob setting as users write it ("storage=16", "page=2|4|8"); "" for all.
+std::string requirement_setting(const TechniqueInfo& info, const Requirement& r);
+// "no FEATURE, which WHY needs": why the device cannot run the setting.
+std::string requirement_reason(const TechniqueInfo& info, const Requirement& r);
+// The first requirement of `info` at `knobs` (resolved) that `gpu` lacks, or null.
+const Requirement* unmet_requirement(const TechniqueInfo& info, const Knobs& knobs, const Gpu& gpu);
 
 }  // namespace oit
 

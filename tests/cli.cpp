@@ -4,8 +4,10 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -30,6 +32,39 @@ TEST(CliTest, ListShowsTechniquesScenesAndKnobs) {
   EXPECT_EQ(o.status, 0) << o.text;
   for (const char* s : {"linked-list", "unsorted-blend", "nodes_per_pixel", "quads"})
     EXPECT_NE(o.text.find(s), std::string::npos) << s;
+}
+
+// `list` says beside each technique what this device cannot run and why, and `render` refuses
+// exactly that (tests/registry.cpp: the rest runs); on lavapipe, the interlock techniques.
+TEST(CliTest, ListSaysWhatThisDeviceCannotRunAndRenderRefusesIt) {
+  const Output o = run("list --json");
+  ASSERT_EQ(o.status, 0) << o.text;
+  const auto j = nlohmann::json::parse(o.text);
+  ASSERT_TRUE(j["device"].is_object()) << o.text;
+  const std::string device = j["device"]["name"];
+  const std::string text = run("list").text;
+  std::map<std::string, std::vector<std::string>> unsupported;  // technique -> settings
+  for (const auto& t : j["techniques"])
+    for (const auto& u : t["unsupported"]) {
+      const std::string name = t["name"], setting = u["setting"], reason = u["reason"];
+      unsupported[name].push_back(setting);
+      const std::string knob =
+          setting.empty() ? "" : " --knob " + setting.substr(0, setting.find('|'));
+      const Output r =
+          run("render --scene quads --width 64 --height 48 --technique " + name + knob);
+      EXPECT_NE(r.status, 0) << name << knob;
+      EXPECT_NE(r.text.find("not supported: " + reason), std::string::npos) << r.text;
+      EXPECT_NE(text.find((setting.empty() ? "" : setting + ": ") + "not supported on " + device +
+                          ": " + reason),
+                std::string::npos)
+          << name << " " << setting;
+    }
+  if (device.starts_with("llvmpipe")) {  // lavapipe: no fragment shader interlock
+    EXPECT_EQ(unsupported["mlab"], std::vector<std::string>{""});
+    EXPECT_EQ(unsupported["adaptive"], std::vector<std::string>{""});
+    EXPECT_EQ(unsupported["moment-based"], std::vector<std::string>{"storage=16"});
+    EXPECT_NE(text.find("which its layers' critical section needs"), std::string::npos) << text;
+  }
 }
 
 TEST(CliTest, RenderWritesAnImageAndOneJsonLine) {

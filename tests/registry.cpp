@@ -29,6 +29,8 @@ TEST_F(GpuTest, EveryTechniqueRecordsThePassesItRegistersAndNothingOutside) {
                         .compare = false});
     } catch (const DeviceError& e) {  // a feature this device lacks (interlock on lavapipe)
       EXPECT_TRUE(std::string(e.what()).starts_with("not supported")) << t.name << ": " << e.what();
+      EXPECT_NE(unmet_requirement(t, resolve_knobs(t, {}), gpu()), nullptr)
+          << t.name << " refuses what its registration does not say it needs: " << e.what();
       continue;
     }
     ++ran;
@@ -51,6 +53,39 @@ TEST_F(GpuTest, EveryTechniqueRecordsThePassesItRegistersAndNothingOutside) {
           << t.name << " registers '" << d << "' but did not record it";
   }
   EXPECT_GT(ran, technique_registry().size() / 2) << "most techniques run everywhere";
+}
+
+// What a registration says a technique needs is what the runner holds it to: each setting that
+// needs a feature runs where the device has it and is refused, naming it, where the device has
+// not (what `oitbench list` marks).
+TEST_F(GpuTest, EverySettingThatNeedsAFeatureRunsExactlyWhereTheDeviceHasIt) {
+  size_t settings = 0, refused = 0;
+  for (const TechniqueInfo& t : technique_registry())
+    for (const Requirement& need : t.needs)
+      for (size_t i = 0; i < std::max<size_t>(1, need.values.size()); ++i) {
+        const Knobs knobs = need.knob.empty() ? Knobs{} : Knobs{{need.knob, need.values[i]}};
+        const std::string what =
+            t.name +
+            (need.knob.empty() ? "" : " " + need.knob + "=" + std::to_string(knobs.at(need.knob)));
+        const bool has = need.feature.present(gpu());
+        ++settings;
+        try {
+          runner().run({.scene = "quads",
+                        .technique = t.name,
+                        .knobs = knobs,
+                        .extent = {64, 48},
+                        .warmup = 0,
+                        .frames = 1,
+                        .compare = false});
+          EXPECT_TRUE(has) << what << " ran without " << need.feature.name;
+        } catch (const DeviceError& e) {
+          ++refused;
+          EXPECT_FALSE(has) << what << ": " << e.what();
+          EXPECT_EQ(std::string(e.what()), "not supported: " + requirement_reason(t, need)) << what;
+        }
+      }
+  std::cout << settings << " settings that need a feature, " << refused << " refused here\n";
+  EXPECT_GE(settings, 5u);  // interlock (mlab, adaptive, storage=16), 64-bit atomics, samples
 }
 
 TEST(Registry, DescribesEveryTechniqueCompletely) {

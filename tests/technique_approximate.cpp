@@ -36,9 +36,8 @@ TEST_F(GpuTest, ApproximateTechniquesStayWithinTheirStatedErrorBounds) {
       } catch (const DeviceError& e) {  // a feature this device lacks: said, as data
         const std::string why = e.what();
         ASSERT_TRUE(why.starts_with("not supported")) << what << ": " << why;
-        if (why.find("interlock") != std::string::npos) {  // only where the device has none
-          EXPECT_FALSE(gpu().pixel_interlock()) << what << ": " << why;
-        }
+        // Only what the registration says this device lacks.
+        EXPECT_NE(unmet_requirement(t, resolve_knobs(t, b.knobs), gpu()), nullptr) << what;
         std::cout << what << ": " << why << "\n";
         continue;  // the technique's other bounds may not need it (a knob's value may)
       }

@@ -2,6 +2,7 @@
 #include <fmt/ranges.h>
 
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "apps/oitbench/options.hpp"
@@ -9,10 +10,45 @@
 #include "scenes/catalog.hpp"
 
 namespace oit::cli {
+namespace {
 
-void print_json() {
-  nlohmann::json j = {{"techniques", technique_registry_json()},
+// The device `list` marks techniques against: what bench would open. Without one (no Vulkan
+// driver) the catalog is still listed, unmarked, with the reason.
+struct ListDevice {
+  std::unique_ptr<Gpu> gpu;
+  std::string error;
+  // The requirements of `t` this device lacks, at any setting.
+  std::vector<const Requirement*> unmet(const TechniqueInfo& t) const {
+    std::vector<const Requirement*> out;
+    if (gpu)
+      for (const Requirement& r : t.needs)
+        if (!r.feature.present(*gpu)) out.push_back(&r);
+    return out;
+  }
+};
+
+ListDevice open_device(const DeviceOptions& o) {
+  ListDevice d;
+  try {
+    d.gpu = std::make_unique<Gpu>(o.gpu());
+  } catch (const std::exception& e) {
+    d.error = e.what();
+  }
+  return d;
+}
+
+void print_json(const ListDevice& d) {
+  nlohmann::json j = {{"device", d.gpu ? to_json(d.gpu->info()) : nlohmann::json()},
+                      {"techniques", technique_registry_json()},
                       {"scenes", nlohmann::json::array()}};
+  if (!d.gpu) j["device_error"] = d.error;
+  for (nlohmann::json& t : j["techniques"]) {
+    const TechniqueInfo& info = find_technique(t["name"]);
+    t["unsupported"] = nlohmann::json::array();
+    for (const Requirement* r : d.unmet(info))
+      t["unsupported"].push_back(
+          {{"setting", requirement_setting(info, *r)}, {"reason", requirement_reason(info, *r)}});
+  }
   for (const SceneInfo& s : scene_catalog()) {
     nlohmann::json params = nlohmann::json::array();
     for (const SceneParam& p : s.params) {
@@ -32,18 +68,34 @@ void print_json() {
   std::cout << j.dump(2) << "\n";
 }
 
+}  // namespace
+
 void setup_list(CLI::App& app) {
-  CLI::App* cmd =
-      app.add_subcommand("list", "list techniques (with knobs) and scenes (with parameters)");
+  CLI::App* cmd = app.add_subcommand(
+      "list",
+      "list techniques (with knobs) and scenes (with parameters); techniques and knob values "
+      "the device cannot run say 'not supported' and why");
   static bool json = false;
+  static DeviceOptions device;
   cmd->add_flag("--json", json, "print the catalog as JSON");
+  add_device_options(*cmd, device);
   cmd->callback([] {
-    if (json) return print_json();
+    const ListDevice d = open_device(device);
+    if (json) return print_json(d);
+    if (d.gpu)
+      fmt::print("Device: {} (--device picks another)\n\n", d.gpu->info().name);
+    else
+      fmt::print("Device: none ({}); what each technique needs is not checked\n\n", d.error);
     fmt::print("Techniques:\n");
     for (const TechniqueInfo& t : technique_registry()) {
       fmt::print("  {:<30} {} ({}; {})\n", t.name, t.summary, to_string(t.kind),
                  fmt::join(t.tags, ", "));
       if (!t.paper.empty()) fmt::print("      paper: {}\n", t.paper);
+      for (const Requirement* r : d.unmet(t)) {
+        const std::string setting = requirement_setting(t, *r);
+        fmt::print("      {}not supported on {}: {}\n", setting.empty() ? "" : setting + ": ",
+                   d.gpu->info().name, requirement_reason(t, *r));
+      }
       for (const Knob& k : t.knobs) {
         std::vector<std::string> named;
         for (const auto& [n, v] : k.names) named.push_back(n);

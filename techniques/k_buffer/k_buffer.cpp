@@ -29,8 +29,6 @@ class KBuffer : public Technique {
 
   void allocate(const Gpu& gpu, const TechniqueSetup& s) override {
     require_single_sample(s, "its slots hold one depth per pixel");
-    if (!gpu.buffer_int64_atomics())
-      throw DeviceError("not supported: no 64-bit buffer atomics (shaderBufferInt64Atomics)");
     k_ = uint32_t(s.knobs.at("k"));
     slots_ = s.memory.buffer(uint64_t(s.extent.pixels()) * k_ * sizeof(uint64_t),
                              Usage::eStorageBuffer | Usage::eTransferDst, "slots");
@@ -109,6 +107,10 @@ Knob k_knob() {
           {1, 2, 4, 8, 16, 32}};
 }
 
+Requirement k_buffer_needs() {
+  return {buffer_int64_atomics(), "its slots' atomic min on packed depth and color"};
+}
+
 }  // namespace
 
 OIT_REGISTER_TECHNIQUE(
@@ -119,6 +121,7 @@ OIT_REGISTER_TECHNIQUE(
               .tags = {"arrays"},
               .knobs = {k_knob()},
               .passes = {"clear", "build", "resolve"},
+              .needs = {k_buffer_needs()},
               .create = [] { return std::make_unique<KBuffer>(false); }});
 OIT_REGISTER_TECHNIQUE(
     KBuffer,
@@ -129,6 +132,7 @@ OIT_REGISTER_TECHNIQUE(
      .tags = {"arrays", "blended"},
      .knobs = {k_knob()},
      .passes = {"clear", "build", "resolve"},
+     .needs = {k_buffer_needs()},
      // Measured on lavapipe at 160x120 (README), as weighted-blended's: 1.3x the RMSE (0.001 at
      // least) and the fraction seen plus 1%; where k = 8 covers every pixel nothing reaches the
      // tail and it is exact (0.2% of pixels allowed for other rasterizers' edges).

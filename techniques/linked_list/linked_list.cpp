@@ -203,6 +203,10 @@ OIT_REGISTER_TECHNIQUE(
                  .knobs = with_page(linked_list_knobs()),
                  .lossless = linked_list_lossless(),
                  .passes = {"clear", "build", "resolve"},
-                 .samples = {1, 2, 4, 8}});
+                 .samples = {1, 2, 4, 8},
+                 .needs = {{.feature = buffer_int64_atomics(),
+                            .why = "a page's 64-bit head",
+                            .knob = "page",
+                            .values = {2, 4, 8}}}});
 
 }  // namespace oit

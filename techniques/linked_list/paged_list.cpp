@@ -46,8 +46,6 @@ void PagedList::allocate(const Gpu& gpu, const TechniqueSetup& s, uint32_t page)
   require_single_sample(s, "page > 1: a slot has no room for coverage");
   if (s.knobs.at("tail") == 1)
     throw UnsupportedError("page > 1 with tail=1: the paged build has no tail");
-  if (!gpu.buffer_int64_atomics())
-    throw DeviceError("page > 1: no 64-bit buffer atomics (shaderBufferInt64Atomics)");
   memory_ = &s.memory;
   page_ = page;
   const int per_pixel = s.knobs.at("nodes_per_pixel");

@@ -71,7 +71,6 @@ class MomentBased : public Technique {
     moments_ = s.knobs.at("moments");
     trigonometric_ = s.knobs.at("basis") == kTrigonometric;
     half_ = s.knobs.at("storage") == 16;
-    if (half_) require_interlock(gpu, "storage=16");
     const auto usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
     light_ = s.memory.image(kLightFormat, s.extent.size(), usage, "light");
     counters_ = s.memory.counters(sizeof(shaderio::MomentCounters));
@@ -236,6 +235,7 @@ OIT_REGISTER_TECHNIQUE(
                 {16},
                 {{"32", 32}, {"16", 16}}}},
      .passes = {"moments", "resolve", "composite"},
+     .needs = {{.feature = fragment_shader_interlock(), .knob = "storage", .values = {16}}},
      // Measured on lavapipe at 160x120 with 4 power moments (README), as weighted-blended's: 1.3x
      // the RMSE and the fraction seen plus 1%; one layer is exact (its own absorbance is all there
      // is, and the composite divides it out).

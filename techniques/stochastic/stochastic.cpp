@@ -31,11 +31,6 @@ class Stochastic : public Technique {
   void allocate(const Gpu& gpu, const TechniqueSetup& s) override {
     require_single_sample(s, "its own buffers are the multisampled ones");
     samples_ = uint32_t(s.knobs.at("samples"));
-    try {
-      check_samples(gpu, samples_);
-    } catch (const DeviceError& e) {
-      throw DeviceError(fmt::format("not supported: {}", e.what()));
-    }
     const uint32_t stratified = uint32_t(s.knobs.at("stratified"));
     const auto color_usage =
         vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
@@ -184,6 +179,8 @@ OIT_REGISTER_TECHNIQUE(
                 "independently with probability alpha",
                 {0, 1}}},
      .passes = {"alpha", "depth", "accumulate", "composite"},
+     .needs = {{.feature = sample_count(4), .knob = "samples", .values = {4}},
+               {.feature = sample_count(8), .knob = "samples", .values = {8}}},
      // Measured on lavapipe at 160x120 at the defaults (README), as weighted-blended's: 1.3x the
      // RMSE and the fraction seen plus 1%; one layer is exact (alpha correction: the noise
      // divides out where one fragment is all there is).

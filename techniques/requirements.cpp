@@ -1,0 +1,60 @@
+// The device features techniques declare in their registrations, and the checks the harness
+// and `oitbench list` make with them.
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+
+#include "harness/targets.hpp"
+#include "techniques/technique.hpp"
+
+namespace oit {
+
+DeviceFeature fragment_shader_interlock() {
+  return {"fragment shader interlock (VK_EXT_fragment_shader_interlock)",
+          [](const Gpu& gpu) { return gpu.pixel_interlock(); }};
+}
+
+DeviceFeature buffer_int64_atomics() {
+  return {"64-bit buffer atomics (shaderBufferInt64Atomics)",
+          [](const Gpu& gpu) { return gpu.buffer_int64_atomics(); }};
+}
+
+DeviceFeature sample_count(uint32_t n) {
+  return {fmt::format("{}-sample rendering (color, depth and sampled depth, standard positions)", n),
+          [n](const Gpu& gpu) {
+            try {
+              check_samples(gpu, n);
+              return true;
+            } catch (const DeviceError&) {
+              return false;
+            }
+          }};
+}
+
+bool Requirement::applies(const Knobs& knobs) const {
+  if (knob.empty()) return true;
+  const auto k = knobs.find(knob);
+  return k != knobs.end() && std::find(values.begin(), values.end(), k->second) != values.end();
+}
+
+std::string requirement_setting(const TechniqueInfo& info, const Requirement& r) {
+  if (r.knob.empty()) return "";
+  std::vector<std::string> texts;
+  for (int v : r.values) texts.push_back(knob_text(info, r.knob, v));
+  return fmt::format("{}={}", r.knob, fmt::join(texts, "|"));
+}
+
+std::string requirement_reason(const TechniqueInfo& info, const Requirement& r) {
+  return fmt::format("no {}, which {} needs", r.feature.name,
+                     r.why.empty() ? requirement_setting(info, r) : r.why);
+}
+
+const Requirement* unmet_requirement(const TechniqueInfo& info, const Knobs& knobs,
+                                     const Gpu& gpu) {
+  for (const Requirement& r : info.needs)
+    if (r.applies(knobs) && !r.feature.present(gpu)) return &r;
+  return nullptr;
+}
+
+}  // namespace oit
