@@ -21,15 +21,16 @@ DeviceFeature buffer_int64_atomics() {
 }
 
 DeviceFeature sample_count(uint32_t n) {
-  return {fmt::format("{}-sample rendering (color, depth and sampled depth, standard positions)", n),
-          [n](const Gpu& gpu) {
-            try {
-              check_samples(gpu, n);
-              return true;
-            } catch (const DeviceError&) {
-              return false;
-            }
-          }};
+  return {
+      fmt::format("{}-sample rendering (color, depth and sampled depth, standard positions)", n),
+      [n](const Gpu& gpu) {
+        try {
+          check_samples(gpu, n);
+          return true;
+        } catch (const DeviceError&) {
+          return false;
+        }
+      }};
 }
 
 bool Requirement::applies(const Knobs& knobs) const {
