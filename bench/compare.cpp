@@ -74,6 +74,12 @@ double counter(const Entry& e, const char* name) {
 int compare_results(const std::string& base_path, const std::string& new_path,
                     const CompareTolerances& tol, std::ostream& out) {
   const auto base = load(base_path), now = load(new_path);
+  std::vector<double> ratios;  // of the entries timed in both
+  for (const auto& [name, b] : base)
+    if (auto it = now.find(name); it != now.end() && b.error.empty() && it->second.error.empty() &&
+                                  b.time > 0 && it->second.time > 0)
+      ratios.push_back(it->second.time / b.time);
+  const double speed = tol.relative && !ratios.empty() ? median(ratios) : 1.0;
   int regressions = 0;
   out << fmt::format("{:<58} {:>9} {:>9} {:>7} {:>10} {:>10} {:>9} {:>9}  {}\n", "entry", "base ms",
                      "new ms", "ratio", "rmse base", "rmse new", "MiB base", "MiB new", "verdict");
@@ -90,8 +96,10 @@ int compare_results(const std::string& base_path, const std::string& new_path,
     const double ratio = b.time > 0 ? n.time / b.time : 1.0;
     if (n.error.empty() && b.error.empty()) {
       // A tiny frame's jitter is not a regression: past the ratio and past the floor both.
-      if (ratio > tol.time_ratio && n.time - b.time > tol.time_floor_ms)
-        why.push_back(fmt::format("time x{:.2f}", ratio));
+      if (ratio / speed > tol.time_ratio && n.time / speed - b.time > tol.time_floor_ms)
+        why.push_back(tol.relative ? fmt::format("time x{:.2f} (x{:.2f} the run's median)", ratio,
+                                                 ratio / speed)
+                                   : fmt::format("time x{:.2f}", ratio));
       for (const char* k : {"rmse", "max_error", "frac_over_2_255"})
         if (counter(n, k) > counter(b, k) + tol.error)
           why.push_back(fmt::format("{} {:.6g} -> {:.6g}", k, counter(b, k), counter(n, k)));
@@ -112,6 +120,9 @@ int compare_results(const std::string& base_path, const std::string& new_path,
   }
   for (const auto& [name, n] : now)
     if (!base.count(name)) out << fmt::format("{:<58} new entry (not in the baseline)\n", name);
+  if (tol.relative)
+    out << fmt::format("times judged against the run's median ratio, x{:.2f} over {} entries\n",
+                       speed, ratios.size());
   out << fmt::format(
       "{} of {} entries regressed (time ratio limit {:.2f}, error +{:g}, memory +{:g}%)\n",
       regressions, base.size(), tol.time_ratio, tol.error, 100 * tol.memory);

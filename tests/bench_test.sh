@@ -45,6 +45,22 @@ for doctored in error time; do
     echo "FAIL: compare passed a result whose $doctored got worse"; exit 1
   fi
 done
+# --relative judges against the run's median ratio: a machine 10x slower as a whole passes, one
+# entry 10x (+10 ms) slower than the rest does not.
+python3 - "$work/a.json" "$work/slow.json" "$work/one.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+s = json.loads(json.dumps(j)); o = json.loads(json.dumps(j))
+for b in s["benchmarks"]: b["real_time"] *= 10
+name = next(b["name"] for b in j["benchmarks"] if not b.get("error_occurred") and b["real_time"] > 0)
+for b in o["benchmarks"]:
+    if b["name"] == name: b["real_time"] = b["real_time"] * 10 + 10
+json.dump(s, open(sys.argv[2], "w")); json.dump(o, open(sys.argv[3], "w"))
+PY
+"$exe" compare "$work/a.json" "$work/slow.json" --time-ratio 6 --time-floor-ms 5 --relative \
+  >/dev/null || { echo "FAIL: --relative flagged a machine slower as a whole"; exit 1; }
+if "$exe" compare "$work/a.json" "$work/one.json" --time-ratio 6 --time-floor-ms 5 --relative \
+  >/dev/null; then echo "FAIL: --relative passed one entry 10x slower"; exit 1; fi
 if "$exe" bench --suite no-such-suite >/dev/null 2>"$work/err"; then echo "FAIL: unknown suite ran"; exit 1; fi
 grep -q "unknown suite 'no-such-suite'" "$work/err" || { cat "$work/err"; exit 1; }
 echo '{"groups": [{"scenes": ["quads"], "techniques": ["magic"], "extents": ["64x64"]}]}' >"$work/bad.json"

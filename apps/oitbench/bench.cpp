@@ -80,6 +80,9 @@ void setup_bench(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmp->add_option("--memory-tolerance", c->tol.memory, "allowed relative rise in bytes")
       ->capture_default_str();
+  cmp->add_flag("--relative", c->tol.relative,
+                "judge each entry's time ratio against the median ratio of all entries (the "
+                "machine's speed this run), not against 1");
   cmp->callback(
       [c, &exit_code] { exit_code = compare_results(c->base, c->now, c->tol, std::cout); });
 }
