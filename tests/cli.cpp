@@ -16,8 +16,9 @@ struct Output {
   std::string text;  // stdout and stderr
 };
 
-Output run(const std::string& args) {
-  const std::string cmd = std::string(OITBENCH_EXE) + " " + args + " 2>&1";
+// `env`: variables set for the command ("NAME=value ...").
+Output run(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + " " + std::string(OITBENCH_EXE) + " " + args + " 2>&1";
   Output out{0, ""};
   FILE* pipe = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf;
@@ -65,6 +66,17 @@ TEST(CliTest, ListSaysWhatThisDeviceCannotRunAndRenderRefusesIt) {
     EXPECT_EQ(unsupported["moment-based"], std::vector<std::string>{"storage=16"});
     EXPECT_NE(text.find("which its layers' critical section needs"), std::string::npos) << text;
   }
+}
+
+// Without any Vulkan driver `list` still lists the catalog, and says why nothing is marked.
+TEST(CliTest, ListWithoutAVulkanDriverStillListsTheCatalog) {
+  const Output o =
+      run("list", "VK_DRIVER_FILES=/nonexistent.json VK_ICD_FILENAMES=/nonexistent.json");
+  EXPECT_EQ(o.status, 0) << o.text;
+  EXPECT_TRUE(o.text.starts_with("Device: none (")) << o.text;
+  for (const char* s : {"linked-list", "mlab", "quads"})
+    EXPECT_NE(o.text.find(s), std::string::npos) << s;
+  EXPECT_EQ(o.text.find("not supported on"), std::string::npos) << o.text;
 }
 
 TEST(CliTest, RenderWritesAnImageAndOneJsonLine) {
@@ -141,6 +153,7 @@ TEST(CliTest, BadInputExitsNonZeroWithAMessage) {
       {"render --width 100000", "--width"},
       {"render --samples 3", "--samples"},
       {"render --device no-such-gpu", "no Vulkan device matches 'no-such-gpu'"},
+      {"list --device no-such-gpu", "no Vulkan device matches 'no-such-gpu'"},
       {"render --scene quads:x=1", "has no parameter 'x'"},
       {"render --width 160 --height 120 --out /nonexistent-dir/q.png", "cannot write"},
       {"shadow --scene nowhere", "unknown scene 'nowhere'"},

@@ -13,7 +13,8 @@ namespace oit::cli {
 namespace {
 
 // The device `list` marks techniques against: what bench would open. Without one (no Vulkan
-// driver) the catalog is still listed, unmarked, with the reason.
+// driver) the catalog is still listed, unmarked, with the reason; a device named and not found
+// is bad input.
 struct ListDevice {
   std::unique_ptr<Gpu> gpu;
   std::string error;
@@ -32,6 +33,7 @@ ListDevice open_device(const DeviceOptions& o) {
   try {
     d.gpu = std::make_unique<Gpu>(o.gpu());
   } catch (const std::exception& e) {
+    if (!o.device.empty()) throw;
     d.error = e.what();
   }
   return d;
