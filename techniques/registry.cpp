@@ -130,10 +130,8 @@ bool register_technique(TechniqueInfo info) {
   for (const ErrorBound& b : info.error_bounds) resolve_knobs(info, b.knobs);
   for (const Requirement& n : info.needs) {
     if (n.knob.empty() != n.values.empty())
-      throw std::logic_error(
-          fmt::format("technique '{}': a requirement names a knob and values, "
-                      "or neither",
-                      info.name));
+      throw std::logic_error(fmt::format(
+          "technique '{}': a requirement names a knob and values, or neither", info.name));
     for (int v : n.values) resolve_knobs(info, {{n.knob, v}});
   }
   if ((info.kind == TechniqueKind::kApproximate) == info.error_bounds.empty())

@@ -20,6 +20,31 @@ DeviceFeature buffer_int64_atomics() {
           [](const Gpu& gpu) { return gpu.buffer_int64_atomics(); }};
 }
 
+DeviceFeature buffer_device_address() {
+  return {"buffer device addresses (bufferDeviceAddress)",
+          [](const Gpu& gpu) { return gpu.buffer_device_address(); }};
+}
+
+DeviceFeature independent_blend() {
+  return {"independent blending per color target (independentBlend)",
+          [](const Gpu& gpu) { return bool(gpu.physical().getFeatures().independentBlend); }};
+}
+
+DeviceFeature logic_op() {
+  return {"logic operations on color targets (logicOp)",
+          [](const Gpu& gpu) { return bool(gpu.physical().getFeatures().logicOp); }};
+}
+
+DeviceFeature subgroup_ballot_arithmetic() {
+  return {"subgroup ballot and arithmetic in fragment shaders", [](const Gpu& gpu) {
+            const auto& sg = gpu.subgroup();
+            const auto needed =
+                vk::SubgroupFeatureFlagBits::eBallot | vk::SubgroupFeatureFlagBits::eArithmetic;
+            return (sg.supportedStages & vk::ShaderStageFlagBits::eFragment) &&
+                   (sg.supportedOperations & needed) == needed;
+          }};
+}
+
 DeviceFeature sample_count(uint32_t n) {
   return {
       fmt::format("{}-sample rendering (color, depth and sampled depth, standard positions)", n),
@@ -56,6 +81,13 @@ const Requirement* unmet_requirement(const TechniqueInfo& info, const Knobs& kno
   for (const Requirement& r : info.needs)
     if (r.applies(knobs) && !r.feature.present(gpu)) return &r;
   return nullptr;
+}
+
+std::vector<const Requirement*> unmet_requirements(const TechniqueInfo& info, const Gpu& gpu) {
+  std::vector<const Requirement*> out;
+  for (const Requirement& r : info.needs)
+    if (!r.feature.present(gpu)) out.push_back(&r);
+  return out;
 }
 
 }  // namespace oit

@@ -82,8 +82,8 @@ class Technique {
  public:
   virtual ~Technique() = default;
   // Creates every buffer and image (through setup.memory) and pipeline the technique needs for
-  // this scene and extent. Throws DeviceError when the device cannot (missing feature, size
-  // past a limit).
+  // this scene and extent. Throws DeviceError when the device cannot (a format, a size past a
+  // limit); the features its registration `needs` the harness has checked before.
   virtual void allocate(const Gpu& gpu, const TechniqueSetup& setup) = 0;
   // Records the technique's passes for one frame, each by name through `frame`, after the
   // opaque pass. Every command lies in a pass; the harness orders each pass after the last.
@@ -106,8 +106,12 @@ struct DeviceFeature {
 // VK_EXT_fragment_shader_interlock (pixel, ordered): for critical sections per pixel, never a
 // spinlock that could hang a lane group.
 DeviceFeature fragment_shader_interlock();
-DeviceFeature buffer_int64_atomics();    // shaderBufferInt64Atomics
-DeviceFeature sample_count(uint32_t n);  // rendering, depth and sampled depth at n samples
+DeviceFeature buffer_int64_atomics();        // shaderBufferInt64Atomics
+DeviceFeature buffer_device_address();       // bufferDeviceAddress
+DeviceFeature sample_count(uint32_t n);      // rendering, depth and sampled depth at n samples
+DeviceFeature independent_blend();           // independentBlend
+DeviceFeature logic_op();                    // logicOp
+DeviceFeature subgroup_ballot_arithmetic();  // both, in fragment shaders
 
 // What a technique needs of the device, at every setting or at some values of one knob. The
 // harness refuses a run whose setting needs what the device lacks ("not supported: no FEATURE,
@@ -185,6 +189,8 @@ std::string requirement_setting(const TechniqueInfo& info, const Requirement& r)
 std::string requirement_reason(const TechniqueInfo& info, const Requirement& r);
 // The first requirement of `info` at `knobs` (resolved) that `gpu` lacks, or null.
 const Requirement* unmet_requirement(const TechniqueInfo& info, const Knobs& knobs, const Gpu& gpu);
+// Every requirement of `info` that `gpu` lacks, at any setting.
+std::vector<const Requirement*> unmet_requirements(const TechniqueInfo& info, const Gpu& gpu);
 
 }  // namespace oit
 

@@ -46,7 +46,9 @@ TEST(CliTest, ListSaysWhatThisDeviceCannotRunAndRenderRefusesIt) {
   const std::string text = run("list").text;
   std::map<std::string, std::vector<std::string>> unsupported;  // technique -> settings
   for (const auto& t : j["techniques"])
-    for (const auto& u : t["unsupported"]) {
+    for (const auto& u : t["needs"]) {
+      ASSERT_TRUE(u["present"].is_boolean()) << t["name"];
+      if (u["present"]) continue;
       const std::string name = t["name"], setting = u["setting"], reason = u["reason"];
       unsupported[name].push_back(setting);
       const std::string knob =
@@ -64,6 +66,7 @@ TEST(CliTest, ListSaysWhatThisDeviceCannotRunAndRenderRefusesIt) {
     EXPECT_EQ(unsupported["mlab"], std::vector<std::string>{""});
     EXPECT_EQ(unsupported["adaptive"], std::vector<std::string>{""});
     EXPECT_EQ(unsupported["moment-based"], std::vector<std::string>{"storage=16"});
+    EXPECT_EQ(unsupported["stochastic"], std::vector<std::string>{"samples=8"});
     EXPECT_NE(text.find("which its layers' critical section needs"), std::string::npos) << text;
   }
 }

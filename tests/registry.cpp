@@ -2,6 +2,7 @@
 // counts, lossless knobs, sweeps) is checked against what it does, for every technique, so a
 // new one is covered without being named here.
 #include <algorithm>
+#include <iostream>
 
 #include "bench/suite.hpp"
 #include "tests/gpu_test.hpp"

@@ -18,13 +18,9 @@ namespace {
 struct ListDevice {
   std::unique_ptr<Gpu> gpu;
   std::string error;
-  // The requirements of `t` this device lacks, at any setting.
+  // The requirements of `t` this device lacks, at any setting (none without a device).
   std::vector<const Requirement*> unmet(const TechniqueInfo& t) const {
-    std::vector<const Requirement*> out;
-    if (gpu)
-      for (const Requirement& r : t.needs)
-        if (!r.feature.present(*gpu)) out.push_back(&r);
-    return out;
+    return gpu ? unmet_requirements(t, *gpu) : std::vector<const Requirement*>{};
   }
 };
 
@@ -44,12 +40,12 @@ void print_json(const ListDevice& d) {
                       {"techniques", technique_registry_json()},
                       {"scenes", nlohmann::json::array()}};
   if (!d.gpu) j["device_error"] = d.error;
+  // Each need says whether this device has it (null without a device).
   for (nlohmann::json& t : j["techniques"]) {
     const TechniqueInfo& info = find_technique(t["name"]);
-    t["unsupported"] = nlohmann::json::array();
-    for (const Requirement* r : d.unmet(info))
-      t["unsupported"].push_back(
-          {{"setting", requirement_setting(info, *r)}, {"reason", requirement_reason(info, *r)}});
+    for (size_t i = 0; i < info.needs.size(); ++i)
+      t["needs"][i]["present"] =
+          d.gpu ? nlohmann::json(info.needs[i].feature.present(*d.gpu)) : nlohmann::json();
   }
   for (const SceneInfo& s : scene_catalog()) {
     nlohmann::json params = nlohmann::json::array();

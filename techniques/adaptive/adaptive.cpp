@@ -4,8 +4,8 @@
 // (VK_EXT_fragment_shader_interlock, ordered) and, past the node count, removing the node whose
 // removal changes the area under the function least. A second pass weights each fragment's
 // color by the visibility in front of it; a composite shows the opaque color through the final
-// transmittance. Approximate where a pixel has more fragments than nodes. Without interlock
-// (lavapipe) it says "not supported".
+// transmittance. Approximate where a pixel has more fragments than nodes. Its registration
+// needs interlock: without it (lavapipe) the harness says "not supported".
 #include <algorithm>
 
 #include "harness/sync.hpp"

@@ -54,10 +54,6 @@ void BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   require_format(gpu, kDepthsFormat, Feature::eColorAttachmentBlend | Feature::eSampledImage);
   require_format(gpu, vk::Format::eR32Uint, Feature::eStorageImageAtomic);
   if (adaptive_) {
-    if (!gpu.physical().getFeatures().logicOp)
-      throw DeviceError(fmt::format(
-          "bucket-depth-peeling-adaptive needs logicOp for its histogram, which {} lacks",
-          gpu.info().name));
     require_format(gpu, kHistogramFormat, Feature::eColorAttachment | Feature::eSampledImage);
     histogram_targets_ = std::min(max_targets, shaderio::kMaxBucketTargets);
   }
@@ -207,6 +203,7 @@ OIT_REGISTER_TECHNIQUE(
      .tags = {"extra", "peeling"},
      .knobs = bucket_knobs(),
      .passes = {"bounds", "histogram", "buckets", "colors", "resolve"},
+     .needs = {{logic_op(), "its histogram's bits"}},
      .create = [] { return std::make_unique<BucketDepthPeeling>(true); }});
 
 }  // namespace oit

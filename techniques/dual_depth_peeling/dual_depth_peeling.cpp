@@ -35,9 +35,6 @@ class DualDepthPeeling : public Technique {
     require_single_sample(s, "its min-max depths and accumulations are single-sampled");
     max_passes_ = uint32_t(s.knobs.at("max_passes"));
     reuse_ = s.knobs.at("reuse_passes") != 0;
-    if (!gpu.physical().getFeatures().independentBlend)
-      throw DeviceError(fmt::format("dual-depth-peeling needs independentBlend, which {} lacks",
-                                    gpu.info().name));
     for (vk::Format f : {kMinMaxFormat, kAccumulationFormat})
       if (!(gpu.physical().getFormatProperties(f).optimalTilingFeatures &
             vk::FormatFeatureFlagBits::eColorAttachmentBlend))
@@ -192,6 +189,7 @@ OIT_REGISTER_TECHNIQUE(
                 {1, 2, 3, 4, 6, 8}},
                reuse_passes_knob()},
      .lossless = Knobs{{"max_passes", int(shaderio::kMaxPeelPasses)}},
-     .passes = {"init", "peel *", "readback wait", "composite"}});
+     .passes = {"init", "peel *", "readback wait", "composite"},
+     .needs = {{independent_blend(), "its min-max and accumulation targets' own blends"}}});
 
 }  // namespace oit

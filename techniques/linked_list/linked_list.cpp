@@ -27,7 +27,6 @@ void LinkedList::make_nodes() {
 }
 
 void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
-  check_device(gpu);
   paged_.reset();
   if (const auto page = s.knobs.find("page"); page != s.knobs.end() && page->second > 1) {
     paged_ = std::make_unique<PagedList>();
@@ -206,6 +205,10 @@ OIT_REGISTER_TECHNIQUE(
                  .samples = {1, 2, 4, 8},
                  .needs = {{.feature = buffer_int64_atomics(),
                             .why = "a page's 64-bit head",
+                            .knob = "page",
+                            .values = {2, 4, 8}},
+                           {.feature = buffer_device_address(),
+                            .why = "the pages' addresses",
                             .knob = "page",
                             .values = {2, 4, 8}}}});
 

@@ -44,7 +44,6 @@ class LinkedList : public Technique {
            : tail       ? "linked_list/build_tail.frag"
                         : "linked_list/build.frag";
   }
-  virtual void check_device(const Gpu&) const {}
 
  private:
   void make_nodes();  // the node pool at capacity_, and its address in the params

@@ -2,7 +2,6 @@
 // counter, which the talk credits with "up to 60% faster than memory counters": the fragments of
 // one subgroup take their nodes with a single atomic add (ballot, elected lane, exclusive bit
 // count). Everything else is linked-list's.
-#include <fmt/format.h>
 
 #include "techniques/linked_list/linked_list.hpp"
 
@@ -15,18 +14,6 @@ class LinkedListAggregated : public LinkedList {
     return multisampled ? "linked_list/build_aggregated_ms.frag"
            : tail       ? "linked_list/build_aggregated_tail.frag"
                         : "linked_list/build_aggregated.frag";
-  }
-  void check_device(const Gpu& gpu) const override {
-    const auto& sg = gpu.subgroup();
-    const auto needed =
-        vk::SubgroupFeatureFlagBits::eBallot | vk::SubgroupFeatureFlagBits::eArithmetic;
-    if (!(sg.supportedStages & vk::ShaderStageFlagBits::eFragment) ||
-        (sg.supportedOperations & needed) != needed)
-      throw DeviceError(fmt::format(
-          "linked-list-aggregated needs subgroup ballot and arithmetic in fragment shaders; {} "
-          "offers {} in {}",
-          gpu.info().name, vk::to_string(sg.supportedOperations),
-          vk::to_string(sg.supportedStages)));
   }
 };
 
@@ -41,6 +28,7 @@ OIT_REGISTER_TECHNIQUE(
      .knobs = linked_list_knobs(),
      .lossless = linked_list_lossless(),
      .passes = {"clear", "build", "resolve"},
-     .samples = {1, 2, 4, 8}});
+     .samples = {1, 2, 4, 8},
+     .needs = {{subgroup_ballot_arithmetic(), "its build's one atomic a subgroup"}}});
 
 }  // namespace oit

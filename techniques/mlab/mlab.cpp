@@ -3,8 +3,8 @@
 // inside a per-pixel critical section (VK_EXT_fragment_shader_interlock, ordered): the fragment
 // is inserted by depth, and past k the two farthest merge. Bounded memory (8k bytes a pixel), one
 // geometry pass, stable from frame to frame; approximate only where pixels are deeper than k.
-// Without interlock (lavapipe) it says "not supported": a spinlock instead could hang a lane
-// group whose lanes wait on one another.
+// Its registration needs interlock: without it (lavapipe) the harness says "not supported"; a
+// spinlock instead could hang a lane group whose lanes wait on one another.
 #include <algorithm>
 
 #include "harness/sync.hpp"

@@ -16,8 +16,8 @@
 // storage=16 is the paper's variant on rasterizer-ordered views: the moments, normalized by b0
 // and mapped into [0, 1] (shaders/moment_based/quantize.h), are UNORM16 pairs in a buffer that
 // each fragment updates inside the pixel's critical section (VK_EXT_fragment_shader_interlock),
-// renormalizing as it adds; b0 stays a 32-bit float (4 + 2N bytes a pixel). Without interlock
-// (lavapipe) it says "not supported", as mlab does.
+// renormalizing as it adds; b0 stays a 32-bit float (4 + 2N bytes a pixel). Its registration
+// needs interlock at storage=16: without it (lavapipe) the harness says "not supported".
 #include <fmt/format.h>
 
 #include <bit>

@@ -10,7 +10,6 @@
 // Where this differs from the paper: the opaque depth is tested in the shaders (its buffers are
 // multisampled, our opaque depth is not), and the noise is a fixed hash of pixel, primitive
 // and depth, so a still frame is the same every time.
-#include <fmt/format.h>
 
 #include "harness/sync.hpp"
 #include "shaders/common/interface.h"
