@@ -144,9 +144,8 @@ Runner::Session::Session(const Gpu& gpu, Prepared& p, const RunRequest& req,
              .device = gpu.info()};
   // What the registration says this device lacks is refused here, as data, before allocate; at
   // a sample count it does not take, allocate's own refusal says so first.
-  const bool takes_samples =
-      std::find(info.samples.begin(), info.samples.end(), req.extent.samples) != info.samples.end();
-  if (const Requirement* r = takes_samples ? unmet_requirement(info, knobs, gpu) : nullptr)
+  if (const Requirement* r =
+          info.runs_at(req.extent.samples) ? unmet_requirement(info, knobs, gpu) : nullptr)
     throw DeviceError("not supported: " + requirement_reason(info, *r));
   technique_ = info.create();
   technique_->allocate(gpu, {.extent = req.extent,

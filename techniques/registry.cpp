@@ -90,6 +90,10 @@ std::string to_string(TechniqueKind kind) {
   return "unknown";
 }
 
+bool TechniqueInfo::runs_at(uint32_t sample_count) const {
+  return std::find(samples.begin(), samples.end(), sample_count) != samples.end();
+}
+
 bool TechniqueInfo::has_tag(const std::string& tag) const {
   return std::find(tags.begin(), tags.end(), tag) != tags.end();
 }

@@ -161,6 +161,7 @@ struct TechniqueInfo {
   std::vector<ErrorBound> error_bounds = {};
   std::function<std::unique_ptr<Technique>()> create;
   bool has_tag(const std::string& tag) const;
+  bool runs_at(uint32_t sample_count) const;  // one of `samples`
 };
 
 const std::vector<TechniqueInfo>& technique_registry();        // sorted by name

@@ -94,7 +94,7 @@ TEST(Registry, DescribesEveryTechniqueCompletely) {
   for (const TechniqueInfo& t : technique_registry()) {
     EXPECT_FALSE(t.summary.empty()) << t.name;
     EXPECT_FALSE(t.passes.empty()) << t.name;
-    EXPECT_TRUE(std::count(t.samples.begin(), t.samples.end(), 1u)) << t.name;
+    EXPECT_TRUE(t.runs_at(1)) << t.name;
     if (t.kind != TechniqueKind::kBaseline) {
       EXPECT_FALSE(t.paper.empty()) << t.name;
     }

@@ -87,7 +87,7 @@ TEST_P(MsaaTest, PerPixelResolveIsWithinItsToleranceOfPerSample) {
 TEST_P(MsaaTest, EveryTechniqueIsExactOrSaysItIsNotSupported) {
   for (const TechniqueInfo& t : technique_registry()) {
     if (t.kind != TechniqueKind::kExact) continue;
-    const bool registered = std::count(t.samples.begin(), t.samples.end(), kExtent.samples) > 0;
+    const bool registered = t.runs_at(kExtent.samples);
     try {
       const Result r = run(t.name, t.lossless.value_or(Knobs{}));
       EXPECT_TRUE(registered) << t.name << " runs at 4 samples but does not register them";
