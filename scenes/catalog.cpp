@@ -34,11 +34,12 @@ const SceneParam kPalette{"palette",
 const SceneParam kOrder{"order",
                         double(Order::kShuffled),
                         0,
-                        3,
+                        4,
                         "submission order of transparent draws and their triangles: shuffled "
-                        "(seeded), near-to-far, far-to-near, or built (as the builder made them)",
+                        "(both, seeded), near-to-far, far-to-near, built (as the builder made "
+                        "them), or draws (the draws shuffled, each mesh's triangles as authored)",
                         false,
-                        {"shuffled", "near-to-far", "far-to-near", "built"},
+                        {"shuffled", "near-to-far", "far-to-near", "built", "draws"},
                         false};
 
 double parse_value(const std::string& scene, const SceneParam& p, std::string_view text) {
@@ -74,7 +75,9 @@ const std::vector<SceneInfo>& scene_catalog() { return catalog(); }
 bool register_scene(SceneInfo info) {
   auto& scenes = catalog();
   info.params.push_back(kPalette);
-  info.params.push_back(kOrder);
+  SceneParam order = kOrder;
+  order.value = double(info.order);
+  info.params.push_back(order);
   std::sort(info.params.begin(), info.params.end(),
             [](const SceneParam& a, const SceneParam& b) { return a.name < b.name; });
   auto at = std::lower_bound(scenes.begin(), scenes.end(), info.name,

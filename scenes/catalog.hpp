@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "scenes/palette.hpp"
 #include "scenes/scene.hpp"
 
 namespace oit {
@@ -33,6 +34,10 @@ struct SceneInfo {
   std::string summary;
   std::vector<SceneParam> params;
   std::function<Scene(const SceneParams&)> build;
+  // Its default submission order: authored meshes keep their triangles (Order::kDraws), so a
+  // benchmark measures the methods rather than lost triangle locality; synthetic scenes shuffle
+  // everything.
+  Order order = Order::kShuffled;
 };
 
 const std::vector<SceneInfo>& scene_catalog();  // sorted by name

@@ -47,6 +47,7 @@ OIT_REGISTER_SCENE({.name = "dragon",
                     .params = {{"res", 1, 1, 4,
                                 "1: full 871K triangles; 2, 3, 4: 203K, 48K, 11K triangles",
                                 kInteger}},
-                    .build = build_dragon});
+                    .build = build_dragon,
+                    .order = Order::kDraws});
 
 }  // namespace oit

@@ -82,24 +82,27 @@ void apply_order(Scene& scene, Order order, uint64_t seed) {
   const Vec3 eye = scene.camera.eye;
   const float sign = order == Order::kFarToNear ? -1.0f : 1.0f;
   Random rng(seed);
-  for (Mesh& mesh : transparent) {
-    std::vector<size_t> tris(mesh.triangles());
-    std::iota(tris.begin(), tris.end(), size_t(0));
-    if (order == Order::kShuffled) {
-      shuffle(tris, rng);
-    } else {
-      std::vector<float> key(tris.size());
-      for (size_t t = 0; t < tris.size(); ++t) {
-        Vec3 c{};
-        for (int k = 0; k < 3; ++k) c = c + mesh.vertices[mesh.indices[3 * t + k]].position;
-        key[t] = sign * distance_to(eye, c * (1.0f / 3.0f));
+  // Triangles inside each draw; `draws` keeps them as authored.
+  if (order != Order::kDraws) {
+    for (Mesh& mesh : transparent) {
+      std::vector<size_t> tris(mesh.triangles());
+      std::iota(tris.begin(), tris.end(), size_t(0));
+      if (order == Order::kShuffled) {
+        shuffle(tris, rng);
+      } else {
+        std::vector<float> key(tris.size());
+        for (size_t t = 0; t < tris.size(); ++t) {
+          Vec3 c{};
+          for (int k = 0; k < 3; ++k) c = c + mesh.vertices[mesh.indices[3 * t + k]].position;
+          key[t] = sign * distance_to(eye, c * (1.0f / 3.0f));
+        }
+        std::stable_sort(tris.begin(), tris.end(),
+                         [&](size_t a, size_t b) { return key[a] < key[b]; });
       }
-      std::stable_sort(tris.begin(), tris.end(),
-                       [&](size_t a, size_t b) { return key[a] < key[b]; });
+      permute_triangles(mesh, tris);
     }
-    permute_triangles(mesh, tris);
   }
-  if (order == Order::kShuffled) {
+  if (order == Order::kShuffled || order == Order::kDraws) {
     shuffle(transparent, rng);
   } else {
     std::vector<std::pair<float, size_t>> key;

@@ -13,10 +13,12 @@ namespace oit {
 // varied: distinct colors and opacities that change through depth, so a wrong compositing order
 // shows (meshes: hue and alpha over the object's space; stress scenes: their per-draw colors).
 enum class Palette { kUniform = 0, kVaried = 1 };
-// shuffled (seeded): an order a GPU could deliver, flattering no method; near-to-far and
-// far-to-near from the scene's camera (draws by their center, triangles by their centroid);
-// built: the order the builder made.
-enum class Order { kShuffled = 0, kNearToFar = 1, kFarToNear = 2, kBuilt = 3 };
+// shuffled (seeded): the draws and the triangles inside each, an order a GPU could deliver,
+// flattering no method; near-to-far and far-to-near from the scene's camera (draws by their
+// center, triangles by their centroid); built: the order the builder made; draws (seeded): the
+// draws shuffled, each mesh's triangles as authored (the triangle locality a real asset has,
+// which rasterizing a fully shuffled mesh loses).
+enum class Order { kShuffled = 0, kNearToFar = 1, kFarToNear = 2, kBuilt = 3, kDraws = 4 };
 
 // Makes `material` vary over the space of the meshes that use it: the hue turns by `hue_turns`
 // per half-size from `hue` at their center, and alpha swings by `alpha_swing` around its own.

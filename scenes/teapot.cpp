@@ -93,6 +93,7 @@ OIT_REGISTER_SCENE({.name = "teapot",
                     .summary = "the Utah teapot from Newell's Bezier patches, transparent",
                     .params = {{"tess", 10, 1, 64, "grid per patch: 64 x tess^2 triangles",
                                 kInteger}},
-                    .build = build_teapot});
+                    .build = build_teapot,
+                    .order = Order::kDraws});
 
 }  // namespace oit

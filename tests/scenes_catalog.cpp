@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "scenes/catalog.hpp"
 
 namespace oit {
@@ -52,6 +54,36 @@ TEST(SceneCatalogTest, OrdersKeepTheGeometryAndSortByDistance) {
     for (int k = 0; k < 3; ++k) c = c + m.vertices[m.indices[last + k]].position;
     EXPECT_LE(first_depth(near, m), length(c * (1.0f / 3.0f) - near.camera.eye)) << m.name;
   }
+}
+
+// order=draws shuffles the transparent draws and keeps each one's triangles as built; it is the
+// default of the authored meshes (teapot, dragon), so their names leave it out.
+TEST(SceneCatalogTest, DrawsOrderShufflesDrawsAndKeepsTheirTriangles) {
+  const Scene built = make_scene("many-draws:count=20,order=built");
+  const Scene draws = make_scene("many-draws:count=20,order=draws");
+  ASSERT_EQ(built.meshes.size(), draws.meshes.size());
+  bool moved = false;
+  for (size_t i = 0; i < draws.meshes.size(); ++i) {
+    moved |= built.meshes[i].name != draws.meshes[i].name;
+    auto same = std::find_if(built.meshes.begin(), built.meshes.end(),
+                             [&](const Mesh& m) { return m.name == draws.meshes[i].name; });
+    ASSERT_NE(same, built.meshes.end());
+    EXPECT_EQ(same->indices, draws.meshes[i].indices) << same->name;
+  }
+  EXPECT_TRUE(moved);
+  EXPECT_EQ(make_scene("teapot:tess=2").name, "teapot:tess=2");
+  EXPECT_EQ(make_scene("teapot:tess=2,order=shuffled").name, "teapot:order=shuffled,tess=2");
+  const Scene teapot = make_scene("teapot:tess=2");
+  const Scene authored = make_scene("teapot:tess=2,order=built");
+  for (size_t i = 0; i < teapot.meshes.size(); ++i)
+    if (teapot.is_transparent(teapot.meshes[i])) {
+      auto same = std::find_if(authored.meshes.begin(), authored.meshes.end(),
+                               [&](const Mesh& m) { return m.name == teapot.meshes[i].name; });
+      ASSERT_NE(same, authored.meshes.end());
+      EXPECT_EQ(same->indices, teapot.meshes[i].indices);
+    }
+  EXPECT_NE(make_scene("teapot:tess=2,order=shuffled").meshes.back().indices,
+            authored.meshes.back().indices);
 }
 
 TEST(SceneCatalogTest, UniformPaletteIsOneColor) {

@@ -84,7 +84,8 @@ TEST(SceneCatalogTest, ParametersAreCheckedAndCanonical) {
   EXPECT_THROW(make_scene("teapot:order=2"), std::invalid_argument);  // by name only
   EXPECT_EQ(make_scene("teapot:tess=4,palette=uniform,order=built").name,
             "teapot:order=built,palette=uniform,tess=4");
-  EXPECT_EQ(make_scene("teapot:tess=4,palette=varied,order=shuffled").name, "teapot:tess=4");
+  EXPECT_EQ(make_scene("teapot:tess=4,palette=varied,order=draws").name, "teapot:tess=4");
+  EXPECT_EQ(make_scene("quads:order=shuffled").name, "quads");  // synthetic: shuffled by default
 }
 
 TEST(SceneCatalogTest, DragonLoadsFromTheCache) {
