@@ -2,6 +2,7 @@
 
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -73,6 +74,15 @@ void run_orbit(Runner& runner, const BenchEntry& e, const Suite& suite, benchmar
   state.counters["path_flicker_mean"] = f.mean;
   state.counters["path_flicker_p99"] = f.p99;
   state.counters["path_flicker_over"] = f.fraction_over;
+}
+
+// CPU time of the whole process (every thread: lavapipe's rasterizer threads too), in ms. Steadier
+// than the frame clock on a CPU device shared with other work: time slices lost to another
+// process are not counted.
+double process_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 
 // The reshuffled entries' sequence of draw orders: frame i is shuffled with seed kShuffleSeed+i.
@@ -169,11 +179,12 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
   benchmark::Initialize(&bench_argc, args.data());
   if (benchmark::ReportUnrecognizedArguments(bench_argc, args.data())) return 2;
   const DeviceInfo& d = gpu.info();
-  const nlohmann::json ours{
+  nlohmann::json ours{
       {"oitbench_suite", suite.name},       {"oitbench_device", d.name},
       {"oitbench_device_type", d.type},     {"oitbench_driver", d.driver},
       {"oitbench_vulkan", d.api_version},   {"oitbench_build_type", OITBENCH_BUILD_TYPE},
       {"oitbench_revision", git_revision()}};
+  if (!suite.shard.empty()) ours["oitbench_shard"] = suite.shard;  // a journal's identity too
   for (const auto& [key, value] : ours.items())
     benchmark::AddCustomContext(key, value.get<std::string>());
 
@@ -268,19 +279,19 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
             for (int i = 0; i < suite.warmup; ++i) session->render(false);
             std::vector<Runner::Frame> frames;
             std::vector<ImageRGBA8> images;  // reshuffled entries: every frame's image
+            double cpu_ms = 0;                // the process's CPU time in the timed frames
             for (auto _ : state) {
-              if (e.reshuffle) {
-                session->reshuffle(kShuffleSeed + frames.size());  // untimed, between frames
-                frames.push_back(session->render(true));
-                images.push_back(session->image());
-              } else {
-                frames.push_back(session->render(false));
-              }
+              if (e.reshuffle) session->reshuffle(kShuffleSeed + frames.size());  // untimed
+              const double cpu0 = process_cpu_ms();
+              frames.push_back(session->render(e.reshuffle));
+              cpu_ms += process_cpu_ms() - cpu0;
+              if (e.reshuffle) images.push_back(session->image());
               state.SetIterationTime(frames.back().gpu_ms() * 1e-3);
             }
             if (!e.reshuffle) session->render(true);  // read back once, untimed, for the error
             const Result r = session->finish(frames);
             set_counters(state, r);
+            state.counters["cpu_process_ms"] = cpu_ms / double(frames.size());
             if (e.reshuffle) {
               const Flicker f = measure_flicker(images);
               state.counters["flicker_frames"] = double(images.size());

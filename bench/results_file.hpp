@@ -32,7 +32,7 @@ struct Journal {
 // driver, suite and build type.
 inline constexpr const char* kResumeKeys[] = {"oitbench_revision", "oitbench_device",
                                               "oitbench_driver", "oitbench_suite",
-                                              "oitbench_build_type"};
+                                              "oitbench_build_type", "oitbench_shard"};
 // Throws std::invalid_argument naming the first key that differs.
 void check_resumable(const nlohmann::json& journal_context, const nlohmann::json& context,
                      const std::filesystem::path& journal);

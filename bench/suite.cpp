@@ -115,6 +115,21 @@ std::string BenchEntry::name() const {
   return n + "/" + extent.str();
 }
 
+Suite shard_suite(Suite suite, const std::string& spec) {
+  unsigned k = 0, n = 0;
+  char slash = 0, rest = 0;
+  std::istringstream in(spec);
+  in >> k >> slash >> n;
+  if (!in || slash != '/' || (in >> rest) || k < 1 || n < 1 || k > n || n > 10000)
+    throw std::invalid_argument(
+        fmt::format("--shard '{}' is not K/N with 1 <= K <= N <= 10000", spec));
+  std::vector<BenchEntry> mine;
+  for (size_t i = k - 1; i < suite.entries.size(); i += n) mine.push_back(suite.entries[i]);
+  suite.entries = std::move(mine);
+  suite.shard = fmt::format("{}/{}", k, n);
+  return suite;
+}
+
 std::vector<std::string> suite_names() {
   std::vector<std::string> names;
   for (const auto& [name, text] : embedded_suites()) names.push_back(name);

@@ -33,11 +33,17 @@ struct Suite {
   std::string name, description;
   int frames = 5, warmup = 1;       // timed iterations and discarded frames per entry
   std::vector<BenchEntry> entries;  // sorted by scene and extent, so scenes upload once
+  std::string shard;                // "K/N" when this is one shard of the suite (shard_suite)
 };
 
 // By name (suites/<name>.json) or by path to a .json file. Throws std::invalid_argument naming
 // the problem: unknown suite, malformed JSON, unknown scene, technique or knob.
 Suite load_suite(const std::string& name_or_path);
 std::vector<std::string> suite_names();
+
+// Shard K of N (1 <= K <= N, from "K/N"): the suite's entries i with i mod N == K - 1, so N
+// machines each run one and together run every entry once, deterministically. Throws
+// std::invalid_argument for a spec that is not K/N in range.
+Suite shard_suite(Suite suite, const std::string& spec);
 
 }  // namespace oit

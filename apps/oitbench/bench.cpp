@@ -13,7 +13,7 @@ namespace {
 struct BenchOptions {
   DeviceOptions device;
   std::string suite = "smoke";
-  std::string artifacts;
+  std::string artifacts, shard;
   bool list = false, resume = false;
 };
 
@@ -33,6 +33,9 @@ void setup_bench(CLI::App& app, int& exit_code) {
          fmt::format("suite name ({}) or path to a suite .json", fmt::join(suite_names(), ", ")))
       ->capture_default_str();
   cmd->add_flag("--list-entries", o->list, "print the suite's entries and exit");
+  cmd->add_option("--shard", o->shard,
+                  "K/N: run shard K of N, the suite's entries i with i mod N = K-1, so N "
+                  "machines share a suite (oitbench history merge joins their results)");
   cmd->add_option("--artifacts", o->artifacts,
                   "folder for each entry's image, the references and depth complexity (for the "
                   "report's gallery and layers charts)");
@@ -48,7 +51,8 @@ void setup_bench(CLI::App& app, int& exit_code) {
       ".partial.jsonl) and written when the run ends; Ctrl-C stops after the entry in "
       "flight and writes what finished, marked incomplete; --resume continues.");
   cmd->callback([o, cmd, &exit_code] {
-    const Suite suite = load_suite(o->suite);
+    const Suite suite =
+        o->shard.empty() ? load_suite(o->suite) : shard_suite(load_suite(o->suite), o->shard);
     if (o->list) {
       for (const BenchEntry& e : suite.entries) fmt::print("{}\n", e.name());
       return;
