@@ -2,10 +2,19 @@
 # Takes what a device run (scripts/device-run.sh) brought back: replaces
 # reports/results/DEVICE/ entirely with its results JSON (complete files only: an incomplete
 # one is refused, resume it first) and unpacks the talk suite's artifacts into out/DEVICE/.
-# Usage: scripts/device-results.sh FILES_AT DEVICE   (e.g. scripts/device-results.sh /work/.device/x h100)
+# Usage: scripts/device-results.sh FILES_AT... DEVICE   (e.g. scripts/device-results.sh /work/.device/x h100)
+# Several FILES_AT (the calls of one run at one revision, each with its suites) are taken
+# together; a suite in a later one replaces the earlier one's.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-from="$1"; device="$2"
+[ $# -ge 2 ] || { sed -n '2,9p' "$0"; exit 1; }
+device="${*: -1}"
+from=$(mktemp -d)
+trap 'rm -rf "$from"' EXIT
+for d in "${@:1:$#-1}"; do
+  [ -f "$d/results.tgz" ] && tar xzf "$d/results.tgz" -C "$from"
+  cp "$d"/*.json "$from"/ 2>/dev/null || true
+done
 shopt -s nullglob
 files=("$from"/*.json)
 [ ${#files[@]} -gt 0 ] || { echo "device-results: no results JSON in $from" >&2; exit 1; }
@@ -18,8 +27,8 @@ PY
 done
 rm -rf "reports/results/$device" && mkdir -p "reports/results/$device"
 cp "${files[@]}" "reports/results/$device/"
-if [ -f "$from/artifacts.tgz" ]; then
-  rm -rf "out/$device" && mkdir -p "out/$device"
-  tar xzf "$from/artifacts.tgz" -C "out/$device"
-fi
+rm -rf "out/$device" && mkdir -p "out/$device"
+for d in "${@:1:$#-1}"; do  # each call's images, in order
+  [ -f "$d/artifacts.tgz" ] && tar xzf "$d/artifacts.tgz" -C "out/$device"
+done
 ls "reports/results/$device"
