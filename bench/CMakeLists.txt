@@ -10,7 +10,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${suite_files})
 configure_file(suites_table.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/suites_table.cpp @ONLY)
 
 add_library(oit_bench STATIC suite.cpp benchmarks.cpp compare.cpp results_file.cpp artifacts.cpp
-            shadow_entry.cpp
+            shadow_entry.cpp instructions.cpp
             ${CMAKE_CURRENT_BINARY_DIR}/suites_table.cpp)
 target_link_libraries(oit_bench PUBLIC oit_run oit_shadowing oit_revision benchmark::benchmark
                       nlohmann_json::nlohmann_json)

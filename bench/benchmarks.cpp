@@ -15,10 +15,12 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <regex>
 #include <set>
 
 #include "bench/artifacts.hpp"
+#include "bench/instructions.hpp"
 #include "bench/results_file.hpp"
 #include "bench/revision.hpp"
 #include "bench/shadow_entry.hpp"
@@ -185,6 +187,10 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
       {"oitbench_vulkan", d.api_version},   {"oitbench_build_type", OITBENCH_BUILD_TYPE},
       {"oitbench_revision", git_revision()}};
   if (!suite.shard.empty()) ours["oitbench_shard"] = suite.shard;  // a journal's identity too
+  // Why an entry has no `instructions` counter, where it has none.
+  ours["oitbench_instructions"] = InstructionCounter::process().unavailable().empty()
+                                      ? "user-space instructions of every thread, per frame"
+                                      : InstructionCounter::process().unavailable();
   for (const auto& [key, value] : ours.items())
     benchmark::AddCustomContext(key, value.get<std::string>());
 
@@ -280,11 +286,17 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
             std::vector<Runner::Frame> frames;
             std::vector<ImageRGBA8> images;  // reshuffled entries: every frame's image
             double cpu_ms = 0;                // the process's CPU time in the timed frames
+            std::optional<uint64_t> instructions = 0;  // and its instructions, where counted
+            const InstructionCounter& counter = InstructionCounter::process();
             for (auto _ : state) {
               if (e.reshuffle) session->reshuffle(kShuffleSeed + frames.size());  // untimed
               const double cpu0 = process_cpu_ms();
+              const std::optional<uint64_t> i0 = counter.read();
               frames.push_back(session->render(e.reshuffle));
+              const std::optional<uint64_t> i1 = counter.read();
               cpu_ms += process_cpu_ms() - cpu0;
+              instructions = i0 && i1 && instructions ? *instructions + (*i1 - *i0)
+                                                      : std::optional<uint64_t>();
               if (e.reshuffle) images.push_back(session->image());
               state.SetIterationTime(frames.back().gpu_ms() * 1e-3);
             }
@@ -292,6 +304,8 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
             const Result r = session->finish(frames);
             set_counters(state, r);
             state.counters["cpu_process_ms"] = cpu_ms / double(frames.size());
+            if (instructions)
+              state.counters["instructions"] = double(*instructions) / double(frames.size());
             if (e.reshuffle) {
               const Flicker f = measure_flicker(images);
               state.counters["flicker_frames"] = double(images.size());

@@ -6,6 +6,7 @@
 #include "apps/oitbench/options.hpp"
 #include "bench/benchmarks.hpp"
 #include "bench/compare.hpp"
+#include "bench/instructions.hpp"
 
 namespace oit::cli {
 namespace {
@@ -64,6 +65,7 @@ void setup_bench(CLI::App& app, int& exit_code) {
     std::vector<char*> argv{const_cast<char*>("oitbench bench")};
     for (std::string& a : extras) argv.push_back(a.data());
     argv.push_back(nullptr);
+    InstructionCounter::process();  // before the device: its threads inherit the counter
     Gpu gpu(o->device.gpu());
     exit_code = run_benchmarks(gpu, suite, int(argv.size() - 1), argv.data(),
                                {.resume = o->resume, .artifacts = o->artifacts});
