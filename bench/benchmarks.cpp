@@ -284,8 +284,8 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
                 {.scene = e.scene, .technique = e.technique, .knobs = e.knobs, .extent = e.extent});
             for (int i = 0; i < suite.warmup; ++i) session->render(false);
             std::vector<Runner::Frame> frames;
-            std::vector<ImageRGBA8> images;  // reshuffled entries: every frame's image
-            double cpu_ms = 0;                // the process's CPU time in the timed frames
+            std::vector<ImageRGBA8> images;            // reshuffled entries: every frame's image
+            double cpu_ms = 0;                         // the process's CPU time in the timed frames
             std::optional<uint64_t> instructions = 0;  // and its instructions, where counted
             const InstructionCounter& counter = InstructionCounter::process();
             for (auto _ : state) {

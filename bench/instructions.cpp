@@ -25,9 +25,10 @@ InstructionCounter::InstructionCounter() {
   attr.exclude_hv = 1;
   fd_ = int(syscall(SYS_perf_event_open, &attr, 0, -1, -1, 0));
   if (fd_ < 0)
-    why_ = fmt::format("perf_event_open(instructions): {} (see /proc/sys/kernel/"
-                       "perf_event_paranoid)",
-                       std::strerror(errno));
+    why_ = fmt::format(
+        "perf_event_open(instructions): {} (see /proc/sys/kernel/"
+        "perf_event_paranoid)",
+        std::strerror(errno));
 }
 
 std::optional<uint64_t> InstructionCounter::read() const {

@@ -12,6 +12,8 @@ packages=(
   libbenchmark-dev libbenchmark-tools libgtest-dev
   libglfw3-dev libimgui-dev xvfb xauth      # the viewer (its panel: Dear ImGui), its test under Xvfb
   python3 python3-matplotlib python3-jinja2   # the report (reports/report.py)
+  python3-scipy python3-yaml python3-sqlalchemy python3-psycopg2   # the history (reports/history.py)
+  postgresql                                 # its PostgreSQL test: a throwaway cluster
   python3-venv python3-pip                   # build/venv: what Debian lacks (FLIP), from PyPI
   chromium                                   # tests open report.html headless
   clang-format flake8                        # scripts/lint.sh: the format and lint checks
@@ -33,15 +35,18 @@ else
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-# What Debian does not package, pinned, in a virtual environment that sees Debian's own Python
-# packages (matplotlib, jinja2): NVlabs' FLIP for the report's perceptual error. `oitbench
-# report` runs this interpreter when it exists.
+# What Debian does not package, pinned (reports/requirements.txt), in a virtual environment that
+# sees Debian's own Python packages (matplotlib, jinja2, SQLAlchemy): NVlabs' FLIP for the
+# report's perceptual error, E-Divisive means for the history's change points. `oitbench report`
+# and `oitbench history` run this interpreter when it exists.
 venv=build/venv
-flip=flip-evaluator==1.7
-if ! "$venv/bin/python3" -c "import flip_evaluator, matplotlib, jinja2" 2>/dev/null; then
-  echo "setup: making $venv with $flip"
+check="import flip_evaluator, matplotlib, jinja2, sqlalchemy, signal_processing_algorithms"
+if ! "$venv/bin/python3" -c "$check" 2>/dev/null ||
+   ! cmp -s reports/requirements.txt "$venv/requirements.txt"; then
+  echo "setup: making $venv from reports/requirements.txt"
   rm -rf "$venv"
   /usr/bin/python3 -m venv --system-site-packages "$venv"
-  "$venv/bin/pip" install -q --disable-pip-version-check "$flip"
-  "$venv/bin/python3" -c "import flip_evaluator, matplotlib, jinja2"
+  "$venv/bin/pip" install -q --disable-pip-version-check -r reports/requirements.txt
+  "$venv/bin/python3" -c "$check"
+  cp reports/requirements.txt "$venv/requirements.txt"
 fi

@@ -40,6 +40,14 @@ add_test(NAME Report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_test.sh $<TARGET
          ${CMAKE_SOURCE_DIR})
 set_tests_properties(Report PROPERTIES TIMEOUT 300 ENVIRONMENT OITBENCH_TEST_OUT=${CMAKE_BINARY_DIR})
 
+# The history: unit tests on fixtures (change points, the CI check, shards) in build/venv, which
+# holds the change-point library; then a real PostgreSQL server against SQLite.
+add_test(NAME History COMMAND ${CMAKE_SOURCE_DIR}/build/venv/bin/python3 -m unittest discover
+         -s ${CMAKE_SOURCE_DIR}/reports/tests/history)
+add_test(NAME HistoryPostgres COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/history_postgres_test.sh
+         $<TARGET_FILE:oitbench> ${CMAKE_SOURCE_DIR})
+set_tests_properties(HistoryPostgres PROPERTIES TIMEOUT 300)
+
 # The viewer under Xvfb: screenshot against render, every technique cycled without a leak.
 add_test(NAME Viewer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.sh $<TARGET_FILE:oitbench-view>
          $<TARGET_FILE:oitbench>)

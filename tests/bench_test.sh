@@ -69,4 +69,33 @@ grep -q "unknown technique 'magic'" "$work/err" || { cat "$work/err"; exit 1; }
 echo '{"groups": [{"scenes": ["quads"], "techniques": ["freepipe"], "extents": ["64x64"], "knobs": [{"k": 2.5}]}]}' >"$work/frac.json"
 if "$exe" bench --suite "$work/frac.json" >/dev/null 2>"$work/err"; then echo "FAIL: a fractional knob ran"; exit 1; fi
 grep -q "knob k=2.5 is not an integer" "$work/err" || { cat "$work/err"; exit 1; }
-echo "bench: JSON, compare.py, honest, doctored and bad-suite cases behave"
+# --shard K/3: three disjoint shares of the suite, which merged hold the unsharded run's entries
+# (the filter picks within each share, so the order is checked by the unit test, on whole
+# shares); a shard's journal never resumes another's.
+f='^quads/.*/160x120/'
+"$exe" bench --suite smoke --benchmark_filter="$f" --list-entries >"$work/all.txt"
+for k in 1 2 3; do
+  "$exe" bench --suite smoke --shard $k/3 --benchmark_filter="$f" --benchmark_out="$work/s$k.json" \
+    --benchmark_out_format=json >/dev/null 2>"$work/log" || { cat "$work/log"; exit 1; }
+done
+"$exe" history merge "$work/s3.json" "$work/s1.json" "$work/s2.json" --out "$work/merged.json" \
+  2>"$work/log" || { cat "$work/log"; exit 1; }
+python3 - "$work/a.json" "$work/merged.json" "$work"/s?.json <<'PY'
+import json, sys
+names = lambda p: [b["run_name"] for b in json.load(open(p))["benchmarks"]]
+whole, merged, parts = names(sys.argv[1]), names(sys.argv[2]), [names(p) for p in sys.argv[3:]]
+assert sorted(merged) == sorted(whole) and len(merged) == len(whole), (merged, whole)
+assert sum(map(len, parts)) == len(whole) and all(parts), [len(p) for p in parts]
+assert not set(parts[0]) & set(parts[1]) and not set(parts[1]) & set(parts[2])
+PY
+python3 - "$work/s1.json" "$work/y.partial.jsonl" <<'PY'  # a journal that shard 1/3 began
+import json, sys
+with open(sys.argv[2], "w") as f:
+    f.write(json.dumps({"context": json.load(open(sys.argv[1]))["context"]}) + "\n")
+PY
+if "$exe" bench --suite smoke --shard 2/3 --benchmark_filter="$f" --benchmark_out="$work/y.json" \
+  --benchmark_out_format=json --resume >/dev/null 2>"$work/err"; then
+  echo "FAIL: shard 2/3 resumed shard 1/3's journal"; exit 1
+fi
+grep -q "oitbench_shard '1/3'" "$work/err" || { cat "$work/err"; exit 1; }
+echo "bench: JSON, compare.py, honest, doctored, bad-suite and shard cases behave"

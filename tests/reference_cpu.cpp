@@ -78,8 +78,8 @@ TEST_P(OrderSensitivityTest, UnsortedBlendingIsVisiblyWrongOnAFifthOfCoveredPixe
       << "the scene's order sensitivity is unsorted blending's error";
   // palette=uniform, the talk's look, hides most of it.
   const std::string scene = GetParam();
-  const std::string uniform = scene + (scene.find(':') == std::string::npos ? ":" : ",") +
-                              "palette=uniform";
+  const std::string uniform =
+      scene + (scene.find(':') == std::string::npos ? ":" : ",") + "palette=uniform";
   const ImageError u = runner().order_sensitivity(uniform, extent);
   EXPECT_LT(u.rms, e.rms);
 }

@@ -25,7 +25,8 @@ summary() {
   python3 - "$1" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
-skip = ("real_time", "cpu_time", "gpu_ms", "technique_ms", "cpu_ms", "fps")
+skip = ("real_time", "cpu_time", "gpu_ms", "technique_ms", "cpu_ms", "fps", "cpu_process_ms",
+        "instructions")
 for b in j["benchmarks"]:
     print(b["name"], sorted((k, v) for k, v in b.items()
                             if not k.startswith("pass_") and k not in skip and

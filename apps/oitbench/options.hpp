@@ -16,5 +16,6 @@ void setup_shadow(CLI::App& app);
 void setup_info(CLI::App& app);
 void setup_bench(CLI::App& app, int& exit_code);  // bench and compare
 void setup_report(CLI::App& app);
+void setup_history(CLI::App& app);  // hands off to reports/history.py
 
 }  // namespace oit::cli

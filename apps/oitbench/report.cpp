@@ -1,5 +1,6 @@
-// oitbench report: hands the results to the Python report (reports/report.py, matplotlib and
-// jinja2 from Debian's python3), which writes report.md, report.html and the charts.
+// oitbench report and history: hand off to Python under reports/ (report.py: report.md,
+// report.html and the charts from results; history.py: the results history and its change
+// points), run by scripts/setup.sh's build/venv when it exists.
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -8,6 +9,8 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "apps/oitbench/options.hpp"
 
@@ -25,6 +28,26 @@ std::string report_script() {
   return OITBENCH_SOURCE_DIR "/reports/report.py";
 }
 
+// Replaces this process with `script` and its arguments under Python: scripts/setup.sh's
+// virtual environment (Debian's interpreter with Debian's packages, and what Debian lacks from
+// PyPI: FLIP, the change-point library), else Debian's interpreter.
+[[noreturn]] void exec_python(const std::string& script, const std::vector<std::string>& rest) {
+  if (!std::filesystem::exists(script))
+    throw std::runtime_error(
+        fmt::format("script {} not found (set OITBENCH_REPORT_SCRIPT)", script));
+  const std::string venv = OITBENCH_SOURCE_DIR "/build/venv/bin/python3";
+  const std::string python = std::filesystem::exists(venv)                 ? venv
+                             : std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3"
+                                                                           : "python3";
+  std::vector<std::string> args{python, script};
+  args.insert(args.end(), rest.begin(), rest.end());
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execvp(argv[0], argv.data());
+  throw std::runtime_error(fmt::format("cannot run {}: {}", python, std::strerror(errno)));
+}
+
 }  // namespace
 
 void setup_report(CLI::App& app) {
@@ -38,24 +61,23 @@ void setup_report(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "folder to write the report into")->required();
   cmd->callback([o] {
-    const std::string script = report_script();
-    if (!std::filesystem::exists(script))
-      throw std::runtime_error(
-          fmt::format("report script {} not found (set OITBENCH_REPORT_SCRIPT)", script));
-    // scripts/setup.sh's virtual environment (Debian's interpreter with Debian's matplotlib and
-    // jinja2, and FLIP from PyPI), else Debian's interpreter (the report says FLIP is missing).
-    const std::string venv = OITBENCH_SOURCE_DIR "/build/venv/bin/python3";
-    const std::string python = std::filesystem::exists(venv)                 ? venv
-                               : std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3"
-                                                                             : "python3";
-    std::vector<std::string> args{python, script};
-    args.insert(args.end(), o->results.begin(), o->results.end());
+    std::vector<std::string> args = o->results;
     args.insert(args.end(), {"--out", o->out});
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execvp(argv[0], argv.data());
-    throw std::runtime_error(fmt::format("cannot run {}: {}", python, std::strerror(errno)));
+    exec_python(report_script(), args);
+  });
+}
+
+void setup_history(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "history",
+      "the results history: add FILE..., import-git PATH..., changes, report --out DIR, "
+      "check BASE NEW, merge SHARD... --out FILE (SQLite out/history.sqlite, or --db URL)");
+  cmd->prefix_command();  // every argument, --help too, is history.py's
+  cmd->set_help_flag();
+  cmd->callback([cmd] {
+    const std::filesystem::path script =
+        std::filesystem::path(report_script()).parent_path() / "history.py";
+    exec_python(script.string(), cmd->remaining());
   });
 }
 

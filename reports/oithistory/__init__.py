@@ -1,0 +1,1 @@
+"""oitbench history: results across revisions (reports/history.py)."""

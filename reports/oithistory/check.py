@@ -1,0 +1,144 @@
+"""Compare a new run's entries with a baseline's, each by its own measured noise.
+
+Each entry's slowdown is the ratio of its median over repetitions, new to base, divided by the
+median ratio of all entries (the machine's speed this run: a machine slower as a whole moves
+nothing). It fails when that exceeds exp(z * s), where s is the entry's noise in log units: the
+larger of what its repetitions show (both runs', as the standard error of a difference of
+medians) and, where the history holds at least MIN_RUNS other runs of the suite on this device,
+the spread of the same statistic over those runs against the same baseline (run-to-run noise,
+which repetitions back to back understate). Only slowdowns fail; errors, drops and memory are
+`oitbench compare`'s, which judges them exactly."""
+import math
+import statistics
+import sys
+
+from . import store
+
+MIN_RUNS = 5
+MAD_SIGMA = 1.4826  # a normal distribution's sigma per median absolute deviation
+
+
+def add_arguments(p):
+    p.add_argument("base", help="baseline results (with repetitions: --benchmark_repetitions)")
+    p.add_argument("new", help="new results of the same suite")
+    p.add_argument("--metric", default="auto",
+                   help="the counter judged: instructions (user-space instructions of every "
+                        "thread per frame, steady to 1e-4 on lavapipe), cpu_process_ms (the "
+                        "process's CPU time per frame, where the machine counts no "
+                        "instructions), real_time (the GPU frame clock: the measure on a GPU, "
+                        "but on lavapipe noisy to 2x); auto (default): instructions where both "
+                        "files have them, else cpu_process_ms")
+    p.add_argument("--z", type=float, default=5.0,
+                   help="how many of an entry's noise units a slowdown must exceed (default 5)")
+    p.add_argument("--min-ratio", type=float, default=1.05,
+                   help="a slowdown below this ratio never fails, however quiet the entry "
+                        "(default 1.05)")
+    p.add_argument("--verbose", action="store_true", help="print every entry, not only the slower")
+
+
+def repetitions(j, metric):
+    """{entry: [value per repetition]} of the entries that ran (no error) and have the metric."""
+    out = {}
+    for b in j["benchmarks"]:
+        if not isinstance(b, dict) or b.get("run_type", "iteration") != "iteration":
+            continue
+        v = b.get(metric)
+        if b.get("error_occurred") or not isinstance(v, (int, float)) or not v > 0:
+            continue
+        out.setdefault(store.entry_name(b), []).append(math.log(v))
+    return out
+
+
+def mad(xs):
+    m = statistics.median(xs)
+    return MAD_SIGMA * statistics.median(abs(x - m) for x in xs)
+
+
+def relative(base, new):
+    """{entry: log ratio of medians, new to base, less the median over entries}."""
+    d = {e: statistics.median(new[e]) - statistics.median(base[e]) for e in new if e in base}
+    if not d:
+        return {}
+    machine = statistics.median(d.values())
+    return {e: x - machine for e, x in d.items()}
+
+
+def history_noise(engine, base_json, base, metric, exclude_digests):
+    """({entry: spread of `relative` over the history's other runs of this suite and device},
+    how many such runs there are)."""
+    import sqlalchemy as sa
+    ctx = base_json["context"]
+    with engine.connect() as c:
+        rows = c.execute(sa.select(store.runs.c.id, store.runs.c.digest).where(
+            store.runs.c.suite == ctx["oitbench_suite"],
+            store.runs.c.device == ctx["oitbench_device"])).all()
+        runs = [r.id for r in rows if r.digest not in exclude_digests]
+        per_run = {}
+        if runs:
+            q = sa.select(store.entries.c.run_id, store.entries.c.name, store.values.c.value).\
+                select_from(store.entries.join(store.values,
+                                               store.values.c.entry_id == store.entries.c.id)).\
+                where(store.entries.c.run_id.in_(runs), store.values.c.metric == metric,
+                      store.entries.c.error.is_(None))
+            for run_id, name, value in c.execute(q):
+                if value > 0:
+                    per_run.setdefault(run_id, {}).setdefault(name, []).append(math.log(value))
+    spreads = {}
+    for values in per_run.values():
+        for e, x in relative(base, values).items():
+            spreads.setdefault(e, []).append(x)
+    return {e: mad(xs) for e, xs in spreads.items() if len(xs) >= MIN_RUNS}, len(per_run)
+
+
+def judge(base, new, hist, z, min_ratio):
+    """[(entry, slowdown, limit, noise source, failed)] for every entry in both runs."""
+    rel = relative(base, new)
+    out = []
+    for e in sorted(rel):
+        nb, nn = len(base[e]), len(new[e])
+        # The standard error of a median is about 1.2533 sigma / sqrt(n).
+        within = (1.2533 * math.sqrt(statistics.mean([mad(base[e]) ** 2, mad(new[e]) ** 2]))
+                  * math.sqrt(1 / nb + 1 / nn)) if nb > 1 and nn > 1 else math.inf
+        s, source = within, "repetitions"
+        if e in hist and hist[e] > s:
+            s, source = hist[e], "history"
+        limit = max(min_ratio, math.exp(z * s))
+        out.append((e, math.exp(rel[e]), limit, source, math.exp(rel[e]) > limit))
+    return out
+
+
+def main(args, engine):
+    import json
+    try:
+        with open(args.base) as f:
+            base_text = f.read()
+        with open(args.new) as f:
+            new_text = f.read()
+    except OSError as e:
+        raise store.HistoryError(str(e)) from e
+    bj, nj = store.parse_results(base_text, args.base), store.parse_results(new_text, args.new)
+    metric = args.metric
+    if metric == "auto":
+        metric = ("instructions" if repetitions(bj, "instructions") and
+                  repetitions(nj, "instructions") else "cpu_process_ms")
+    args.metric = metric
+    base, new = repetitions(bj, metric), repetitions(nj, metric)
+    if not base:
+        raise store.HistoryError(f"{args.base} has no entry with the counter {args.metric}")
+    if not new:
+        raise store.HistoryError(f"{args.new} has no entry with the counter {args.metric}")
+    digests = {store.digest(json.loads(t)) for t in (base_text, new_text)}
+    hist, nruns = history_noise(engine, bj, base, args.metric, digests)
+    rows = judge(base, new, hist, args.z, args.min_ratio)
+    failed = [r for r in rows if r[4]]
+    machine = math.exp(statistics.median(
+        statistics.median(new[e]) - statistics.median(base[e]) for e in new if e in base))
+    for e, ratio, limit, source, bad in rows:
+        if bad or args.verbose:
+            print(f"{'SLOWER' if bad else 'ok':6} {e}: x{ratio:.3f} (limit x{limit:.3f}, noise "
+                  f"from its {source})")
+    print(f"history check ({args.metric}): {len(failed)} of {len(rows)} entries slower than "
+          f"their noise allows; the machine x{machine:.3f} against the baseline; noise from the "
+          f"history's {nruns} other runs where it has {MIN_RUNS} or more of an entry, else "
+          "from the repetitions", file=sys.stderr)
+    return 1 if failed else 0

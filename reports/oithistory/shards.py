@@ -1,0 +1,73 @@
+"""The shards of one run (`oitbench bench --shard K/N`: entry i of the suite runs in shard
+i mod N + 1) merged into one results file, its entries back in the suite's order (where each
+shard ran its whole share: a --benchmark_filter picks within each)."""
+import json
+import os
+
+
+class ShardError(Exception):
+    pass
+
+
+IDENTITY = ("oitbench_suite", "oitbench_device", "oitbench_driver", "oitbench_revision")
+
+
+def read(path):
+    try:
+        with open(path) as f:
+            j = json.load(f)
+    except (OSError, ValueError) as e:
+        raise ShardError(f"cannot read {path}: {e}") from e
+    if not isinstance(j, dict) or not isinstance(j.get("context"), dict) or not isinstance(
+            j.get("benchmarks"), list):
+        raise ShardError(f"{path} is not Google Benchmark JSON")
+    shard = str(j["context"].get("oitbench_shard", ""))
+    k, _, n = shard.partition("/")
+    if not (k.isdigit() and n.isdigit() and 1 <= int(k) <= int(n)):
+        raise ShardError(f"{path} is not one shard of a run (no oitbench_shard K/N in its "
+                         "context)")
+    return int(k), int(n), j
+
+
+def entries(j):
+    """The file's records grouped by entry (repetitions and aggregates together), in order."""
+    groups = {}
+    for b in j["benchmarks"]:
+        groups.setdefault(b.get("run_name") or b.get("name"), []).append(b)
+    return list(groups.values())
+
+
+def merge(paths, out):
+    shards = sorted((read(p) + (p,) for p in paths), key=lambda s: s[0])
+    n = shards[0][1]
+    if sorted(s[0] for s in shards) != list(range(1, n + 1)) or any(s[1] != n for s in shards):
+        raise ShardError("the shards given are not 1 to N of one run: "
+                         + ", ".join(f"{s[3]} ({s[0]}/{s[1]})" for s in shards))
+    first = shards[0][2]["context"]
+    for k, _, j, path in shards[1:]:
+        for key in IDENTITY:
+            if j["context"].get(key) != first.get(key):
+                raise ShardError(f"{path} is from another run: its {key} is "
+                                 f"{j['context'].get(key)!r}, shard 1's {first.get(key)!r}")
+    groups = [entries(j) for _, _, j, _ in shards]
+    merged = []
+    for i in range(max(len(g) for g in groups)):  # entry i*N + k - 1 of the suite is shard k's i-th
+        for g in groups:
+            if i < len(g):
+                merged.extend(g[i])
+    context = dict(first)
+    context.pop("oitbench_shard", None)
+    context["oitbench_shards"] = str(n)
+    complete = all(str(j["context"].get("oitbench_complete", "true")) == "true"
+                   for _, _, j, _ in shards)
+    context["oitbench_complete"] = "true" if complete else "false"
+    if not complete:
+        context["oitbench_entries"] = "; ".join(
+            f"shard {k}: {j['context'].get('oitbench_entries', 'complete')}"
+            for k, _, j, _ in shards)
+    else:
+        context.pop("oitbench_entries", None)
+    with open(out + ".tmp", "w") as f:
+        json.dump({"context": context, "benchmarks": merged}, f, indent=2)
+        f.write("\n")
+    os.replace(out + ".tmp", out)
