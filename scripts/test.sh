@@ -9,14 +9,20 @@ scripts/lint.sh
 scripts/fetch-models.sh
 scripts/build.sh "$preset"
 ctest --preset "$preset"
-# Regression check: the smoke suite against the committed lavapipe baseline; time loosely and
-# relative to the run's median ratio (CI machines are noisy, and slower or faster as a whole),
-# image error, drops and memory strictly.
+# Regression check: the smoke suite, five repetitions, against the committed lavapipe baseline:
+# image error, drops and memory strictly (compare; its frame time only loosely, relative to the
+# run's median ratio); then each entry's work (instructions per frame, where the machine counts
+# them; else the process's CPU time) against its own noise: its repetitions' spread, and the
+# committed baselines' history where it holds five runs or more (history check).
 mkdir -p build
-build/"$preset"/bin/oitbench bench --suite smoke --benchmark_out=build/smoke.json \
+base=reports/baselines/lavapipe-smoke.json
+oitbench=build/"$preset"/bin/oitbench
+"$oitbench" bench --suite smoke --benchmark_repetitions=5 --benchmark_out=build/smoke.json \
   --benchmark_out_format=json >/dev/null
-build/"$preset"/bin/oitbench compare reports/baselines/lavapipe-smoke.json build/smoke.json \
-  --time-ratio 4 --time-floor-ms 5 --relative
+"$oitbench" compare "$base" build/smoke.json --time-ratio 4 --time-floor-ms 5 --relative
+rm -f build/history.sqlite
+"$oitbench" history --db build/history.sqlite import-git "$base"
+"$oitbench" history --db build/history.sqlite check "$base" build/smoke.json
 cmake --preset asan >/dev/null
 cmake --build --preset asan --target oitbench_scene_tests
 ctest --preset asan -L scenes

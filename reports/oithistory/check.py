@@ -141,4 +141,8 @@ def main(args, engine):
           f"their noise allows; the machine x{machine:.3f} against the baseline; noise from the "
           f"history's {nruns} other runs where it has {MIN_RUNS} or more of an entry, else "
           "from the repetitions", file=sys.stderr)
+    if rows:
+        e, ratio, limit, _, _ = max(rows, key=lambda r: math.log(r[1]) / math.log(r[2]))
+        print(f"history check: closest to its limit: {e} x{ratio:.4f} of x{limit:.4f}",
+              file=sys.stderr)
     return 1 if failed else 0
