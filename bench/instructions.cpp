@@ -7,15 +7,31 @@
 
 #include <cerrno>
 #include <cstring>
+#include <memory>
 
 namespace oit {
 
-InstructionCounter& InstructionCounter::process() {
-  static InstructionCounter counter;
+namespace {
+std::unique_ptr<InstructionCounter>& the_counter() {
+  static std::unique_ptr<InstructionCounter> counter;
   return counter;
 }
+}  // namespace
 
-InstructionCounter::InstructionCounter() {
+void InstructionCounter::open() {
+  if (!the_counter()) the_counter().reset(new InstructionCounter(true));
+}
+
+InstructionCounter& InstructionCounter::process() {
+  if (!the_counter()) the_counter().reset(new InstructionCounter(false));
+  return *the_counter();
+}
+
+InstructionCounter::InstructionCounter(bool open) {
+  if (!open) {
+    why_ = "not counted (bench --instructions counts them)";
+    return;
+  }
   perf_event_attr attr{};
   attr.size = sizeof(attr);
   attr.type = PERF_TYPE_HARDWARE;

@@ -13,13 +13,17 @@ namespace oit {
 
 class InstructionCounter {
  public:
-  // The process's counter, opened on the first call (from the main thread, before the Gpu).
+  // Opens the process's counter (from the main thread, before the Gpu). Counting is asked for
+  // (bench --instructions), not always on: the kernel then saves and restores the counter at
+  // every switch of every thread, which slows lavapipe's short frames measurably.
+  static void open();
+  // The process's counter: open()'s, else one that counts nothing and says why.
   static InstructionCounter& process();
   std::optional<uint64_t> read() const;  // user-space instructions so far; none if unavailable
   const std::string& unavailable() const { return why_; }  // empty when it counts
 
  private:
-  InstructionCounter();
+  explicit InstructionCounter(bool open);
   int fd_ = -1;
   std::string why_;
 };

@@ -6,9 +6,11 @@ and the gallery come from `oitbench bench --artifacts`, found beside each result
 import argparse
 import os
 import sys
+import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
+from oithistory.shards import ShardError, join  # noqa: E402
 from oitreport.data import ResultsError, load  # noqa: E402
 from oitreport.report import write_report  # noqa: E402
 
@@ -18,11 +20,12 @@ def main(argv=None):
     ap.add_argument("results", nargs="+", help="results JSON from `oitbench bench --benchmark_out`")
     ap.add_argument("--out", required=True, help="folder to write the report into")
     args = ap.parse_args(argv)
-    try:
-        runs = [load(p) for p in args.results]
-    except ResultsError as e:
-        print(f"oitbench report: error: {e}", file=sys.stderr)
-        return 1
+    with tempfile.TemporaryDirectory() as tmp:
+        try:  # the shards of one run (bench --shard K/N) are read as that one run
+            runs = [load(p) for p in join(args.results, tmp)]
+        except (ResultsError, ShardError) as e:
+            print(f"oitbench report: error: {e}", file=sys.stderr)
+            return 1
     write_report(runs, args.out)
     print(f"report: {os.path.join(args.out, 'report.html')} and report.md", file=sys.stderr)
     return 0

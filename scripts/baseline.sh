@@ -9,7 +9,8 @@ if [ -n "$(git status --porcelain --untracked-files=no)" ]; then
   exit 1
 fi
 scripts/build.sh release >/dev/null
-# Five repetitions: the CI check (oitbench history check) judges each entry by their spread.
-build/release/bin/oitbench bench --suite smoke --benchmark_repetitions=5 \
+# Five repetitions and the instructions of each frame: what the CI check (oitbench history
+# check) judges each entry by.
+build/release/bin/oitbench bench --suite smoke --benchmark_repetitions=5 --instructions \
   --benchmark_out=reports/baselines/lavapipe-smoke.json --benchmark_out_format=json >/dev/null
 echo "baseline: wrote reports/baselines/lavapipe-smoke.json ($(build/release/bin/oitbench --version))"

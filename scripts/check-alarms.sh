@@ -36,7 +36,7 @@ fi
 alarms=0
 for i in $(seq 1 "$n"); do
   r="$out/smoke-$i.json"
-  "$exe" bench --suite smoke --benchmark_repetitions=5 --benchmark_out="$r" \
+  "$exe" bench --suite smoke --benchmark_repetitions=5 --instructions --benchmark_out="$r" \
     --benchmark_out_format=json >/dev/null 2>"$out/bench-$i.log"
   if "$exe" history --db "$out/none.sqlite" check "$base" "$r" --metric "$metric" --verbose \
       >"$out/check-$i.txt" 2>"$out/check-$i.log"; then verdict=clean; else

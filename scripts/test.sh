@@ -17,7 +17,8 @@ ctest --preset "$preset"
 mkdir -p build
 base=reports/baselines/lavapipe-smoke.json
 oitbench=build/"$preset"/bin/oitbench
-"$oitbench" bench --suite smoke --benchmark_repetitions=5 --benchmark_out=build/smoke.json \
+"$oitbench" bench --suite smoke --benchmark_repetitions=5 --instructions \
+  --benchmark_out=build/smoke.json \
   --benchmark_out_format=json >/dev/null
 "$oitbench" compare "$base" build/smoke.json --time-ratio 4 --time-floor-ms 5 --relative
 rm -f build/history.sqlite

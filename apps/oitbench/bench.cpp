@@ -15,7 +15,7 @@ struct BenchOptions {
   DeviceOptions device;
   std::string suite = "smoke";
   std::string artifacts, shard;
-  bool list = false, resume = false;
+  bool list = false, resume = false, instructions = false;
 };
 
 struct CompareOptions {
@@ -34,6 +34,10 @@ void setup_bench(CLI::App& app, int& exit_code) {
          fmt::format("suite name ({}) or path to a suite .json", fmt::join(suite_names(), ", ")))
       ->capture_default_str();
   cmd->add_flag("--list-entries", o->list, "print the suite's entries and exit");
+  cmd->add_flag("--instructions", o->instructions,
+                "count the user-space instructions of every thread per frame (the CPU's "
+                "performance counter): lavapipe's work, steady where its time is not, for the "
+                "CI check; it slows lavapipe's frames a little, so timing runs leave it off");
   cmd->add_option("--shard", o->shard,
                   "K/N: run shard K of N, the suite's entries i with i mod N = K-1, so N "
                   "machines share a suite (oitbench history merge joins their results)");
@@ -65,7 +69,7 @@ void setup_bench(CLI::App& app, int& exit_code) {
     std::vector<char*> argv{const_cast<char*>("oitbench bench")};
     for (std::string& a : extras) argv.push_back(a.data());
     argv.push_back(nullptr);
-    InstructionCounter::process();  // before the device: its threads inherit the counter
+    if (o->instructions) InstructionCounter::open();  // before the device: its threads inherit it
     Gpu gpu(o->device.gpu());
     exit_code = run_benchmarks(gpu, suite, int(argv.size() - 1), argv.data(),
                                {.resume = o->resume, .artifacts = o->artifacts});

@@ -71,3 +71,29 @@ def merge(paths, out):
         json.dump({"context": context, "benchmarks": merged}, f, indent=2)
         f.write("\n")
     os.replace(out + ".tmp", out)
+
+
+def join(paths, tmpdir):
+    """`paths` with the shards of each run (same suite, device, driver and revision) replaced by
+    one merged file in `tmpdir`, where the first of them stood; other files as they are."""
+    groups, out = {}, []
+    for p in paths:
+        try:
+            with open(p) as f:
+                ctx = json.load(f).get("context", {})
+        except (OSError, ValueError, AttributeError):
+            ctx = {}  # not ours to judge here: the report says what is wrong with it
+        if not isinstance(ctx, dict) or not ctx.get("oitbench_shard"):
+            out.append(p)
+            continue
+        key = tuple(str(ctx.get(k)) for k in IDENTITY)
+        if key not in groups:
+            groups[key] = []
+            out.append(key)
+        groups[key].append(p)
+    for i, item in enumerate(out):
+        if isinstance(item, tuple):
+            merged = os.path.join(tmpdir, f"merged-{i}-{os.path.basename(groups[item][0])}")
+            merge(groups[item], merged)
+            out[i] = merged
+    return out

@@ -148,6 +148,15 @@ class ShardTest(unittest.TestCase):
             self.assertNotIn("oitbench_shard", merged["context"])
             with self.assertRaises(shards.ShardError):
                 shards.merge(paths[:1], os.path.join(d, "x.json"))
+            # The report reads the shards of a run as one file, beside the files it was given.
+            other = os.path.join(d, "other.json")
+            with open(other, "w") as f:
+                json.dump(run, f)
+            joined = shards.join([other] + paths, d)
+            self.assertEqual(joined[0], other)
+            self.assertEqual(len(joined), 2)
+            with open(joined[1]) as f:
+                self.assertEqual([b["run_name"] for b in json.load(f)["benchmarks"]], names)
 
 
 if __name__ == "__main__":
