@@ -19,6 +19,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(prog="oitbench report", description=__doc__)
     ap.add_argument("results", nargs="+", help="results JSON from `oitbench bench --benchmark_out`")
     ap.add_argument("--out", required=True, help="folder to write the report into")
+    ap.add_argument("--history", help="a history report's folder (oitbench history report "
+                    "--out DIR), linked from the report's top")
     args = ap.parse_args(argv)
     with tempfile.TemporaryDirectory() as tmp:
         try:  # the shards of one run (bench --shard K/N) are read as that one run
@@ -26,7 +28,15 @@ def main(argv=None):
         except (ResultsError, ShardError) as e:
             print(f"oitbench report: error: {e}", file=sys.stderr)
             return 1
-    write_report(runs, args.out)
+    history = None
+    if args.history:
+        page = os.path.join(args.history, "history.html")
+        if not os.path.isfile(page):
+            print(f"oitbench report: error: {page} does not exist (oitbench history report "
+                  f"--out {args.history} writes it)", file=sys.stderr)
+            return 1
+        history = os.path.relpath(page, args.out)
+    write_report(runs, args.out, history=history)
     print(f"report: {os.path.join(args.out, 'report.html')} and report.md", file=sys.stderr)
     return 0
 

@@ -19,7 +19,7 @@ namespace {
 
 struct ReportOptions {
   std::vector<std::string> results;
-  std::string out;
+  std::string out, history;
 };
 
 // OITBENCH_REPORT_SCRIPT overrides the source tree's script (say, for a relocated checkout).
@@ -60,9 +60,13 @@ void setup_report(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "folder to write the report into")->required();
+  cmd->add_option("--history", o->history,
+                  "a history report's folder (oitbench history report --out DIR), linked from "
+                  "the report's top");
   cmd->callback([o] {
     std::vector<std::string> args = o->results;
     args.insert(args.end(), {"--out", o->out});
+    if (!o->history.empty()) args.insert(args.end(), {"--history", o->history});
     exec_python(report_script(), args);
   });
 }

@@ -66,14 +66,17 @@ def build(all_runs, out_dir):
         "shadowing": shadowing.section(all_runs, out_dir),
         "entries": entry_tables(all_runs),
         "devices": devices(all_runs),
+        "history": None,  # a history report's page to link, set by write_report
     }
     return sections
 
 
 def markdown(s):
-    out = ["# oitbench report\n", "## Provenance\n",
-           "The results files this report is made from, one row each.\n",
-           s["provenance"].markdown()]
+    out = ["# oitbench report\n"]
+    if s.get("history"):
+        out.append(f"The results over time: [the history report]({s['history']}).\n")
+    out += ["## Provenance\n", "The results files this report is made from, one row each.\n",
+            s["provenance"].markdown()]
     out += [n + "\n" for n in s["provenance_notes"]]
     out += ["## Scenes\n", tables.SCENES_INTRO + "\n", s["scenes"].markdown(),
             s["scenes"].note + "\n"]
@@ -161,9 +164,11 @@ def write(path, text):
     os.replace(path + ".tmp", path)
 
 
-def write_report(runs, out_dir):
+def write_report(runs, out_dir, history=None):
+    """`history`: a history report's page, relative to out_dir, to link from the top."""
     os.makedirs(out_dir, exist_ok=True)
     s = build(runs, out_dir)
+    s["history"] = history
     write(os.path.join(out_dir, "report.md"), markdown(s))
     write(os.path.join(out_dir, "report.html"), render_html(s))
     return s

@@ -151,6 +151,17 @@ def write_artifacts(results_path):
 
 
 class WholeReportTest(unittest.TestCase):
+    def test_links_the_history_report_when_given(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "report")
+            write_report([data.load(fixture("talk_b.json"))], out, history="../h/history.html")
+            self.assertIn("[the history report](../h/history.html)",
+                          read(os.path.join(out, "report.md")))
+            self.assertIn('<a href="../h/history.html">the history report</a>',
+                          read(os.path.join(out, "report.html")))
+            write_report([data.load(fixture("talk_b.json"))], out)
+            self.assertNotIn("history report", read(os.path.join(out, "report.md")))
+
     def test_writes_markdown_html_and_every_chart(self):
         with tempfile.TemporaryDirectory() as d:
             talk = os.path.join(d, "talk.json")
