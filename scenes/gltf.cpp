@@ -42,11 +42,12 @@ View accessor_view(const Context& c, int index, int type, std::initializer_list<
   if (std::find(components.begin(), components.end(), a.componentType) == components.end())
     c.fail(fmt::format("accessor {} has an unsupported component type {}", index, a.componentType));
   if (a.sparse.isSparse) c.fail(fmt::format("accessor {} is sparse (not supported)", index));
-  if (a.count > kMaxElements)
-    c.fail(fmt::format("accessor {} has an absurd count {}", index, a.count));
   if (a.bufferView < 0 || size_t(a.bufferView) >= m.bufferViews.size())
     c.fail(fmt::format("accessor {} has no buffer view", index));
   const tinygltf::BufferView& v = m.bufferViews[a.bufferView];
+  if (a.count > kMaxElements)
+    c.fail(fmt::format("accessor {} has an absurd count {} (its buffer view {} holds {} bytes)",
+                       index, a.count, a.bufferView, v.byteLength));
   if (v.buffer < 0 || size_t(v.buffer) >= m.buffers.size())
     c.fail(fmt::format("buffer view {} has no buffer", a.bufferView));
   const tinygltf::Buffer& b = m.buffers[v.buffer];
@@ -105,10 +106,11 @@ struct Loader {
     uint64_t sum = 0;
     if (n.mesh >= 0 && size_t(n.mesh) < c.model.meshes.size())
       for (const tinygltf::Primitive& p : c.model.meshes[n.mesh].primitives) {
-        const auto pos = p.attributes.find("POSITION");
-        const int a = p.indices >= 0 ? p.indices : pos != p.attributes.end() ? pos->second : -1;
-        if (a >= 0 && size_t(a) < c.model.accessors.size())
-          sum += uint64_t(c.model.accessors[a].count) / 3;
+        // Checked as primitive() will: an accessor past its buffer is named for that, not
+        // taken at its word as a count past the budget.
+        const View v =
+            p.indices >= 0 ? indices_of(p) : positions_of(p, c.model.meshes[n.mesh].name);
+        sum += uint64_t(v.count) / 3;
       }
     for (int child : n.children)
       sum = std::min(sum + claimed_triangles(child, level + 1), kTriangleBudget + 1);
@@ -151,14 +153,24 @@ struct Loader {
     return uint32_t(material_of[index]);
   }
 
+  View positions_of(const tinygltf::Primitive& p, const std::string& name) {
+    const auto pos = p.attributes.find("POSITION");
+    if (pos == p.attributes.end()) c.fail(fmt::format("mesh '{}' has no POSITION", name));
+    return accessor_view(c, pos->second, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT});
+  }
+
+  View indices_of(const tinygltf::Primitive& p) {
+    return accessor_view(
+        c, p.indices, TINYGLTF_TYPE_SCALAR,
+        {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+         TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT});
+  }
+
   void primitive(const tinygltf::Primitive& p, const Mat4& world, const std::string& name) {
     if (p.mode != TINYGLTF_MODE_TRIANGLES && p.mode != -1)
       c.fail(fmt::format("mesh '{}' has primitive mode {}; only triangles are supported", name,
                          p.mode));
-    const auto pos = p.attributes.find("POSITION");
-    if (pos == p.attributes.end()) c.fail(fmt::format("mesh '{}' has no POSITION", name));
-    const View positions =
-        accessor_view(c, pos->second, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT});
+    const View positions = positions_of(p, name);
     Mesh mesh{.name = name, .material = material(p.material)};
     mesh.vertices.resize(positions.count);
     for (size_t i = 0; i < positions.count; ++i) {
@@ -169,10 +181,7 @@ struct Loader {
       mesh.vertices[i].position = {v[0], v[1], v[2]};
     }
     if (p.indices >= 0) {
-      const View idx = accessor_view(
-          c, p.indices, TINYGLTF_TYPE_SCALAR,
-          {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-           TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT});
+      const View idx = indices_of(p);
       const int type = c.model.accessors[p.indices].componentType;
       for (size_t i = 0; i < idx.count; ++i) {
         const unsigned char* e = idx.data + i * idx.stride;

@@ -199,7 +199,7 @@ Mesh read_ply_mesh(const std::filesystem::path& path) {
       }
       if (xi < 0 || yi < 0 || zi < 0) fail("vertex element lacks x, y or z");
       mesh.vertices.resize(e.count);
-      double v[3];
+      double v[3] = {0, 0, 0};
       for (uint64_t k = 0; k < e.count; ++k) {
         for (int i = 0; i < int(e.properties.size()); ++i) {
           const Property& p = e.properties[i];
@@ -237,6 +237,9 @@ Mesh read_ply_mesh(const std::filesystem::path& path) {
             if (!indices) continue;
             if (!(idx >= 0 && idx < double(mesh.vertices.size())))
               fail(fmt::format("face {} uses vertex {} of {}", k, idx, mesh.vertices.size()));
+            // An ASCII file can spell any number; an index that is not whole is not one.
+            if (idx != std::floor(idx))
+              fail(fmt::format("face {} has vertex index {}, not a whole number", k, idx));
             poly.push_back(uint32_t(idx));
           }
           if (!indices) continue;

@@ -52,6 +52,11 @@ Knobs parse_knobs(const std::string& owner, const std::vector<Knob>& known,
     if (k == known.end()) {
       resolve_knobs(owner, known, {{name, 0}});  // throws, naming the knobs it has
     }
+    // Twice is a mistake to say, not a choice to make silently (the last would win).
+    if (knobs.count(name))
+      throw std::invalid_argument(
+          fmt::format("--knob {} is given twice ({}={} and {}): give it once", name, name,
+                      k->text(knobs.at(name)), p));
     knobs[name] = k->parse(p.substr(eq + 1), owner);
   }
   return knobs;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -166,26 +167,45 @@ TEST(CliTest, BadInputExitsNonZeroWithAMessage) {
       {"shadow --animate 400", "--animate"},
       {"frobnicate", "subcommand"},
       {"", "subcommand"},
+      {"render --knob nodes_per_pixel=4 --knob nodes_per_pixel=8",
+       "--knob nodes_per_pixel is given twice (nodes_per_pixel=4 and nodes_per_pixel=8)"},
+      {"render --width abc", "--width"},
+      {"render --no-such-option", "--no-such-option"},
+      {"bench --shard 0/3", "--shard '0/3' is not K/N"},
+      {"history", "required: command"},
+      {"history frobnicate", "invalid choice: 'frobnicate'"},
   };
+  // Every bad argument, CLI11's range and type checks included, is said as all bad input is:
+  // one "oitbench: error:" line and exit 1.
   for (const Case& c : cases) {
     const Output o = run(c.args);
-    EXPECT_NE(o.status, 0) << c.args;
+    EXPECT_EQ(o.status, 1) << c.args;
+    EXPECT_NE(o.text.find("oitbench: error: "), std::string::npos) << c.args << ": " << o.text;
     EXPECT_NE(o.text.find(c.message), std::string::npos) << c.args << " printed: " << o.text;
     EXPECT_EQ(o.text.find("terminate called"), std::string::npos) << c.args;
   }
 }
 
-TEST(CliTest, EveryBadSceneFileExitsNonZeroNamingTheFile) {
+// Each bad file says what is wrong with it: bad-expected.json holds, for every file of bad/, the
+// words its message must contain after the file's path.
+TEST(CliTest, EveryBadSceneFileExitsNonZeroSayingWhatIsWrong) {
+  const std::filesystem::path data(OITBENCH_TEST_DATA);
+  std::ifstream in(data / "bad-expected.json");
+  ASSERT_TRUE(in) << "bad-expected.json";
+  const nlohmann::json expected = nlohmann::json::parse(in);
   int files = 0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(std::filesystem::path(OITBENCH_TEST_DATA) / "bad")) {
+  for (const auto& entry : std::filesystem::directory_iterator(data / "bad")) {
     ++files;
+    const std::string name = entry.path().filename().string();
+    ASSERT_TRUE(expected.contains(name)) << name << " has no expected message";
     const Output o = run("info --scene " + entry.path().string());
     EXPECT_EQ(o.status, 1) << entry.path();
-    EXPECT_NE(o.text.find("oitbench: error: " + entry.path().string() + ": "), std::string::npos)
-        << o.text;
+    EXPECT_NE(o.text.find("oitbench: error: " + entry.path().string() + ": " +
+                          expected[name].get<std::string>()),
+              std::string::npos)
+        << name << " printed: " << o.text;
   }
-  EXPECT_GE(files, 15);
+  EXPECT_EQ(size_t(files), expected.size()) << "bad-expected.json names a file bad/ lacks";
 }
 
 }  // namespace

@@ -21,7 +21,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version reach here as CLI11's "errors" of exit code 0: it prints them. Every
+    // other bad argument is said as all bad input is: one line, exit 1.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "oitbench: error: " << e.what() << " (see --help)\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "oitbench: error: " << e.what() << "\n";
     return 1;

@@ -127,6 +127,10 @@ def main(args, engine):
         raise store.HistoryError(f"{args.base} has no entry with the counter {args.metric}")
     if not new:
         raise store.HistoryError(f"{args.new} has no entry with the counter {args.metric}")
+    for path, reps in ((args.base, base), (args.new, new)):
+        if max(len(v) for v in reps.values()) < 2:
+            raise store.HistoryError(f"{path} has one repetition per entry: the check needs "
+                                     "their spread (bench --benchmark_repetitions=5)")
     digests = {store.digest(json.loads(t)) for t in (base_text, new_text)}
     hist, nruns = history_noise(engine, bj, base, args.metric, digests)
     rows = judge(base, new, hist, args.z, args.min_ratio)
