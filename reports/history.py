@@ -17,7 +17,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 from oithistory import changes, check, page, shards, store  # noqa: E402
-from oithistory.gitlog import versions  # noqa: E402
+from oithistory.gitlog import commit_date, versions  # noqa: E402
 
 
 def cmd_add(args, db):
@@ -39,10 +39,10 @@ def cmd_import_git(args, db):
             seen += 1
             try:
                 rev = store.json_revision(text).removesuffix("-dirty")
-                date = store.git_commit_date(os.path.join(top, rel), rev) if rev else None
+                date = commit_date(top, rev) if rev else None
                 # A revision git does not know (a rewritten history): placed at the commit
                 # that holds the file, which is later than the one it names.
-                date = date or store.git_commit_date(os.path.join(top, rel), commit)
+                date = date or commit_date(top, commit)
                 added += store.add_results(db, text, f"git:{commit}:{rel}", date) is not None
             except store.HistoryError as e:
                 print(f"history: skipped {commit[:12]}:{rel}: {e}", file=sys.stderr)

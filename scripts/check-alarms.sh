@@ -26,12 +26,13 @@ base=reports/baselines/lavapipe-smoke.json
 neighbour=""
 if [ "$busy" = 1 ]; then  # a clean build of the project beside the runs, again and again
   cmake -S . -B build/busy -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-  (while true; do
-     cmake --build build/busy --target clean >/dev/null 2>&1
-     cmake --build build/busy >/dev/null 2>&1
-   done) &
+  # Its own process group (setsid), so that stopping it stops its compilers and not this script.
+  setsid bash -c 'while true; do
+      cmake --build build/busy --target clean >/dev/null 2>&1
+      cmake --build build/busy >/dev/null 2>&1
+    done' &
   neighbour=$!
-  trap 'kill -- -$(ps -o pgid= $neighbour | tr -d " ") 2>/dev/null || kill $neighbour' EXIT
+  trap 'kill -- -$neighbour 2>/dev/null' EXIT
 fi
 alarms=0
 for i in $(seq 1 "$n"); do

@@ -21,9 +21,11 @@ oitbench=build/"$preset"/bin/oitbench
   --benchmark_out=build/smoke.json \
   --benchmark_out_format=json >/dev/null
 "$oitbench" compare "$base" build/smoke.json --time-ratio 4 --time-floor-ms 5 --relative
-rm -f build/history.sqlite
-"$oitbench" history --db build/history.sqlite import-git "$base"
-"$oitbench" history --db build/history.sqlite check "$base" build/smoke.json
+if [ "$preset" = release ]; then  # the baseline's instructions are a release build's
+  rm -f build/history.sqlite
+  "$oitbench" history --db build/history.sqlite import-git "$base"
+  "$oitbench" history --db build/history.sqlite check "$base" build/smoke.json
+fi
 cmake --preset asan >/dev/null
 cmake --build --preset asan --target oitbench_scene_tests
 ctest --preset asan -L scenes

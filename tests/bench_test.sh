@@ -73,7 +73,6 @@ grep -q "knob k=2.5 is not an integer" "$work/err" || { cat "$work/err"; exit 1;
 # (the filter picks within each share, so the order is checked by the unit test, on whole
 # shares); a shard's journal never resumes another's.
 f='^quads/.*/160x120/'
-"$exe" bench --suite smoke --benchmark_filter="$f" --list-entries >"$work/all.txt"
 for k in 1 2 3; do
   "$exe" bench --suite smoke --shard $k/3 --benchmark_filter="$f" --benchmark_out="$work/s$k.json" \
     --benchmark_out_format=json >/dev/null 2>"$work/log" || { cat "$work/log"; exit 1; }

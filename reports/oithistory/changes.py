@@ -29,6 +29,12 @@ PERMUTATIONS = 199
 RENAMES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "renames.json")
 
 
+def device_label(run):
+    """The device a series is of: a build other than Release is a series of its own."""
+    build = run.get("build_type")
+    return run["device"] if build in (None, "Release") else f"{run['device']} ({build} build)"
+
+
 def family(metric):
     return next((f for f, test in FAMILIES.items() if test(metric)), None)
 
@@ -99,7 +105,7 @@ def build_series(engine, renames=None):
         if error is not None:
             continue
         run = run_by_id[run_id]
-        key = (run["suite"], canonical(run["suite"], name, renames), run["device"], metric)
+        key = (run["suite"], canonical(run["suite"], name, renames), device_label(run), metric)
         grouped.setdefault(key, {}).setdefault(run_id, []).append(value)
     out = []
     for key in sorted(grouped):

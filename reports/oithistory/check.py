@@ -64,14 +64,18 @@ def relative(base, new):
 
 
 def history_noise(engine, base_json, base, metric, exclude_digests):
-    """({entry: spread of `relative` over the history's other runs of this suite and device},
-    how many such runs there are)."""
+    """({entry: spread of `relative` over the history's other runs of the base's suite, device,
+    build and revision (the same code, so what they differ by is noise)}, how many such runs
+    there are)."""
     import sqlalchemy as sa
     ctx = base_json["context"]
+    commit = str(ctx.get("oitbench_revision") or "").removesuffix("-dirty")
     with engine.connect() as c:
         rows = c.execute(sa.select(store.runs.c.id, store.runs.c.digest).where(
             store.runs.c.suite == ctx["oitbench_suite"],
-            store.runs.c.device == ctx["oitbench_device"])).all()
+            store.runs.c.device == ctx["oitbench_device"],
+            store.runs.c.build_type == ctx.get("oitbench_build_type"),
+            store.runs.c.commit == commit)).all()
         runs = [r.id for r in rows if r.digest not in exclude_digests]
         per_run = {}
         if runs:
@@ -117,6 +121,11 @@ def main(args, engine):
     except OSError as e:
         raise store.HistoryError(str(e)) from e
     bj, nj = store.parse_results(base_text, args.base), store.parse_results(new_text, args.new)
+    for key in ("oitbench_suite", "oitbench_device", "oitbench_build_type"):
+        if bj["context"].get(key) != nj["context"].get(key):
+            raise store.HistoryError(
+                f"{args.new} is not comparable with {args.base}: its {key} is "
+                f"{nj['context'].get(key)!r}, the base's {bj['context'].get(key)!r}")
     metric = args.metric
     if metric == "auto":
         metric = ("instructions" if repetitions(bj, "instructions") and
@@ -143,8 +152,8 @@ def main(args, engine):
                   f"from its {source})")
     print(f"history check ({args.metric}): {len(failed)} of {len(rows)} entries slower than "
           f"their noise allows; the machine x{machine:.3f} against the baseline; noise from the "
-          f"history's {nruns} other runs where it has {MIN_RUNS} or more of an entry, else "
-          "from the repetitions", file=sys.stderr)
+          f"history's {nruns} other runs of the base's revision where it has {MIN_RUNS} or more "
+          "of an entry, else from the repetitions", file=sys.stderr)
     if rows:
         e, ratio, limit, _, _ = max(rows, key=lambda r: math.log(r[1]) / math.log(r[2]))
         print(f"history check: closest to its limit: {e} x{ratio:.4f} of x{limit:.4f}",

@@ -6,7 +6,11 @@ import subprocess
 
 
 def git(cwd, *args):
-    r = subprocess.run(["git", *args], cwd=cwd, capture_output=True, text=True)
+    """git's output, or None where it fails (not a repository, no such revision or folder)."""
+    try:
+        r = subprocess.run(["git", *args], cwd=cwd, capture_output=True, text=True)
+    except OSError:
+        return None
     return r.stdout if r.returncode == 0 else None
 
 
@@ -18,8 +22,9 @@ def commit_date(cwd, commit):
 
 
 def versions(path):
-    """[(commit, text)] of every committed version of `path`, oldest first (renames followed).
-    Raises ValueError when the path is not in a git repository's history."""
+    """(the repository's top folder, [(commit, path in that commit, text)] of every committed
+    version of `path`, oldest first, renames followed). Raises ValueError when the path is not
+    in a git repository's history."""
     where = os.path.dirname(os.path.abspath(path)) or "."
     top = git(where, "rev-parse", "--show-toplevel")
     if not top:

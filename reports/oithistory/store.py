@@ -9,6 +9,8 @@ import os
 
 import sqlalchemy as sa
 
+from oitreport.data import parse_date
+
 SCHEMA = "oitbench-history 1"
 
 meta = sa.MetaData()
@@ -21,6 +23,7 @@ runs = sa.Table(
     sa.Column("suite", sa.String(200), nullable=False),
     sa.Column("device", sa.String(200), nullable=False),
     sa.Column("driver", sa.String(200)),
+    sa.Column("build_type", sa.String(40)),  # oitbench_build_type: Release, Debug, ...
     # As the file names it ("d62892b1c0de", "d62892b1c0de-dirty"); `commit` without the mark.
     sa.Column("revision", sa.String(80)),
     sa.Column("commit", sa.String(80)),
@@ -82,16 +85,10 @@ def open_db(url):
 
 
 def utc(text):
-    """An ISO 8601 date as UTC text (naive ones read as UTC), or None."""
-    if not isinstance(text, str) or not text.strip():
-        return None
-    try:
-        when = datetime.datetime.fromisoformat(text.strip())
-    except ValueError:
-        return None
-    if when.tzinfo is None:
-        when = when.replace(tzinfo=datetime.timezone.utc)
-    return when.astimezone(datetime.timezone.utc).isoformat(timespec="seconds")
+    """An ISO 8601 date as UTC text (naive ones read as UTC, as the report reads them), or
+    None."""
+    when = parse_date(text)
+    return when.astimezone(datetime.timezone.utc).isoformat(timespec="seconds") if when else None
 
 
 def parse_results(text, where):
@@ -129,35 +126,42 @@ def add_results(engine, text, source, commit_date=None):
     file is already there. `commit_date` orders it; else the file's own run date does."""
     j = parse_results(text, source)
     key = digest(j)
+    try:
+        with engine.begin() as conn:
+            if conn.execute(sa.select(runs.c.id).where(runs.c.digest == key)).first():
+                return None
+            return insert_run(conn, key, j, source, commit_date)
+    except sa.exc.IntegrityError:  # another machine added the same file just now
+        return None
+
+
+def insert_run(conn, key, j, source, commit_date):
     c = j["context"]
     revision = str(c.get("oitbench_revision") or "") or None
     dirty = bool(revision and revision.endswith("-dirty"))
     reps = [b for b in j["benchmarks"] if isinstance(b, dict) and
             b.get("run_type", "iteration") == "iteration"]
-    with engine.begin() as conn:
-        if conn.execute(sa.select(runs.c.id).where(runs.c.digest == key)).first():
-            return None
-        run_id = conn.execute(runs.insert().values(
-            digest=key, suite=str(c["oitbench_suite"]), device=str(c["oitbench_device"]),
-            driver=c.get("oitbench_driver"), revision=revision,
-            commit=revision[:-len("-dirty")] if dirty else revision, dirty=dirty,
-            commit_date=utc(commit_date) or utc(c.get("date")), run_date=utc(c.get("date")),
-            shard=c.get("oitbench_shard") or None,
-            complete=str(c.get("oitbench_complete", "true")).lower() not in ("false", "0"),
-            repetitions=max([int(b.get("repetitions", 1)) for b in reps] or [0]),
-            source=source)).inserted_primary_key[0]
-        rows = []
-        for b in reps:
-            e = conn.execute(entries.insert().values(
-                run_id=run_id, name=entry_name(b), repetition=int(b.get("repetition_index", 0)),
-                error=b.get("error_message") if b.get("error_occurred") else None))
-            entry_id = e.inserted_primary_key[0]
-            for k, v in b.items():
-                if (k not in NOT_METRICS and isinstance(v, (int, float)) and
-                        not isinstance(v, bool) and v == v):
-                    rows.append({"entry_id": entry_id, "metric": k, "value": float(v)})
-        if rows:
-            conn.execute(values.insert(), rows)
+    run_id = conn.execute(runs.insert().values(
+        digest=key, suite=str(c["oitbench_suite"]), device=str(c["oitbench_device"]),
+        driver=c.get("oitbench_driver"), build_type=c.get("oitbench_build_type"),
+        revision=revision, commit=revision.removesuffix("-dirty") if revision else None,
+        dirty=dirty, commit_date=utc(commit_date) or utc(c.get("date")),
+        run_date=utc(c.get("date")), shard=c.get("oitbench_shard") or None,
+        complete=str(c.get("oitbench_complete", "true")).lower() not in ("false", "0", "no"),
+        repetitions=max([int(b.get("repetitions", 1)) for b in reps] or [0]),
+        source=source)).inserted_primary_key[0]
+    rows = []
+    for b in reps:
+        e = conn.execute(entries.insert().values(
+            run_id=run_id, name=entry_name(b), repetition=int(b.get("repetition_index", 0)),
+            error=b.get("error_message") if b.get("error_occurred") else None))
+        entry_id = e.inserted_primary_key[0]
+        for k, v in b.items():
+            if (k not in NOT_METRICS and isinstance(v, (int, float)) and
+                    not isinstance(v, bool) and v == v):
+                rows.append({"entry_id": entry_id, "metric": k, "value": float(v)})
+    if rows:
+        conn.execute(values.insert(), rows)
     return run_id
 
 
@@ -189,7 +193,7 @@ def git_commit_date(path, revision):
 def load_runs(engine):
     with engine.connect() as c:
         return [dict(r._mapping) for r in c.execute(sa.select(runs).order_by(
-            runs.c.commit_date, runs.c.run_date, runs.c.id))]
+            runs.c.commit_date.nullsfirst(), runs.c.run_date.nullsfirst(), runs.c.id))]
 
 
 def load_points(engine, metrics=None):

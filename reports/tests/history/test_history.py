@@ -18,8 +18,11 @@ SEED_STEP, SEED_NOISE = 1306, 2011
 
 
 def fill(db, runs):
-    for k, j in enumerate(runs):
-        store.add_results(db, json.dumps(j), f"fixture:{k}")
+    """Adds the runs in a shuffled order: the series must order them by commit, not by arrival."""
+    order = list(range(len(runs)))
+    fixture.random.Random(len(runs)).shuffle(order)
+    for k in order:
+        store.add_results(db, json.dumps(runs[k]), f"fixture:{k}")
 
 
 class HistoryTest(unittest.TestCase):
@@ -124,6 +127,39 @@ class CheckTest(unittest.TestCase):
         self.assertEqual([e for e, bad in verdict.items() if bad], [fixture.ENTRIES[2]])
         _, clean = self.runs(7)
         self.assertFalse(any(bad for *_, bad in check.judge(base, clean, {}, 5.0, 1.05)))
+
+
+class HistoryNoiseTest(unittest.TestCase):
+    """Where the history holds five runs or more of the base's revision, their spread is the
+    entry's noise: frame time's here, wide enough that only a large slowdown fails."""
+
+    def test_the_history_of_the_base_revision_sets_the_limit(self):
+        with tempfile.TemporaryDirectory() as d:
+            db = store.open_db(os.path.join(d, "h.sqlite"))
+            rng = fixture.random.Random(77)
+            level = {e: 1.0 + 3.0 * i for i, e in enumerate(fixture.ENTRIES)}
+            same = [fixture.results("rb", level, rng) for _ in range(7)]
+            for k, j in enumerate(same):
+                j["context"]["date"] = f"2026-12-0{k + 1}T12:00:00+00:00"
+            fill(db, same[1:])
+            base = check.repetitions(same[0], "real_time")
+            hist, n = check.history_noise(db, same[0], base, "real_time", set())
+            self.assertEqual(n, 6)
+            self.assertEqual(set(hist), set(fixture.ENTRIES))
+            slow = fixture.ENTRIES[3]
+            new = check.repetitions(fixture.results("rn", level, rng, step=(slow, 3.0)),
+                                    "real_time")
+            rows = check.judge(base, new, hist, 5.0, 1.05)
+            self.assertEqual([e for e, *_, bad in rows if bad], [slow])
+            # The larger of the two noises decides; run to run, frame time varies more than
+            # repetitions back to back show, for most entries.
+            self.assertGreaterEqual(sum(source == "history" for _, _, _, source, _ in rows), 3)
+            self.assertTrue(all(limit > 1.2 for _, _, limit, _, _ in rows))
+            # Runs of another revision are other code: not noise.
+            other = fixture.results("rx", level, rng)
+            store.add_results(db, json.dumps(other), "other")
+            self.assertEqual(check.history_noise(db, same[0], base, "real_time", set())[1], 6)
+            db.dispose()
 
 
 class ShardTest(unittest.TestCase):
