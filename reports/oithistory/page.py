@@ -9,6 +9,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from oitreport.data import slug  # noqa: E402
+
 from .changes import FAMILIES, family  # noqa: E402
 
 plt.rcParams.update({"svg.hashsalt": "oitbench", "svg.fonttype": "none", "figure.dpi": 100,
@@ -48,10 +50,6 @@ def change_rows(series):
     return rows
 
 
-def slug(text):
-    return "".join(ch if ch.isalnum() else "-" for ch in text).strip("-").lower()[:150]
-
-
 def trend_chart(group, out_dir):
     """One entry's series (its metrics), a panel per family; returns the chart's file stem."""
     suite, entry, device = group[0].suite, group[0].entry, group[0].device
@@ -78,7 +76,7 @@ def trend_chart(group, out_dir):
     axes[-1, 0].set_xticklabels([point_label(r) + ("*" if r["dirty"] else "") for r in runs],
                                 rotation=70, fontsize=6)
     axes[0, 0].set_title(f"{entry} ({suite}, {device})", fontsize=9)
-    stem = slug(f"{suite}-{device}-{entry}")
+    stem = slug(f"{suite}-{device}-{entry}")[:150]  # file names stay under the usual limits
     os.makedirs(os.path.join(out_dir, "charts"), exist_ok=True)
     for ext in ("png", "svg"):
         path = os.path.join(out_dir, "charts", f"{stem}.{ext}")
