@@ -54,12 +54,15 @@ def mad(xs):
     return MAD_SIGMA * statistics.median(abs(x - m) for x in xs)
 
 
+def log_ratios(base, new):
+    """{entry: log ratio of medians, new to base} of the entries in both."""
+    return {e: statistics.median(new[e]) - statistics.median(base[e]) for e in new if e in base}
+
+
 def relative(base, new):
-    """{entry: log ratio of medians, new to base, less the median over entries}."""
-    d = {e: statistics.median(new[e]) - statistics.median(base[e]) for e in new if e in base}
-    if not d:
-        return {}
-    machine = statistics.median(d.values())
+    """{entry: log ratio of medians, new to base, less the median over entries (the machine)}."""
+    d = log_ratios(base, new)
+    machine = statistics.median(d.values()) if d else 0.0
     return {e: x - machine for e, x in d.items()}
 
 
@@ -144,8 +147,7 @@ def main(args, engine):
     hist, nruns = history_noise(engine, bj, base, args.metric, digests)
     rows = judge(base, new, hist, args.z, args.min_ratio)
     failed = [r for r in rows if r[4]]
-    machine = math.exp(statistics.median(
-        statistics.median(new[e]) - statistics.median(base[e]) for e in new if e in base))
+    machine = math.exp(statistics.median(log_ratios(base, new).values()))
     for e, ratio, limit, source, bad in rows:
         if bad or args.verbose:
             print(f"{'SLOWER' if bad else 'ok':6} {e}: x{ratio:.3f} (limit x{limit:.3f}, noise "
