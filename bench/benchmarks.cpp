@@ -58,7 +58,7 @@ void run_orbit(Runner& runner, const BenchEntry& e, const Suite& suite, benchmar
                               .knobs = e.knobs,
                               .extent = e.extent,
                               .camera = cameras.front()});
-  for (int i = 0; i < suite.warmup; ++i) session->render(false);
+  warm_up(suite.warmup, suite.warmup_ms, [&] { session->render(false); });
   std::vector<Runner::Frame> frames;
   std::vector<ImageRGBA8> images;
   for (auto _ : state) {
@@ -188,6 +188,7 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
       {"oitbench_driver", d.driver},
       {"oitbench_vulkan", d.api_version},
       {"oitbench_build_type", OITBENCH_BUILD_TYPE},
+      {"oitbench_warmup", fmt::format("{} frames, then to {:g} ms", suite.warmup, suite.warmup_ms)},
       {"oitbench_revision", git_revision()},
       // A correctness run: the layers slow it, so the report and the history take no times from it.
       {"oitbench_validation", gpu.validation_enabled() ? "on" : "off"}};
@@ -287,7 +288,7 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
             }
             auto session = runner.open(
                 {.scene = e.scene, .technique = e.technique, .knobs = e.knobs, .extent = e.extent});
-            for (int i = 0; i < suite.warmup; ++i) session->render(false);
+            warm_up(suite.warmup, suite.warmup_ms, [&] { session->render(false); });
             std::vector<Runner::Frame> frames;
             std::vector<ImageRGBA8> images;            // reshuffled entries: every frame's image
             double cpu_ms = 0;                         // the process's CPU time in the timed frames

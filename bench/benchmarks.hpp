@@ -2,6 +2,8 @@
 // frame time from timestamps, with oitbench's measurements as counters.
 #pragma once
 
+#include <chrono>
+
 #include "bench/suite.hpp"
 #include "harness/gpu.hpp"
 
@@ -17,6 +19,18 @@ struct BenchOutput {
   // report's gallery and layers charts draw from.
   std::string artifacts;
 };
+
+// One session's warm-up (Suite::warmup, Suite::warmup_ms): `frames` discarded frames, then more
+// until `ms` of wall time has passed since the first. `render` draws one discarded frame.
+template <class Render>
+void warm_up(int frames, double ms, Render render) {
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < frames; ++i) render();
+  while (
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() <
+      ms)
+    render();
+}
 
 // Registers every entry of the suite and runs them with Google Benchmark, which takes its own
 // flags from argv (--benchmark_filter, --benchmark_repetitions, ...). SIGINT and SIGTERM stop

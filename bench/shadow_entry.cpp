@@ -2,6 +2,7 @@
 
 #include <numbers>
 
+#include "bench/benchmarks.hpp"
 #include "scenes/catalog.hpp"
 #include "shadowing/session.hpp"
 
@@ -20,6 +21,8 @@ void run_shadow_entry(const Gpu& gpu, const BenchEntry& e, const Suite& suite,
     if (animated) session.animate(step * float(++turn));
   };
   for (int i = 0; i < suite.warmup; ++i) next(), session.render(false);
+  // The rest of the warm-up keeps the geometry where it is: the timed frames' turns stay fixed.
+  warm_up(0, suite.warmup_ms, [&] { session.render(false); });
   std::vector<ShadowFrame> frames;
   for (auto _ : state) {
     next();

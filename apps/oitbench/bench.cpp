@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "apps/oitbench/options.hpp"
 #include "bench/benchmarks.hpp"
@@ -16,6 +17,7 @@ struct BenchOptions {
   std::string suite = "smoke";
   std::string artifacts, shard;
   bool list = false, resume = false, instructions = false;
+  std::optional<double> warmup_ms;
 };
 
 struct CompareOptions {
@@ -47,6 +49,11 @@ void setup_bench(CLI::App& app, int& exit_code) {
   cmd->add_flag("--resume", o->resume,
                 "continue an interrupted run from the journal beside --benchmark_out "
                 "(RESULTS.partial.jsonl): entries it holds are kept, the rest run");
+  cmd->add_option("--warmup-ms", o->warmup_ms,
+                  "after the suite's warm-up frames, go on rendering discarded frames until this "
+                  "many ms have passed, so that a GPU idle while the entry was prepared is back "
+                  "at its clocks (default 200 on a GPU, 0 on a CPU device such as lavapipe)")
+      ->check(CLI::Range(0.0, 10000.0));
   add_device_options(*cmd, o->device);
   cmd->allow_extras();  // Google Benchmark's flags
   cmd->footer(
@@ -56,7 +63,7 @@ void setup_bench(CLI::App& app, int& exit_code) {
       ".partial.jsonl) and written when the run ends; Ctrl-C stops after the entry in "
       "flight and writes what finished, marked incomplete; --resume continues.");
   cmd->callback([o, cmd, &exit_code] {
-    const Suite suite =
+    Suite suite =
         o->shard.empty() ? load_suite(o->suite) : shard_suite(load_suite(o->suite), o->shard);
     if (o->list) {
       for (const BenchEntry& e : suite.entries) fmt::print("{}\n", e.name());
@@ -71,6 +78,7 @@ void setup_bench(CLI::App& app, int& exit_code) {
     argv.push_back(nullptr);
     if (o->instructions) InstructionCounter::open();  // before the device: its threads inherit it
     Gpu gpu(o->device.gpu());
+    suite.warmup_ms = o->warmup_ms.value_or(gpu.info().type == "cpu" ? 0.0 : 200.0);
     exit_code = run_benchmarks(gpu, suite, int(argv.size() - 1), argv.data(),
                                {.resume = o->resume, .artifacts = o->artifacts});
     gpu.check_validation();
