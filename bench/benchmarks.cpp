@@ -32,12 +32,6 @@
 namespace oit {
 namespace {
 
-std::string counter_name(std::string s) {
-  for (char& c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return s;
-}
-
 void set_counters(benchmark::State& state, const Result& r);
 
 // A slow camera path: frame i turns the scene's camera by i/(frames-1) of the orbit. The
@@ -91,44 +85,7 @@ double process_cpu_ms() {
 constexpr uint64_t kShuffleSeed = 0x5EED0001;
 
 void set_counters(benchmark::State& state, const Result& r) {
-  auto& c = state.counters;
-  c["gpu_ms"] = r.gpu_ms;
-  c["technique_ms"] = r.technique_ms;
-  c["cpu_ms"] = r.cpu_ms;
-  c["fps"] = r.gpu_ms > 0 ? 1000.0 / r.gpu_ms : 0.0;
-  for (const PassTime& p : r.passes) c["pass_" + counter_name(p.name) + "_ms"] = p.ms;
-  c["pass_untimed_ms"] = r.untimed_ms;  // the frame clock less every named pass
-  c["bytes"] = double(r.memory.total());
-  for (const auto& [purpose, bytes] : r.memory.items)
-    c["bytes_" + counter_name(purpose)] += double(bytes);
-  c["bytes_shared"] = double(r.shared_memory.total());  // scene and frame targets (MSAA ones too)
-  c["bytes_per_fragment"] =
-      r.stats.stored ? double(r.memory.total()) / double(r.stats.stored) : 0.0;
-  // What the stored fragments and the per-pixel state occupy, beside what was allocated.
-  c["bytes_needed"] = double(r.needed_bytes());
-  c["needed_bytes_per_fragment"] =
-      r.stats.stored ? double(r.needed_bytes()) / double(r.stats.stored) : 0.0;
-  c["fragments"] = double(r.scene_stats.fragments);
-  c["stored"] = double(r.stats.stored);
-  c["dropped"] = double(r.stats.dropped);
-  c["unordered"] = double(r.stats.unordered);
-  c["passes"] = double(r.stats.passes);
-  c["triangles"] = double(r.scene_stats.triangles_opaque + r.scene_stats.triangles_transparent);
-  c["triangles_transparent"] = double(r.scene_stats.triangles_transparent);
-  c["max_depth_complexity"] = double(r.scene_stats.max_depth_complexity);
-  c["mean_depth_complexity"] = r.scene_stats.mean_depth_complexity;
-  c["covered_pixels"] = double(r.scene_stats.covered_pixels);
-  if (const auto& o = r.scene_stats.order_sensitivity) {
-    // The scene's, not the technique's: how far unsorted blending is from the reference.
-    c["order_sensitivity_rmse"] = o->rms;
-    c["order_sensitivity_frac_over"] = o->fraction_over;
-  }
-  if (r.error) {
-    c["rmse"] = r.error->rms;
-    c["psnr"] = r.error->psnr;
-    c["max_error"] = r.error->max;
-    c["frac_over_2_255"] = r.error->fraction_over;
-  }
+  for (const auto& [name, value] : result_counters(r)) state.counters[name] = value;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "run/results.hpp"
 
+#include <cctype>
 #include <map>
 
 namespace oit {
@@ -54,12 +55,62 @@ nlohmann::json knobs_json(const std::string& technique, const Knobs& knobs) {
 
 }  // namespace
 
+std::string counter_name(std::string s) {
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
+}
+
+std::map<std::string, double> result_counters(const Result& r) {
+  std::map<std::string, double> c;
+  c["gpu_ms"] = r.gpu_ms;
+  c["technique_ms"] = r.technique_ms;
+  c["cpu_ms"] = r.cpu_ms;
+  c["fps"] = r.gpu_ms > 0 ? 1000.0 / r.gpu_ms : 0.0;
+  for (const PassTime& p : r.passes) c["pass_" + counter_name(p.name) + "_ms"] = p.ms;
+  c["pass_untimed_ms"] = r.untimed_ms;  // the frame clock less every named pass
+  c["bytes"] = double(r.memory.total());
+  for (const auto& [purpose, bytes] : r.memory.items)
+    c["bytes_" + counter_name(purpose)] += double(bytes);
+  c["bytes_shared"] = double(r.shared_memory.total());  // scene and frame targets (MSAA ones too)
+  c["bytes_per_fragment"] =
+      r.stats.stored ? double(r.memory.total()) / double(r.stats.stored) : 0.0;
+  // What the stored fragments and the per-pixel state occupy, beside what was allocated.
+  c["bytes_needed"] = double(r.needed_bytes());
+  c["needed_bytes_per_fragment"] =
+      r.stats.stored ? double(r.needed_bytes()) / double(r.stats.stored) : 0.0;
+  c["fragments"] = double(r.scene_stats.fragments);
+  c["stored"] = double(r.stats.stored);
+  c["dropped"] = double(r.stats.dropped);
+  c["unordered"] = double(r.stats.unordered);
+  c["passes"] = double(r.stats.passes);
+  c["triangles"] = double(r.scene_stats.triangles_opaque + r.scene_stats.triangles_transparent);
+  c["triangles_transparent"] = double(r.scene_stats.triangles_transparent);
+  c["max_depth_complexity"] = double(r.scene_stats.max_depth_complexity);
+  c["mean_depth_complexity"] = r.scene_stats.mean_depth_complexity;
+  c["covered_pixels"] = double(r.scene_stats.covered_pixels);
+  if (const auto& o = r.scene_stats.order_sensitivity) {
+    // The scene's, not the technique's: how far unsorted blending is from the reference.
+    c["order_sensitivity_rmse"] = o->rms;
+    c["order_sensitivity_frac_over"] = o->fraction_over;
+  }
+  if (r.error) {
+    c["rmse"] = r.error->rms;
+    c["psnr"] = r.error->psnr;
+    c["max_error"] = r.error->max;
+    c["frac_over_2_255"] = r.error->fraction_over;
+  }
+  return c;
+}
+
 nlohmann::json to_json(const Result& r) {
   nlohmann::json passes = nlohmann::json::array();
   for (const PassTime& p : r.passes) passes.push_back({{"name", p.name}, {"ms", p.ms}});
   nlohmann::json counters = nlohmann::json::object();
   for (const auto& [name, value] : r.stats.counters) counters[name] = value;
-  nlohmann::json j = {
+  // The numbers once, flat (result_counters); beside them what is not one number: the passes in
+  // order under the technique's names, memory by purpose, the depth histogram.
+  return {
       {"scene", r.scene},
       {"technique", r.technique},
       {"knobs", knobs_json(r.technique, r.knobs)},
@@ -67,44 +118,14 @@ nlohmann::json to_json(const Result& r) {
        {{"width", r.extent.width}, {"height", r.extent.height}, {"samples", r.extent.samples}}},
       {"device", to_json(r.device)},
       {"frames", r.frames},
-      {"gpu_ms", r.gpu_ms},
-      {"untimed_ms", r.untimed_ms},
-      {"technique_ms", r.technique_ms},
-      {"cpu_ms", r.cpu_ms},
+      {"measurements", result_counters(r)},
+      {"reference", r.error ? nlohmann::json(reference_technique().name) : nlohmann::json()},
       {"passes", passes},
       {"memory", to_json(r.memory)},
       {"shared_memory", to_json(r.shared_memory)},
-      {"bytes_per_stored_fragment",
-       r.stats.stored ? double(r.memory.total()) / double(r.stats.stored) : 0.0},
-      {"bytes_needed", r.needed_bytes()},
-      {"needed_bytes_per_stored_fragment",
-       r.stats.stored ? double(r.needed_bytes()) / double(r.stats.stored) : 0.0},
-      {"fragments",
-       {{"seen", r.stats.fragments},
-        {"stored", r.stats.stored},
-        {"dropped", r.stats.dropped},
-        {"unordered", r.stats.unordered}}},
-      {"passes_over_scene", r.stats.passes},
-      {"counters", counters},
-      {"scene_stats",
-       {{"triangles_opaque", r.scene_stats.triangles_opaque},
-        {"triangles_transparent", r.scene_stats.triangles_transparent},
-        {"draws_opaque", r.scene_stats.draws_opaque},
-        {"draws_transparent", r.scene_stats.draws_transparent},
-        {"fragments", r.scene_stats.fragments},
-        {"max_depth_complexity", r.scene_stats.max_depth_complexity},
-        {"mean_depth_complexity", r.scene_stats.mean_depth_complexity},
-        {"covered_pixels", r.scene_stats.covered_pixels},
-        {"depth_histogram", r.scene_stats.depth_histogram},
-        {"order_sensitivity", r.scene_stats.order_sensitivity
-                                  ? to_json(*r.scene_stats.order_sensitivity)
-                                  : nlohmann::json()}}},  // the baseline technique's error
+      {"counters", counters},  // the technique's own (merged, nodes_removed, ...)
+      {"depth_histogram", r.scene_stats.depth_histogram},
   };
-  if (r.error)
-    j["error"] = to_json(*r.error);
-  else
-    j["error"] = nullptr;
-  return j;
 }
 
 nlohmann::json to_json(const TechniqueInfo& t) {

@@ -99,15 +99,17 @@ TEST(CliTest, RenderWritesAnImageAndOneJsonLine) {
   EXPECT_FALSE(j["device"]["name"].get<std::string>().empty());
   EXPECT_EQ(j["passes"].size(), 4u);
   EXPECT_GT(j["memory"]["by_purpose"]["nodes"], 0);
-  EXPECT_EQ(j["fragments"]["dropped"], 0);
+  // The numbers under bench's counter names (one flattening, result_counters).
+  const auto& m = j["measurements"];
+  EXPECT_EQ(m["dropped"], 0);
+  EXPECT_EQ(m["bytes_nodes"], j["memory"]["by_purpose"]["nodes"]);
+  EXPECT_EQ(m["pass_" + j["passes"][0]["name"].get<std::string>() + "_ms"], j["passes"][0]["ms"]);
   // The fields, not the value: the reference is this technique at other knobs, so its error
   // says little (DefaultKnobsMatchTheCpuRasterizer checks the image against the CPU).
-  EXPECT_EQ(j["error"]["reference"], "linked-list");
-  for (const char* k : {"rmse", "psnr", "max", "fraction_over"})
-    EXPECT_TRUE(j["error"][k].is_number()) << k;
-  EXPECT_TRUE(j["gpu_ms"].is_number());
-  EXPECT_TRUE(j["untimed_ms"].is_number());
-  EXPECT_TRUE(j["scene_stats"]["order_sensitivity"]["rmse"].is_number());
+  EXPECT_EQ(j["reference"], "linked-list");
+  for (const char* k : {"rmse", "psnr", "max_error", "frac_over_2_255", "gpu_ms", "pass_untimed_ms",
+                        "order_sensitivity_rmse"})
+    EXPECT_TRUE(m[k].is_number()) << k;
   EXPECT_TRUE(std::filesystem::exists(png));
   std::filesystem::remove(png);
 }
