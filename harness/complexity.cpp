@@ -32,15 +32,11 @@ DepthComplexity measure_depth_complexity(const Gpu& gpu, const SceneGpu& scene,
                   "depth complexity readback", MemoryUse::kReadback);
   const bool multisampled = extent.samples > 1;
   const auto frag = vk::ShaderStageFlagBits::eFragment;
-  std::vector bindings{
-      binding(OIT_BINDING_COMPLEXITY_COUNTS, vk::DescriptorType::eStorageImage, frag)};
+  std::vector descriptors{storage_image(OIT_BINDING_COMPLEXITY_COUNTS, counts, frag)};
   // Declared only where written: llvmpipe crashes binding a set with an unwritten sampler.
   if (multisampled)
-    bindings.push_back(
-        binding(OIT_BINDING_COMPLEXITY_DEPTH, vk::DescriptorType::eCombinedImageSampler, frag));
-  DescriptorSet set(gpu, std::move(bindings));
-  set.write(OIT_BINDING_COMPLEXITY_COUNTS, counts, vk::ImageLayout::eGeneral);
-  if (multisampled) write_opaque_depth(set, OIT_BINDING_COMPLEXITY_DEPTH, targets);
+    descriptors.push_back(opaque_depth(OIT_BINDING_COMPLEXITY_DEPTH, targets, frag));
+  DescriptorSet set(gpu, descriptors);
   // One sample: the depth attachment's early test. More: the shader's per-sample test, as the
   // multisampled captures do (FrameRecorder::geometry).
   const Pipeline count = make_graphics_pipeline(

@@ -4,8 +4,9 @@
 
 namespace oit {
 
-void write_opaque_depth(const DescriptorSet& set, uint32_t binding, const FrameTargets& targets) {
-  set.write(binding, targets.depth, kSampledDepthLayout, *targets.nearest);
+Descriptor opaque_depth(uint32_t binding, const FrameTargets& targets,
+                        vk::ShaderStageFlags stages) {
+  return sampled_image(binding, targets.depth, kSampledDepthLayout, *targets.nearest, stages);
 }
 
 OpaquePass::OpaquePass(const Gpu& gpu, const SceneGpu& scene)

@@ -16,8 +16,8 @@ namespace oit {
 // The opaque depth read as a texture, by passes that test it in the shader (OpaqueDepth::kSampled;
 // every capture at samples > 1), is in this layout.
 inline constexpr vk::ImageLayout kSampledDepthLayout = vk::ImageLayout::eDepthReadOnlyOptimal;
-// Writes the opaque depth, read that way, into `binding` (a sampler2D or sampler2DMS) of `set`.
-void write_opaque_depth(const DescriptorSet& set, uint32_t binding, const FrameTargets& targets);
+// The opaque depth, read that way, as `binding` (a sampler2D or sampler2DMS).
+Descriptor opaque_depth(uint32_t binding, const FrameTargets& targets, vk::ShaderStageFlags stages);
 
 // The opaque pass shared by every technique: clears to the background, draws opaque geometry
 // with depth writes, and leaves the targets as the frame contract says (frame_recorder.hpp).

@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 
+#include "harness/targets.hpp"
 #include "scenes/scene.hpp"
 #include "shaders/common/interface.h"
 
@@ -181,6 +183,17 @@ Pipeline make_graphics_pipeline(const Gpu& gpu, const GraphicsPipelineDesc& d) {
   return p;
 }
 
+Pipeline make_composite_pipeline(const Gpu& gpu, const std::string& fragment,
+                                 const std::vector<vk::DescriptorSetLayout>& set_layouts,
+                                 const SpecConstants& constants) {
+  return make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
+                                      .fragment = fragment,
+                                      .set_layouts = set_layouts,
+                                      .color_formats = {kColorFormat},
+                                      .blends = {blend_over()},
+                                      .fragment_constants = constants});
+}
+
 Pipeline make_compute_pipeline(const Gpu& gpu, const std::string& shader,
                                const std::vector<vk::DescriptorSetLayout>& set_layouts,
                                const SpecConstants& constants, uint32_t push_bytes) {
@@ -212,13 +225,56 @@ vk::raii::Sampler make_nearest_sampler(const Gpu& gpu) {
                                           .addressModeV = vk::SamplerAddressMode::eClampToEdge});
 }
 
-vk::DescriptorSetLayoutBinding binding(uint32_t index, vk::DescriptorType type,
-                                       vk::ShaderStageFlags stages, uint32_t count) {
-  return {.binding = index, .descriptorType = type, .descriptorCount = count, .stageFlags = stages};
+namespace {
+
+Descriptor buffer_descriptor(uint32_t index, vk::DescriptorType type, const Buffer& buffer,
+                             vk::ShaderStageFlags stages) {
+  return {.binding = {.binding = index,
+                      .descriptorType = type,
+                      .descriptorCount = 1,
+                      .stageFlags = stages},
+          .buffers = {{.buffer = *buffer, .offset = 0, .range = VK_WHOLE_SIZE}}};
 }
 
-DescriptorSet::DescriptorSet(const Gpu& gpu, std::vector<vk::DescriptorSetLayoutBinding> bindings)
-    : gpu_(&gpu), bindings_(std::move(bindings)) {
+}  // namespace
+
+Descriptor uniform_buffer(uint32_t index, const Buffer& buffer, vk::ShaderStageFlags stages) {
+  return buffer_descriptor(index, vk::DescriptorType::eUniformBuffer, buffer, stages);
+}
+
+Descriptor storage_buffer(uint32_t index, const Buffer& buffer, vk::ShaderStageFlags stages) {
+  return buffer_descriptor(index, vk::DescriptorType::eStorageBuffer, buffer, stages);
+}
+
+Descriptor storage_image(uint32_t index, const Image& image, vk::ShaderStageFlags stages) {
+  return {.binding = {.binding = index,
+                      .descriptorType = vk::DescriptorType::eStorageImage,
+                      .descriptorCount = 1,
+                      .stageFlags = stages},
+          .images = {{.imageView = *image.view, .imageLayout = vk::ImageLayout::eGeneral}}};
+}
+
+Descriptor sampled_image(uint32_t index, const Image& image, vk::ImageLayout layout,
+                         vk::Sampler sampler, vk::ShaderStageFlags stages) {
+  const Image* one[] = {&image};
+  return sampled_images(index, one, layout, sampler, stages);
+}
+
+Descriptor sampled_images(uint32_t index, std::span<const Image* const> images,
+                          vk::ImageLayout layout, vk::Sampler sampler,
+                          vk::ShaderStageFlags stages) {
+  Descriptor d{.binding = {.binding = index,
+                           .descriptorType = vk::DescriptorType::eCombinedImageSampler,
+                           .descriptorCount = uint32_t(images.size()),
+                           .stageFlags = stages}};
+  for (const Image* image : images)
+    d.images.push_back({.sampler = sampler, .imageView = *image->view, .imageLayout = layout});
+  return d;
+}
+
+DescriptorSet::DescriptorSet(const Gpu& gpu, const std::vector<Descriptor>& descriptors)
+    : gpu_(&gpu) {
+  for (const Descriptor& d : descriptors) bindings_.push_back(d.binding);
   layout_ = vk::raii::DescriptorSetLayout(
       gpu.device(), {.bindingCount = uint32_t(bindings_.size()), .pBindings = bindings_.data()});
   std::map<vk::DescriptorType, uint32_t> counts;
@@ -235,35 +291,28 @@ DescriptorSet::DescriptorSet(const Gpu& gpu, std::vector<vk::DescriptorSetLayout
       vk::raii::DescriptorSets(
           gpu.device(), {.descriptorPool = *pool_, .descriptorSetCount = 1, .pSetLayouts = &layout})
           .front());
+  update(descriptors);
 }
 
-vk::DescriptorType DescriptorSet::type_of(uint32_t index) const {
-  for (const auto& b : bindings_)
-    if (b.binding == index) return b.descriptorType;
-  throw std::logic_error(fmt::format("descriptor set has no binding {}", index));
-}
-
-void DescriptorSet::write(uint32_t index, const Buffer& buffer) const {
-  const vk::DescriptorBufferInfo info{.buffer = *buffer, .offset = 0, .range = VK_WHOLE_SIZE};
-  gpu_->device().updateDescriptorSets(vk::WriteDescriptorSet{.dstSet = *set_,
-                                                             .dstBinding = index,
-                                                             .descriptorCount = 1,
-                                                             .descriptorType = type_of(index),
-                                                             .pBufferInfo = &info},
-                                      nullptr);
-}
-
-void DescriptorSet::write(uint32_t index, const Image& image, vk::ImageLayout layout,
-                          vk::Sampler sampler, uint32_t element) const {
-  const vk::DescriptorImageInfo info{
-      .sampler = sampler, .imageView = *image.view, .imageLayout = layout};
-  gpu_->device().updateDescriptorSets(vk::WriteDescriptorSet{.dstSet = *set_,
-                                                             .dstBinding = index,
-                                                             .dstArrayElement = element,
-                                                             .descriptorCount = 1,
-                                                             .descriptorType = type_of(index),
-                                                             .pImageInfo = &info},
-                                      nullptr);
+void DescriptorSet::update(const std::vector<Descriptor>& descriptors) const {
+  std::vector<vk::WriteDescriptorSet> writes;
+  for (const Descriptor& d : descriptors) {
+    const auto same = [&](const vk::DescriptorSetLayoutBinding& b) {
+      return b.binding == d.binding.binding && b.descriptorType == d.binding.descriptorType &&
+             b.descriptorCount == d.binding.descriptorCount;
+    };
+    if (std::find_if(bindings_.begin(), bindings_.end(), same) == bindings_.end() ||
+        d.buffers.size() + d.images.size() != d.binding.descriptorCount)
+      throw std::logic_error(fmt::format("descriptor set has no binding {} of that type and count",
+                                         d.binding.binding));
+    writes.push_back({.dstSet = *set_,
+                      .dstBinding = d.binding.binding,
+                      .descriptorCount = d.binding.descriptorCount,
+                      .descriptorType = d.binding.descriptorType,
+                      .pImageInfo = d.images.empty() ? nullptr : d.images.data(),
+                      .pBufferInfo = d.buffers.empty() ? nullptr : d.buffers.data()});
+  }
+  gpu_->device().updateDescriptorSets(writes, nullptr);
 }
 
 void begin_rendering(vk::CommandBuffer cmd, vk::Extent2D extent,

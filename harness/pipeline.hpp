@@ -57,6 +57,11 @@ struct Pipeline {
 };
 
 Pipeline make_graphics_pipeline(const Gpu& gpu, const GraphicsPipelineDesc& desc);
+// A full-screen pass blended over the frame's color (premultiplied "over", no depth): the last
+// pass of most techniques, compositing what the earlier ones gathered.
+Pipeline make_composite_pipeline(const Gpu& gpu, const std::string& fragment,
+                                 const std::vector<vk::DescriptorSetLayout>& set_layouts,
+                                 const SpecConstants& constants = {});
 Pipeline make_compute_pipeline(const Gpu& gpu, const std::string& shader,
                                const std::vector<vk::DescriptorSetLayout>& set_layouts,
                                const SpecConstants& constants = {}, uint32_t push_bytes = 0);
@@ -65,16 +70,31 @@ Pipeline make_compute_pipeline(const Gpu& gpu, const std::string& shader,
 // recorder leaves every color target there).
 inline constexpr vk::ImageLayout kShaderReadLayout = vk::ImageLayout::eShaderReadOnlyOptimal;
 
-// One descriptor set with its own layout and pool.
+// One binding of a descriptor set and what it holds, said together (the binding index is
+// written once). Made by the functions below; an array binding holds several images.
+struct Descriptor {
+  vk::DescriptorSetLayoutBinding binding;
+  std::vector<vk::DescriptorBufferInfo> buffers;  // a buffer binding's one buffer
+  std::vector<vk::DescriptorImageInfo> images;    // an image binding's images, element by element
+};
+Descriptor uniform_buffer(uint32_t index, const Buffer& buffer, vk::ShaderStageFlags stages);
+Descriptor storage_buffer(uint32_t index, const Buffer& buffer, vk::ShaderStageFlags stages);
+// Read and written texel by texel (image2D, uimage2D, ...), in the GENERAL layout.
+Descriptor storage_image(uint32_t index, const Image& image, vk::ShaderStageFlags stages);
+// Sampled (sampler2D and the like) in `layout`; several images: an array (sampler2D name[n]).
+Descriptor sampled_image(uint32_t index, const Image& image, vk::ImageLayout layout,
+                         vk::Sampler sampler, vk::ShaderStageFlags stages);
+Descriptor sampled_images(uint32_t index, std::span<const Image* const> images,
+                          vk::ImageLayout layout, vk::Sampler sampler, vk::ShaderStageFlags stages);
+
+// One descriptor set with its own layout and pool, every binding written from its description.
 class DescriptorSet {
  public:
-  DescriptorSet(const Gpu& gpu, std::vector<vk::DescriptorSetLayoutBinding> bindings);
+  DescriptorSet(const Gpu& gpu, const std::vector<Descriptor>& descriptors);
   vk::DescriptorSetLayout layout() const { return *layout_; }
   vk::DescriptorSet set() const { return *set_; }
-  void write(uint32_t binding, const Buffer& buffer) const;
-  // `element`: the slot within an array binding.
-  void write(uint32_t binding, const Image& image, vk::ImageLayout layout,
-             vk::Sampler sampler = nullptr, uint32_t element = 0) const;
+  // Points bindings at other resources (a pool that grew); each must be one of the set's, alike.
+  void update(const std::vector<Descriptor>& descriptors) const;
 
  private:
   const Gpu* gpu_;
@@ -82,15 +102,10 @@ class DescriptorSet {
   vk::raii::DescriptorSetLayout layout_{nullptr};
   vk::raii::DescriptorPool pool_{nullptr};
   vk::raii::DescriptorSet set_{nullptr};
-  vk::DescriptorType type_of(uint32_t binding) const;
 };
 
 // Nearest filtering, clamped: for passes that read other passes' targets texel by texel.
 vk::raii::Sampler make_nearest_sampler(const Gpu& gpu);
-
-// `count` > 1: an array of descriptors (GLSL: sampler2D name[count]).
-vk::DescriptorSetLayoutBinding binding(uint32_t index, vk::DescriptorType type,
-                                       vk::ShaderStageFlags stages, uint32_t count = 1);
 
 // Dynamic rendering over the given attachments, with viewport and scissor set to the extent.
 struct ColorTarget {

@@ -39,11 +39,7 @@ shaderio::mat4 to_shader(const Mat4& m) {
 
 }  // namespace
 
-SceneGpu::SceneGpu(const Gpu& gpu, const Scene& scene, Extent extent)
-    : frame_set_(gpu,
-                 {binding(OIT_BINDING_FRAME_DATA, vk::DescriptorType::eUniformBuffer,
-                          vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment |
-                              vk::ShaderStageFlagBits::eCompute)}) {
+SceneGpu::SceneGpu(const Gpu& gpu, const Scene& scene, Extent extent) {
   upload_geometry(gpu, scene);
 
   const Vec3 l = scene.light.direction;
@@ -54,7 +50,10 @@ SceneGpu::SceneGpu(const Gpu& gpu, const Scene& scene, Extent extent)
   data_.extent = {extent.width, extent.height, extent.samples, uint32_t(extent.pixels())};
   frame_ =
       upload(gpu, &data_, sizeof(data_), vk::BufferUsageFlagBits::eUniformBuffer, "frame data");
-  frame_set_.write(OIT_BINDING_FRAME_DATA, frame_);
+  frame_set_.emplace(gpu, std::vector{uniform_buffer(OIT_BINDING_FRAME_DATA, frame_,
+                                                     vk::ShaderStageFlagBits::eVertex |
+                                                         vk::ShaderStageFlagBits::eFragment |
+                                                         vk::ShaderStageFlagBits::eCompute)});
 }
 
 void SceneGpu::draw(vk::CommandBuffer cmd, vk::PipelineLayout layout, bool transparent) const {

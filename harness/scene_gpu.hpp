@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 #include <vulkan/vulkan_raii.hpp>
@@ -42,8 +43,8 @@ class SceneGpu {
   void set_camera(const Gpu& gpu, const Camera& camera, Extent extent);
   // Binds geometry and set 0 on `layout`, then issues the opaque or the transparent draws.
   void draw(vk::CommandBuffer cmd, vk::PipelineLayout layout, bool transparent) const;
-  vk::DescriptorSetLayout frame_layout() const { return frame_set_.layout(); }
-  vk::DescriptorSet frame_set() const { return frame_set_.set(); }
+  vk::DescriptorSetLayout frame_layout() const { return frame_set_->layout(); }
+  vk::DescriptorSet frame_set() const { return frame_set_->set(); }
   const shaderio::FrameData& frame_data() const { return data_; }
   MemoryReport memory() const;
   size_t draw_count(bool transparent) const;
@@ -51,7 +52,7 @@ class SceneGpu {
 
  private:
   Buffer vertices_, indices_, frame_;
-  DescriptorSet frame_set_;
+  std::optional<DescriptorSet> frame_set_;  // made once frame_ holds the frame data
   std::vector<Draw> draws_;
   shaderio::FrameData data_{};
 };

@@ -93,22 +93,22 @@ void ShadowSession::Impl::allocate() {
     update_uniform(c, params_buffer, &params, sizeof(params), Stage::eAllCommands);
   });
 
-  set.write(OIT_BINDING_SHADOW_PARAMS, params_buffer);
-  set.write(OIT_BINDING_SHADOW_COUNTERS, counters.device);
-  set.write(OIT_BINDING_SHADOW_TRIANGLES, triangles);
-  set.write(OIT_BINDING_SHADOW_HEADS, heads);
-  set.write(OIT_BINDING_SHADOW_NODES, nodes);
   const Image* g[3] = {&g_position, &g_normal, &g_albedo};
   const Image* rs[3] = {&r_position, &r_normal, &r_albedo};
-  for (uint32_t i = 0; i < 3; ++i) {
-    set.write(OIT_BINDING_SHADOW_GBUFFER, *g[i], kShaderRead, *targets.nearest, i);
-    set.write(OIT_BINDING_SHADOW_RSM, *rs[i], kShaderRead, *targets.nearest, i);
-  }
-  set.write(OIT_BINDING_SHADOW_INDIRECT, indirect);
-  set.write(OIT_BINDING_SHADOW_BLOCKED, blocked);
-  set.write(OIT_BINDING_SHADOW_MASKS, masks);
+  set.emplace(
+      gpu, std::vector{
+               uniform_buffer(OIT_BINDING_SHADOW_PARAMS, params_buffer, kAll),
+               storage_buffer(OIT_BINDING_SHADOW_COUNTERS, counters.device, kAll),
+               storage_buffer(OIT_BINDING_SHADOW_TRIANGLES, triangles, kAll),
+               storage_buffer(OIT_BINDING_SHADOW_HEADS, heads, kAll),
+               storage_buffer(OIT_BINDING_SHADOW_NODES, nodes, kAll),
+               sampled_images(OIT_BINDING_SHADOW_GBUFFER, g, kShaderRead, *targets.nearest, kAll),
+               sampled_images(OIT_BINDING_SHADOW_RSM, rs, kShaderRead, *targets.nearest, kAll),
+               storage_buffer(OIT_BINDING_SHADOW_INDIRECT, indirect, kAll),
+               storage_buffer(OIT_BINDING_SHADOW_BLOCKED, blocked, kAll),
+               storage_buffer(OIT_BINDING_SHADOW_MASKS, masks, kAll)});
 
-  const std::vector<vk::DescriptorSetLayout> layouts = {scene_gpu.frame_layout(), set.layout()};
+  const std::vector<vk::DescriptorSetLayout> layouts = {scene_gpu.frame_layout(), set->layout()};
   GraphicsPipelineDesc d{.fragment = "shadowing/gbuffer.frag",
                          .set_layouts = layouts,
                          .color_formats = {kPositionFormat, kPositionFormat, kAlbedoFormat},
@@ -153,7 +153,7 @@ void ShadowSession::Impl::record_composite(vk::CommandBuffer c) {
   begin_rendering(c, extent.size(), {&color, 1}, std::nullopt);
   c.bindPipeline(vk::PipelineBindPoint::eGraphics, *composite);
   c.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *composite.layout, OIT_SET_FRAME,
-                       {scene_gpu.frame_set(), set.set()}, nullptr);
+                       {scene_gpu.frame_set(), set->set()}, nullptr);
   c.draw(3, 1, 0, 0);
   c.endRendering();
 }
@@ -186,7 +186,7 @@ ShadowFrame ShadowSession::Impl::render(bool read_back) {
                                   .store = vk::AttachmentStoreOp::eStore});
       c.bindPipeline(vk::PipelineBindPoint::eGraphics, *p);
       c.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *p.layout, OIT_SET_TECHNIQUE,
-                           set.set(), nullptr);
+                           set->set(), nullptr);
       scene_gpu.draw(c, *p.layout, false);
       scene_gpu.draw(c, *p.layout, true);
       c.endRendering();
@@ -203,7 +203,7 @@ ShadowFrame ShadowSession::Impl::render(bool read_back) {
   const auto bind = [&](vk::CommandBuffer c, const Pipeline& p) {
     c.bindPipeline(vk::PipelineBindPoint::eCompute, *p);
     c.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *p.layout, OIT_SET_FRAME,
-                         {scene_gpu.frame_set(), set.set()}, nullptr);
+                         {scene_gpu.frame_set(), set->set()}, nullptr);
   };
   const uint32_t gx = (extent.width + 7) / 8, gy = (extent.height + 7) / 8;
   // Pass 3: every head to end-of-list, the counters to zero, then each triangle into its cells.

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstring>
+#include <optional>
 #include <vector>
 
 #include "harness/frame_recorder.hpp"
@@ -62,7 +63,7 @@ struct ShadowSession::Impl {
   Image g_position, g_normal, g_albedo, r_position, r_normal, r_albedo, r_depth;
   Buffer params_buffer, triangles, heads, nodes, indirect, blocked, masks, readback;
   Counters counters;
-  DescriptorSet set;
+  std::optional<DescriptorSet> set;  // made in allocate(), once its resources exist
   Pipeline gbuffer, rsm, build, gather, rays, composite;
   vk::raii::CommandBuffer cmd;
   shaderio::ShadowCounters last{};
@@ -79,17 +80,6 @@ struct ShadowSession::Impl {
         targets(g, e),
         memory(g),
         timer(g),
-        set(g, {binding(OIT_BINDING_SHADOW_PARAMS, vk::DescriptorType::eUniformBuffer, kAll),
-                binding(OIT_BINDING_SHADOW_COUNTERS, vk::DescriptorType::eStorageBuffer, kAll),
-                binding(OIT_BINDING_SHADOW_TRIANGLES, vk::DescriptorType::eStorageBuffer, kAll),
-                binding(OIT_BINDING_SHADOW_HEADS, vk::DescriptorType::eStorageBuffer, kAll),
-                binding(OIT_BINDING_SHADOW_NODES, vk::DescriptorType::eStorageBuffer, kAll),
-                binding(OIT_BINDING_SHADOW_GBUFFER, vk::DescriptorType::eCombinedImageSampler, kAll,
-                        3),
-                binding(OIT_BINDING_SHADOW_RSM, vk::DescriptorType::eCombinedImageSampler, kAll, 3),
-                binding(OIT_BINDING_SHADOW_INDIRECT, vk::DescriptorType::eStorageBuffer, kAll),
-                binding(OIT_BINDING_SHADOW_BLOCKED, vk::DescriptorType::eStorageBuffer, kAll),
-                binding(OIT_BINDING_SHADOW_MASKS, vk::DescriptorType::eStorageBuffer, kAll)}),
         cmd(g.allocate_command_buffer()) {
     allocate();
   }

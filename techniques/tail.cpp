@@ -24,15 +24,12 @@ void TailTargets::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   sampler_ = make_nearest_sampler(gpu);
 }
 
-void TailTargets::add_bindings(std::vector<vk::DescriptorSetLayoutBinding>& bindings) {
-  for (uint32_t b : {OIT_BINDING_TAIL_ACCUM, OIT_BINDING_TAIL_REVEAL})
-    bindings.push_back(
-        binding(b, vk::DescriptorType::eCombinedImageSampler, vk::ShaderStageFlagBits::eFragment));
-}
-
-void TailTargets::write(DescriptorSet& set) const {
-  set.write(OIT_BINDING_TAIL_ACCUM, accum_, kShaderReadLayout, *sampler_);
-  set.write(OIT_BINDING_TAIL_REVEAL, reveal_, kShaderReadLayout, *sampler_);
+void TailTargets::add_descriptors(std::vector<Descriptor>& descriptors) const {
+  const auto frag = vk::ShaderStageFlagBits::eFragment;
+  descriptors.push_back(
+      sampled_image(OIT_BINDING_TAIL_ACCUM, accum_, kShaderReadLayout, *sampler_, frag));
+  descriptors.push_back(
+      sampled_image(OIT_BINDING_TAIL_REVEAL, reveal_, kShaderReadLayout, *sampler_, frag));
 }
 
 void TailTargets::add_attachments(GraphicsPipelineDesc& build) const {

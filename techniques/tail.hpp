@@ -19,9 +19,9 @@ class TailTargets {
  public:
   // The two images (RGBA16F sum, R16 revealage), through the ledger, and their sampler.
   void allocate(const Gpu& gpu, const TechniqueSetup& setup);
-  // Their bindings (OIT_BINDING_TAIL_*) for the technique's set, read by its resolve.
-  static void add_bindings(std::vector<vk::DescriptorSetLayoutBinding>& bindings);
-  void write(DescriptorSet& set) const;
+  // Their bindings (OIT_BINDING_TAIL_*), appended to the technique's set, read by its resolve;
+  // after allocate().
+  void add_descriptors(std::vector<Descriptor>& descriptors) const;
   // The build pipeline's color attachments 0 and 1 and their blending.
   void add_attachments(GraphicsPipelineDesc& build) const;
   // The build pass's color targets, cleared to an empty tail.

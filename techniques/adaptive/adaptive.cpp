@@ -32,15 +32,10 @@ class Adaptive : public Technique {
     sampler_ = make_nearest_sampler(gpu);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
     set_ = std::make_unique<DescriptorSet>(
-        gpu,
-        std::vector{
-            binding(OIT_BINDING_ADAPTIVE_NODES, vk::DescriptorType::eStorageBuffer, frag),
-            binding(OIT_BINDING_ADAPTIVE_COUNTERS, vk::DescriptorType::eStorageBuffer, frag),
-            binding(OIT_BINDING_ADAPTIVE_LIGHT, vk::DescriptorType::eCombinedImageSampler, frag)});
-    set_->write(OIT_BINDING_ADAPTIVE_NODES, nodes_);
-    set_->write(OIT_BINDING_ADAPTIVE_COUNTERS, counters_.device);
-    set_->write(OIT_BINDING_ADAPTIVE_LIGHT, light_, vk::ImageLayout::eShaderReadOnlyOptimal,
-                *sampler_);
+        gpu, std::vector{storage_buffer(OIT_BINDING_ADAPTIVE_NODES, nodes_, frag),
+                         storage_buffer(OIT_BINDING_ADAPTIVE_COUNTERS, counters_.device, frag),
+                         sampled_image(OIT_BINDING_ADAPTIVE_LIGHT, light_,
+                                       vk::ImageLayout::eShaderReadOnlyOptimal, *sampler_, frag)});
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
     const SpecConstants constants{{OIT_SPEC_ADAPTIVE_NODES, nodes_count_}};
     build_ = make_graphics_pipeline(gpu, {.fragment = "adaptive/build.frag",
@@ -55,12 +50,7 @@ class Adaptive : public Technique {
                                             .depth_format = kDepthFormat,
                                             .depth_test = true,
                                             .fragment_constants = constants});
-    composite_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
-                                              .fragment = "adaptive/composite.frag",
-                                              .set_layouts = layouts,
-                                              .color_formats = {kColorFormat},
-                                              .blends = {blend_over()},
-                                              .fragment_constants = constants});
+    composite_ = make_composite_pipeline(gpu, "adaptive/composite.frag", layouts, constants);
   }
 
   void record(FrameRecorder& frame) override {

@@ -75,28 +75,24 @@ void BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   sampler_ = make_nearest_sampler(gpu);
 
   const auto frag = vk::ShaderStageFlagBits::eFragment;
-  const auto sampler = vk::DescriptorType::eCombinedImageSampler;
   constexpr uint32_t slots = shaderio::kMaxBucketTargets;
+  // Slots past the targets in use repeat the last; the shaders never read them.
+  std::vector<const Image*> depths, histogram;
+  for (uint32_t i = 0; i < slots; ++i) {
+    depths.push_back(&depths_[std::min(i, depth_targets_ - 1)]);
+    histogram.push_back(adaptive_ ? &histogram_[std::min(i, histogram_targets_ - 1)]
+                                  : &unused_histogram_);
+  }
   set_ = std::make_unique<DescriptorSet>(
       gpu,
-      std::vector{binding(OIT_BINDING_BUCKET_OPAQUE_DEPTH, sampler, frag),
-                  binding(OIT_BINDING_BUCKET_BOUNDS, sampler, frag),
-                  binding(OIT_BINDING_BUCKET_HISTOGRAM, sampler, frag, slots),
-                  binding(OIT_BINDING_BUCKET_DEPTHS, sampler, frag, slots),
-                  binding(OIT_BINDING_BUCKET_COLORS, vk::DescriptorType::eStorageImage, frag),
-                  binding(OIT_BINDING_BUCKET_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)});
-  write_opaque_depth(*set_, OIT_BINDING_BUCKET_OPAQUE_DEPTH, s.targets);
-  set_->write(OIT_BINDING_BUCKET_BOUNDS, bounds_, kShaderReadLayout, *sampler_);
-  // Slots past the targets in use repeat the first; the shaders never read them.
-  for (uint32_t i = 0; i < slots; ++i) {
-    set_->write(OIT_BINDING_BUCKET_DEPTHS, depths_[std::min(i, depth_targets_ - 1)],
-                kShaderReadLayout, *sampler_, i);
-    const Image& h =
-        adaptive_ ? histogram_[std::min(i, histogram_targets_ - 1)] : unused_histogram_;
-    set_->write(OIT_BINDING_BUCKET_HISTOGRAM, h, kShaderReadLayout, *sampler_, i);
-  }
-  set_->write(OIT_BINDING_BUCKET_COLORS, colors_, vk::ImageLayout::eGeneral);
-  set_->write(OIT_BINDING_BUCKET_COUNTERS, counters_.device);
+      std::vector{
+          opaque_depth(OIT_BINDING_BUCKET_OPAQUE_DEPTH, s.targets, frag),
+          sampled_image(OIT_BINDING_BUCKET_BOUNDS, bounds_, kShaderReadLayout, *sampler_, frag),
+          sampled_images(OIT_BINDING_BUCKET_HISTOGRAM, histogram, kShaderReadLayout, *sampler_,
+                         frag),
+          sampled_images(OIT_BINDING_BUCKET_DEPTHS, depths, kShaderReadLayout, *sampler_, frag),
+          storage_image(OIT_BINDING_BUCKET_COLORS, colors_, frag),
+          storage_buffer(OIT_BINDING_BUCKET_COUNTERS, counters_.device, frag)});
 
   const std::vector layouts{s.scene.frame_layout(), set_->layout()};
   const SpecConstants constants{{OIT_BUCKET_CONSTANT_BUCKETS, buckets_},

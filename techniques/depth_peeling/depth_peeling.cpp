@@ -53,25 +53,20 @@ class DepthPeeling : public Technique {
                               Usage::eUniformBuffer | Usage::eTransferDst, "pass index");
     counters_ = s.memory.counters(sizeof(shaderio::PeelCounters));
     const auto frag = vk::ShaderStageFlagBits::eFragment;
-    const auto sampler = vk::DescriptorType::eCombinedImageSampler;
     for (int i = 0; i < 2; ++i) {
       // Pass parity i writes depth_[i] and reads the other as the previous layer.
       sets_[i] = std::make_unique<DescriptorSet>(
-          gpu, std::vector{
-                   binding(OIT_BINDING_PEEL_OPAQUE_DEPTH, sampler, frag),
-                   binding(OIT_BINDING_PEEL_PREVIOUS, sampler, frag),
-                   binding(OIT_BINDING_PEEL_LAYER_COLOR, sampler, frag),
-                   binding(OIT_BINDING_PEEL_LAYER_DEPTH, sampler, frag),
-                   binding(OIT_BINDING_PEEL_ACCUMULATION, sampler, frag),
-                   binding(OIT_BINDING_PEEL_PARAMS, vk::DescriptorType::eUniformBuffer, frag),
-                   binding(OIT_BINDING_PEEL_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)});
-      write_opaque_depth(*sets_[i], OIT_BINDING_PEEL_OPAQUE_DEPTH, s.targets);
-      sets_[i]->write(OIT_BINDING_PEEL_PREVIOUS, depth_[1 - i], kSampledDepthLayout, *sampler_);
-      sets_[i]->write(OIT_BINDING_PEEL_LAYER_COLOR, layer_, kShaderReadLayout, *sampler_);
-      sets_[i]->write(OIT_BINDING_PEEL_LAYER_DEPTH, depth_[i], kSampledDepthLayout, *sampler_);
-      sets_[i]->write(OIT_BINDING_PEEL_ACCUMULATION, accumulation_, kShaderReadLayout, *sampler_);
-      sets_[i]->write(OIT_BINDING_PEEL_PARAMS, params_);
-      sets_[i]->write(OIT_BINDING_PEEL_COUNTERS, counters_.device);
+          gpu, std::vector{opaque_depth(OIT_BINDING_PEEL_OPAQUE_DEPTH, s.targets, frag),
+                           sampled_image(OIT_BINDING_PEEL_PREVIOUS, depth_[1 - i],
+                                         kSampledDepthLayout, *sampler_, frag),
+                           sampled_image(OIT_BINDING_PEEL_LAYER_COLOR, layer_, kShaderReadLayout,
+                                         *sampler_, frag),
+                           sampled_image(OIT_BINDING_PEEL_LAYER_DEPTH, depth_[i],
+                                         kSampledDepthLayout, *sampler_, frag),
+                           sampled_image(OIT_BINDING_PEEL_ACCUMULATION, accumulation_,
+                                         kShaderReadLayout, *sampler_, frag),
+                           uniform_buffer(OIT_BINDING_PEEL_PARAMS, params_, frag),
+                           storage_buffer(OIT_BINDING_PEEL_COUNTERS, counters_.device, frag)});
     }
     const std::vector layouts{s.scene.frame_layout(), sets_[0]->layout()};
     peel_ = make_graphics_pipeline(gpu, {.fragment = "depth_peeling/peel.frag",
@@ -89,11 +84,7 @@ class DepthPeeling : public Technique {
                                           .set_layouts = layouts,
                                           .color_formats = {accumulation_format_},
                                           .blends = {under}});
-    final_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
-                                          .fragment = "depth_peeling/final.frag",
-                                          .set_layouts = layouts,
-                                          .color_formats = {kColorFormat},
-                                          .blends = {blend_over()}});
+    final_ = make_composite_pipeline(gpu, "depth_peeling/final.frag", layouts);
     count_ = make_graphics_pipeline(gpu, {.fragment = "depth_peeling/count.frag",
                                           .set_layouts = layouts,
                                           .depth_format = kDepthFormat,

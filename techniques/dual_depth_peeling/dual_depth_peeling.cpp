@@ -52,24 +52,18 @@ class DualDepthPeeling : public Technique {
                             Usage::eStorageBuffer | Usage::eTransferDst, "equal-depth counts");
     sampler_ = make_nearest_sampler(gpu);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
-    const auto sampler = vk::DescriptorType::eCombinedImageSampler;
     for (int i = 0; i < 2; ++i) {
       sets_[i] = std::make_unique<DescriptorSet>(
           gpu,
-          std::vector{binding(OIT_BINDING_DUAL_OPAQUE_DEPTH, sampler, frag),
-                      binding(OIT_BINDING_DUAL_MINMAX, sampler, frag),
-                      binding(OIT_BINDING_DUAL_FRONT, sampler, frag),
-                      binding(OIT_BINDING_DUAL_BACK, sampler, frag),
-                      binding(OIT_BINDING_DUAL_PARAMS, vk::DescriptorType::eUniformBuffer, frag),
-                      binding(OIT_BINDING_DUAL_COUNTERS, vk::DescriptorType::eStorageBuffer, frag),
-                      binding(OIT_BINDING_DUAL_TIES, vk::DescriptorType::eStorageBuffer, frag)});
-      write_opaque_depth(*sets_[i], OIT_BINDING_DUAL_OPAQUE_DEPTH, s.targets);
-      sets_[i]->write(OIT_BINDING_DUAL_MINMAX, minmax_[i], kShaderReadLayout, *sampler_);
-      sets_[i]->write(OIT_BINDING_DUAL_FRONT, front_, kShaderReadLayout, *sampler_);
-      sets_[i]->write(OIT_BINDING_DUAL_BACK, back_, kShaderReadLayout, *sampler_);
-      sets_[i]->write(OIT_BINDING_DUAL_PARAMS, params_);
-      sets_[i]->write(OIT_BINDING_DUAL_COUNTERS, counters_.device);
-      sets_[i]->write(OIT_BINDING_DUAL_TIES, ties_);
+          std::vector{
+              opaque_depth(OIT_BINDING_DUAL_OPAQUE_DEPTH, s.targets, frag),
+              sampled_image(OIT_BINDING_DUAL_MINMAX, minmax_[i], kShaderReadLayout, *sampler_,
+                            frag),
+              sampled_image(OIT_BINDING_DUAL_FRONT, front_, kShaderReadLayout, *sampler_, frag),
+              sampled_image(OIT_BINDING_DUAL_BACK, back_, kShaderReadLayout, *sampler_, frag),
+              uniform_buffer(OIT_BINDING_DUAL_PARAMS, params_, frag),
+              storage_buffer(OIT_BINDING_DUAL_COUNTERS, counters_.device, frag),
+              storage_buffer(OIT_BINDING_DUAL_TIES, ties_, frag)});
     }
     const std::vector layouts{s.scene.frame_layout(), sets_[0]->layout()};
     const auto max = blend_op(vk::BlendOp::eMax, vk::BlendFactor::eOne, vk::BlendFactor::eOne);
@@ -85,11 +79,7 @@ class DualDepthPeeling : public Technique {
                          blend_op(vk::BlendOp::eAdd, vk::BlendFactor::eOneMinusDstAlpha,
                                   vk::BlendFactor::eOne),
                          blend_over()}});
-    final_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
-                                          .fragment = "dual_depth_peeling/final.frag",
-                                          .set_layouts = layouts,
-                                          .color_formats = {kColorFormat},
-                                          .blends = {blend_over()}});
+    final_ = make_composite_pipeline(gpu, "dual_depth_peeling/final.frag", layouts);
   }
 
   void record(FrameRecorder& frame) override {

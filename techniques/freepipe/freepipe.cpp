@@ -38,29 +38,18 @@ class FreePipe : public Technique {
                                   "slot coverage");
     counters_ = s.memory.counters(sizeof(shaderio::ArrayCounters));
     const auto frag = vk::ShaderStageFlagBits::eFragment;
-    std::vector bindings{
-        binding(OIT_BINDING_ARRAY_COUNTS, vk::DescriptorType::eStorageImage, frag),
-        binding(OIT_BINDING_ARRAY_SLOTS, vk::DescriptorType::eStorageBuffer, frag),
-        binding(OIT_BINDING_ARRAY_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)};
+    std::vector descriptors{storage_image(OIT_BINDING_ARRAY_COUNTS, counts_, frag),
+                            storage_buffer(OIT_BINDING_ARRAY_SLOTS, slots_, frag),
+                            storage_buffer(OIT_BINDING_ARRAY_COUNTERS, counters_.device, frag)};
     if (samples > 1) {  // declared only where written: an unwritten sampler crashes llvmpipe
-      bindings.push_back(
-          binding(OIT_BINDING_ARRAY_COVERAGE, vk::DescriptorType::eStorageBuffer, frag));
-      bindings.push_back(
-          binding(OIT_BINDING_ARRAY_OPAQUE_DEPTH, vk::DescriptorType::eCombinedImageSampler, frag));
+      descriptors.push_back(storage_buffer(OIT_BINDING_ARRAY_COVERAGE, coverage_, frag));
+      descriptors.push_back(opaque_depth(OIT_BINDING_ARRAY_OPAQUE_DEPTH, s.targets, frag));
     }
     if (tail_) {
       tail_targets_.allocate(gpu, s);
-      TailTargets::add_bindings(bindings);
+      tail_targets_.add_descriptors(descriptors);
     }
-    set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
-    set_->write(OIT_BINDING_ARRAY_COUNTS, counts_, vk::ImageLayout::eGeneral);
-    if (tail_) tail_targets_.write(*set_);
-    set_->write(OIT_BINDING_ARRAY_SLOTS, slots_);
-    set_->write(OIT_BINDING_ARRAY_COUNTERS, counters_.device);
-    if (samples > 1) {
-      set_->write(OIT_BINDING_ARRAY_COVERAGE, coverage_);
-      write_opaque_depth(*set_, OIT_BINDING_ARRAY_OPAQUE_DEPTH, s.targets);
-    }
+    set_ = std::make_unique<DescriptorSet>(gpu, descriptors);
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
     const SpecConstants k{{OIT_SPEC_ARRAY_K, k_}, {OIT_SPEC_SAMPLES, samples}};
     // Multisampled: no depth attachment; the build tests each sample (common/msaa.glsl).

@@ -33,17 +33,13 @@ class KBuffer : public Technique {
                              Usage::eStorageBuffer | Usage::eTransferDst, "slots");
     counters_ = s.memory.counters(sizeof(shaderio::KBufferCounters));
     const auto frag = vk::ShaderStageFlagBits::eFragment;
-    std::vector bindings{
-        binding(OIT_BINDING_KBUFFER_SLOTS, vk::DescriptorType::eStorageBuffer, frag),
-        binding(OIT_BINDING_KBUFFER_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)};
+    std::vector descriptors{storage_buffer(OIT_BINDING_KBUFFER_SLOTS, slots_, frag),
+                            storage_buffer(OIT_BINDING_KBUFFER_COUNTERS, counters_.device, frag)};
     if (hybrid_) {
       tail_.allocate(gpu, s);
-      TailTargets::add_bindings(bindings);
+      tail_.add_descriptors(descriptors);
     }
-    set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
-    set_->write(OIT_BINDING_KBUFFER_SLOTS, slots_);
-    set_->write(OIT_BINDING_KBUFFER_COUNTERS, counters_.device);
-    if (hybrid_) tail_.write(*set_);
+    set_ = std::make_unique<DescriptorSet>(gpu, descriptors);
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
     GraphicsPipelineDesc build{
         .fragment = hybrid_ ? "k_buffer/build_tail.frag" : "k_buffer/build.frag",
@@ -53,13 +49,9 @@ class KBuffer : public Technique {
         .fragment_constants = {{OIT_SPEC_KBUFFER_K, k_}}};
     if (hybrid_) tail_.add_attachments(build);
     build_ = make_graphics_pipeline(gpu, build);
-    resolve_ = make_graphics_pipeline(
-        gpu, {.vertex = "common/fullscreen.vert",
-              .fragment = hybrid_ ? "k_buffer/resolve_tail.frag" : "k_buffer/resolve.frag",
-              .set_layouts = layouts,
-              .color_formats = {kColorFormat},
-              .blends = {blend_over()},
-              .fragment_constants = {{OIT_SPEC_KBUFFER_K, k_}}});
+    resolve_ = make_composite_pipeline(
+        gpu, hybrid_ ? "k_buffer/resolve_tail.frag" : "k_buffer/resolve.frag", layouts,
+        {{OIT_SPEC_KBUFFER_K, k_}});
   }
 
   void record(FrameRecorder& frame) override {

@@ -33,19 +33,15 @@ class Learned : public Technique {
     counters_ = s.memory.counters(sizeof(shaderio::LearnedCounters));
     sampler_ = make_nearest_sampler(gpu);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
-    const auto sampled = vk::DescriptorType::eCombinedImageSampler;
+    const auto sampled = [&](uint32_t index, const Image& image) {
+      return sampled_image(index, image, kShaderReadLayout, *sampler_, frag);
+    };
     set_ = std::make_unique<DescriptorSet>(
-        gpu,
-        std::vector{binding(OIT_BINDING_LEARNED_COUNTERS, vk::DescriptorType::eStorageBuffer, frag),
-                    binding(OIT_BINDING_LEARNED_PLAIN, sampled, frag),
-                    binding(OIT_BINDING_LEARNED_FRONT, sampled, frag),
-                    binding(OIT_BINDING_LEARNED_SHARP, sampled, frag),
-                    binding(OIT_BINDING_LEARNED_REVEAL, sampled, frag)});
-    set_->write(OIT_BINDING_LEARNED_COUNTERS, counters_.device);
-    set_->write(OIT_BINDING_LEARNED_PLAIN, plain_, kShaderReadLayout, *sampler_);
-    set_->write(OIT_BINDING_LEARNED_FRONT, front_, kShaderReadLayout, *sampler_);
-    set_->write(OIT_BINDING_LEARNED_SHARP, sharp_, kShaderReadLayout, *sampler_);
-    set_->write(OIT_BINDING_LEARNED_REVEAL, reveal_, kShaderReadLayout, *sampler_);
+        gpu, std::vector{storage_buffer(OIT_BINDING_LEARNED_COUNTERS, counters_.device, frag),
+                         sampled(OIT_BINDING_LEARNED_PLAIN, plain_),
+                         sampled(OIT_BINDING_LEARNED_FRONT, front_),
+                         sampled(OIT_BINDING_LEARNED_SHARP, sharp_),
+                         sampled(OIT_BINDING_LEARNED_REVEAL, reveal_)});
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
     accumulate_ = make_graphics_pipeline(
         gpu, {.fragment = "learned/accumulate.frag",
@@ -54,13 +50,9 @@ class Learned : public Technique {
               .blends = {blend_sum(), blend_sum(), blend_sum(), blend_revealage()},
               .depth_format = kDepthFormat,
               .depth_test = true});
-    composite_ = make_graphics_pipeline(
-        gpu, {.vertex = "common/fullscreen.vert",
-              .fragment = "learned/composite.frag",
-              .set_layouts = layouts,
-              .color_formats = {kColorFormat},
-              .blends = {blend_over()},
-              .fragment_constants = {{OIT_SPEC_LEARNED_NETWORK, uint32_t(s.knobs.at("network"))}}});
+    composite_ =
+        make_composite_pipeline(gpu, "learned/composite.frag", layouts,
+                                {{OIT_SPEC_LEARNED_NETWORK, uint32_t(s.knobs.at("network"))}});
     fragments_ = s.complexity.total;
   }
 

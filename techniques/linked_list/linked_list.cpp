@@ -68,25 +68,18 @@ void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   counters_ = s.memory.counters(sizeof(shaderio::ListCounters));
 
   const auto frag = vk::ShaderStageFlagBits::eFragment;
-  std::vector bindings{
-      binding(OIT_BINDING_LIST_HEADS, vk::DescriptorType::eStorageImage, frag),
-      binding(OIT_BINDING_LIST_PARAMS, vk::DescriptorType::eUniformBuffer, frag),
-      binding(OIT_BINDING_LIST_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)};
-  // Only the multisampled build reads the depth (an unwritten binding crashes llvmpipe).
+  std::vector descriptors{storage_image(OIT_BINDING_LIST_HEADS, heads_, frag),
+                          uniform_buffer(OIT_BINDING_LIST_PARAMS, params_, frag),
+                          storage_buffer(OIT_BINDING_LIST_COUNTERS, counters_.device, frag)};
+  // Only the multisampled build reads the depth, for its per-sample depth test (an unwritten
+  // binding crashes llvmpipe).
   if (samples > 1)
-    bindings.push_back(
-        binding(OIT_BINDING_LIST_OPAQUE_DEPTH, vk::DescriptorType::eCombinedImageSampler, frag));
+    descriptors.push_back(opaque_depth(OIT_BINDING_LIST_OPAQUE_DEPTH, s.targets, frag));
   if (tail_) {
     tail_targets_.allocate(gpu, s);
-    TailTargets::add_bindings(bindings);
+    tail_targets_.add_descriptors(descriptors);
   }
-  set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
-  set_->write(OIT_BINDING_LIST_HEADS, heads_, vk::ImageLayout::eGeneral);
-  if (tail_) tail_targets_.write(*set_);
-  if (samples > 1)  // read by the multisampled build's per-sample depth test
-    write_opaque_depth(*set_, OIT_BINDING_LIST_OPAQUE_DEPTH, s.targets);
-  set_->write(OIT_BINDING_LIST_PARAMS, params_);
-  set_->write(OIT_BINDING_LIST_COUNTERS, counters_.device);
+  set_ = std::make_unique<DescriptorSet>(gpu, descriptors);
 
   const std::vector layouts{s.scene.frame_layout(), set_->layout()};
   // Build: tested against the opaque depth, no depth writes, no color attachments but the

@@ -73,13 +73,9 @@ void PagedList::allocate(const Gpu& gpu, const TechniqueSetup& s, uint32_t page)
 
   const auto frag = vk::ShaderStageFlagBits::eFragment;
   set_ = std::make_unique<DescriptorSet>(
-      gpu,
-      std::vector{binding(OIT_BINDING_PAGED_HEADS, vk::DescriptorType::eStorageBuffer, frag),
-                  binding(OIT_BINDING_PAGED_PARAMS, vk::DescriptorType::eUniformBuffer, frag),
-                  binding(OIT_BINDING_PAGED_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)});
-  set_->write(OIT_BINDING_PAGED_HEADS, heads_);
-  set_->write(OIT_BINDING_PAGED_PARAMS, params_);
-  set_->write(OIT_BINDING_PAGED_COUNTERS, counters_.device);
+      gpu, std::vector{storage_buffer(OIT_BINDING_PAGED_HEADS, heads_, frag),
+                       uniform_buffer(OIT_BINDING_PAGED_PARAMS, params_, frag),
+                       storage_buffer(OIT_BINDING_PAGED_COUNTERS, counters_.device, frag)});
 
   const std::vector layouts{s.scene.frame_layout(), set_->layout()};
   const SpecConstants page_k{{OIT_SPEC_PAGE_SIZE, page}};

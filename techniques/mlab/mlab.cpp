@@ -26,23 +26,16 @@ class Mlab : public Technique {
     counters_ = s.memory.counters(sizeof(shaderio::MlabCounters));
     const auto frag = vk::ShaderStageFlagBits::eFragment;
     set_ = std::make_unique<DescriptorSet>(
-        gpu,
-        std::vector{binding(OIT_BINDING_MLAB_LAYERS, vk::DescriptorType::eStorageBuffer, frag),
-                    binding(OIT_BINDING_MLAB_COUNTERS, vk::DescriptorType::eStorageBuffer, frag)});
-    set_->write(OIT_BINDING_MLAB_LAYERS, layers_);
-    set_->write(OIT_BINDING_MLAB_COUNTERS, counters_.device);
+        gpu, std::vector{storage_buffer(OIT_BINDING_MLAB_LAYERS, layers_, frag),
+                         storage_buffer(OIT_BINDING_MLAB_COUNTERS, counters_.device, frag)});
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
     blend_ = make_graphics_pipeline(gpu, {.fragment = "mlab/blend.frag",
                                           .set_layouts = layouts,
                                           .depth_format = kDepthFormat,
                                           .depth_test = true,
                                           .fragment_constants = {{OIT_SPEC_MLAB_LAYERS, k_}}});
-    resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
-                                            .fragment = "mlab/resolve.frag",
-                                            .set_layouts = layouts,
-                                            .color_formats = {kColorFormat},
-                                            .blends = {blend_over()},
-                                            .fragment_constants = {{OIT_SPEC_MLAB_LAYERS, k_}}});
+    resolve_ =
+        make_composite_pipeline(gpu, "mlab/resolve.frag", layouts, {{OIT_SPEC_MLAB_LAYERS, k_}});
   }
 
   void record(FrameRecorder& frame) override {

@@ -98,12 +98,8 @@ class MomentBased : public Technique {
                                             .depth_format = kDepthFormat,
                                             .depth_test = true,
                                             .fragment_constants = constants});
-    composite_ = make_graphics_pipeline(
-        gpu, {.vertex = "common/fullscreen.vert",
-              .fragment = half_ ? "moment_based/composite16.frag" : "moment_based/composite.frag",
-              .set_layouts = layouts,
-              .color_formats = {kColorFormat},
-              .blends = {blend_over()}});
+    composite_ = make_composite_pipeline(
+        gpu, half_ ? "moment_based/composite16.frag" : "moment_based/composite.frag", layouts);
     fragments_ = s.complexity.total;  // the harness's count, to set what it composited beside
   }
 
@@ -145,41 +141,33 @@ class MomentBased : public Technique {
   // The moments' storage (32-bit targets, or the 16-bit buffer) and the set that reads it.
   vk::DescriptorSetLayout make_set(const Gpu& gpu, const TechniqueSetup& s) {
     const auto frag = vk::ShaderStageFlagBits::eFragment;
-    const auto sampled = vk::DescriptorType::eCombinedImageSampler;
-    std::vector bindings{
-        binding(OIT_BINDING_MOMENTS_COUNTERS, vk::DescriptorType::eStorageBuffer, frag),
-        binding(OIT_BINDING_MOMENTS_LIGHT, sampled, frag)};
+    std::vector descriptors{
+        storage_buffer(OIT_BINDING_MOMENTS_COUNTERS, counters_.device, frag),
+        sampled_image(OIT_BINDING_MOMENTS_LIGHT, light_, kShaderReadLayout, *sampler_, frag)};
     if (half_) {
       const uint64_t words = 1 + uint64_t(moments_) / 2;  // b0, then two moments a word
       packed_ = s.memory.buffer(
           uint64_t(s.extent.pixels()) * words * 4,
           vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferDst,
           fmt::format("b0 and {} 16-bit moments", moments_));
-      bindings.push_back(
-          binding(OIT_BINDING_MOMENTS_PACKED, vk::DescriptorType::eStorageBuffer, frag));
+      descriptors.push_back(storage_buffer(OIT_BINDING_MOMENTS_PACKED, packed_, frag));
     } else {
       const auto usage =
           vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
       b0_ = s.memory.image(vk::Format::eR32Sfloat, s.extent.size(), usage, "zeroth moment");
       low_ = s.memory.image(vk::Format::eR32G32B32A32Sfloat, s.extent.size(), usage, "moments 1-4");
-      bindings.push_back(binding(OIT_BINDING_MOMENTS_B0, sampled, frag));
-      bindings.push_back(binding(OIT_BINDING_MOMENTS_LOW, sampled, frag));
+      descriptors.push_back(
+          sampled_image(OIT_BINDING_MOMENTS_B0, b0_, kShaderReadLayout, *sampler_, frag));
+      descriptors.push_back(
+          sampled_image(OIT_BINDING_MOMENTS_LOW, low_, kShaderReadLayout, *sampler_, frag));
       if (high_format()) {
         high_ = s.memory.image(*high_format(), s.extent.size(), usage,
                                fmt::format("moments 5-{}", moments_));
-        bindings.push_back(binding(OIT_BINDING_MOMENTS_HIGH, sampled, frag));
+        descriptors.push_back(
+            sampled_image(OIT_BINDING_MOMENTS_HIGH, high_, kShaderReadLayout, *sampler_, frag));
       }
     }
-    set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
-    set_->write(OIT_BINDING_MOMENTS_COUNTERS, counters_.device);
-    set_->write(OIT_BINDING_MOMENTS_LIGHT, light_, kShaderReadLayout, *sampler_);
-    if (half_) {
-      set_->write(OIT_BINDING_MOMENTS_PACKED, packed_);
-    } else {
-      set_->write(OIT_BINDING_MOMENTS_B0, b0_, kShaderReadLayout, *sampler_);
-      set_->write(OIT_BINDING_MOMENTS_LOW, low_, kShaderReadLayout, *sampler_);
-      if (high_format()) set_->write(OIT_BINDING_MOMENTS_HIGH, high_, kShaderReadLayout, *sampler_);
-    }
+    set_ = std::make_unique<DescriptorSet>(gpu, descriptors);
     return set_->layout();
   }
 

@@ -36,28 +36,20 @@ class PreCalc : public Technique {
     offsets_ = s.memory.buffer(pixels_ * 4ull, Usage::eStorageBuffer, "offsets");
     blocks_ = s.memory.buffer(blocks_count_ * 4ull, Usage::eStorageBuffer, "scan blocks");
     counters_ = s.memory.counters(sizeof(shaderio::PrecalcCounters));
-    std::vector bindings{
-        binding(OIT_BINDING_PRECALC_COUNTS, vk::DescriptorType::eStorageImage, kAllStages),
-        binding(OIT_BINDING_PRECALC_OFFSETS, vk::DescriptorType::eStorageBuffer, kAllStages),
-        binding(OIT_BINDING_PRECALC_BLOCKS, vk::DescriptorType::eStorageBuffer, kAllStages),
-        binding(OIT_BINDING_PRECALC_FRAGMENTS, vk::DescriptorType::eStorageBuffer, kAllStages),
-        binding(OIT_BINDING_PRECALC_FILL, vk::DescriptorType::eStorageImage, kAllStages),
-        binding(OIT_BINDING_PRECALC_COUNTERS, vk::DescriptorType::eStorageBuffer, kAllStages)};
+    // The fragment array comes once the pipelines exist (resize_fragments, below: the ledger
+    // keeps that order); until then its bindings point at offsets_, and no frame reads them.
+    std::vector descriptors{
+        storage_image(OIT_BINDING_PRECALC_COUNTS, counts_, kAllStages),
+        storage_buffer(OIT_BINDING_PRECALC_OFFSETS, offsets_, kAllStages),
+        storage_buffer(OIT_BINDING_PRECALC_BLOCKS, blocks_, kAllStages),
+        fragments_descriptor(offsets_),
+        storage_image(OIT_BINDING_PRECALC_FILL, fill_, kAllStages),
+        storage_buffer(OIT_BINDING_PRECALC_COUNTERS, counters_.device, kAllStages)};
     if (samples_ > 1) {  // declared only where written: an unwritten sampler crashes llvmpipe
-      bindings.push_back(
-          binding(OIT_BINDING_PRECALC_COVERAGE, vk::DescriptorType::eStorageBuffer, kAllStages));
-      bindings.push_back(binding(OIT_BINDING_PRECALC_OPAQUE_DEPTH,
-                                 vk::DescriptorType::eCombinedImageSampler, kAllStages));
+      descriptors.push_back(coverage_descriptor(offsets_));
+      descriptors.push_back(opaque_depth(OIT_BINDING_PRECALC_OPAQUE_DEPTH, s.targets, kAllStages));
     }
-    set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
-    set_->write(OIT_BINDING_PRECALC_COUNTS, counts_, vk::ImageLayout::eGeneral);
-    set_->write(OIT_BINDING_PRECALC_OFFSETS, offsets_);
-    set_->write(OIT_BINDING_PRECALC_BLOCKS, blocks_);
-    set_->write(OIT_BINDING_PRECALC_FILL, fill_, vk::ImageLayout::eGeneral);
-    set_->write(OIT_BINDING_PRECALC_COUNTERS, counters_.device);
-    if (samples_ > 1) {
-      write_opaque_depth(*set_, OIT_BINDING_PRECALC_OPAQUE_DEPTH, s.targets);
-    }
+    set_ = std::make_unique<DescriptorSet>(gpu, descriptors);
     // Multisampled: no depth attachment in count and fill; each tests every sample itself.
     const bool ms = samples_ > 1;
     const vk::Format depth_format = ms ? vk::Format::eUndefined : kDepthFormat;
@@ -154,12 +146,21 @@ class PreCalc : public Technique {
     gpu.device().waitIdle();  // the old array may still be bound by a finished frame
     fragments_ = memory_->buffer(capacity_ * sizeof(shaderio::FragmentSlot), Usage::eStorageBuffer,
                                  "fragment array");
-    set_->write(OIT_BINDING_PRECALC_FRAGMENTS, fragments_);
+    std::vector descriptors{fragments_descriptor(fragments_)};
     if (samples_ > 1) {  // the cost of coverage: 4 more bytes per fragment, beside it
       coverage_ =
           memory_->buffer(capacity_ * sizeof(uint32_t), Usage::eStorageBuffer, "fragment coverage");
-      set_->write(OIT_BINDING_PRECALC_COVERAGE, coverage_);
+      descriptors.push_back(coverage_descriptor(coverage_));
     }
+    set_->update(descriptors);
+  }
+
+  // The fragment array's binding and (multisampled only) its coverage's, pointed at `buffer`.
+  static Descriptor fragments_descriptor(const Buffer& buffer) {
+    return storage_buffer(OIT_BINDING_PRECALC_FRAGMENTS, buffer, kAllStages);
+  }
+  static Descriptor coverage_descriptor(const Buffer& buffer) {
+    return storage_buffer(OIT_BINDING_PRECALC_COVERAGE, buffer, kAllStages);
   }
 
   shaderio::PrecalcCounters read_counters() const {

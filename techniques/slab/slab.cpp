@@ -44,14 +44,10 @@ class Slab : public Technique {
     sampler_ = make_nearest_sampler(gpu);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
     set_ = std::make_unique<DescriptorSet>(
-        gpu,
-        std::vector{
-            binding(OIT_BINDING_SLAB_SLOTS, vk::DescriptorType::eStorageBuffer, frag),
-            binding(OIT_BINDING_SLAB_COUNTERS, vk::DescriptorType::eStorageBuffer, frag),
-            binding(OIT_BINDING_SLAB_REVEAL, vk::DescriptorType::eCombinedImageSampler, frag)});
-    set_->write(OIT_BINDING_SLAB_SLOTS, slots_);
-    set_->write(OIT_BINDING_SLAB_COUNTERS, counters_.device);
-    set_->write(OIT_BINDING_SLAB_REVEAL, reveal_, kShaderReadLayout, *sampler_);
+        gpu, std::vector{storage_buffer(OIT_BINDING_SLAB_SLOTS, slots_, frag),
+                         storage_buffer(OIT_BINDING_SLAB_COUNTERS, counters_.device, frag),
+                         sampled_image(OIT_BINDING_SLAB_REVEAL, reveal_, kShaderReadLayout,
+                                       *sampler_, frag)});
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
     const SpecConstants constants{{OIT_SPEC_SLAB_LAYERS, layers_},
                                   {OIT_SPEC_SLAB_EXACT, exact_},
@@ -64,12 +60,7 @@ class Slab : public Technique {
                                           .depth_format = kDepthFormat,
                                           .depth_test = true,
                                           .fragment_constants = constants});
-    resolve_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
-                                            .fragment = "slab/resolve.frag",
-                                            .set_layouts = layouts,
-                                            .color_formats = {kColorFormat},
-                                            .blends = {blend_over()},
-                                            .fragment_constants = constants});
+    resolve_ = make_composite_pipeline(gpu, "slab/resolve.frag", layouts, constants);
   }
 
   void record(FrameRecorder& frame) override {

@@ -40,17 +40,13 @@ class Stochastic : public Technique {
     counters_ = s.memory.counters(sizeof(shaderio::StochasticCounters));
     sampler_ = make_nearest_sampler(gpu);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
-    const auto sampled = vk::DescriptorType::eCombinedImageSampler;
     set_ = std::make_unique<DescriptorSet>(
-        gpu, std::vector{
-                 binding(OIT_BINDING_STOCHASTIC_COUNTERS, vk::DescriptorType::eStorageBuffer, frag),
-                 binding(OIT_BINDING_STOCHASTIC_OPAQUE_DEPTH, sampled, frag),
-                 binding(OIT_BINDING_STOCHASTIC_ACCUM, sampled, frag),
-                 binding(OIT_BINDING_STOCHASTIC_REVEAL, sampled, frag)});
-    set_->write(OIT_BINDING_STOCHASTIC_COUNTERS, counters_.device);
-    write_opaque_depth(*set_, OIT_BINDING_STOCHASTIC_OPAQUE_DEPTH, s.targets);
-    set_->write(OIT_BINDING_STOCHASTIC_ACCUM, accum_, kShaderReadLayout, *sampler_);
-    set_->write(OIT_BINDING_STOCHASTIC_REVEAL, reveal_, kShaderReadLayout, *sampler_);
+        gpu, std::vector{storage_buffer(OIT_BINDING_STOCHASTIC_COUNTERS, counters_.device, frag),
+                         opaque_depth(OIT_BINDING_STOCHASTIC_OPAQUE_DEPTH, s.targets, frag),
+                         sampled_image(OIT_BINDING_STOCHASTIC_ACCUM, accum_, kShaderReadLayout,
+                                       *sampler_, frag),
+                         sampled_image(OIT_BINDING_STOCHASTIC_REVEAL, reveal_, kShaderReadLayout,
+                                       *sampler_, frag)});
 
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
     const SpecConstants constants{{OIT_SPEC_STOCHASTIC_SAMPLES, samples_},
@@ -79,12 +75,7 @@ class Stochastic : public Technique {
                                                .depth_compare = vk::CompareOp::eLessOrEqual,
                                                .fragment_constants = constants,
                                                .samples = samples_});
-    composite_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
-                                              .fragment = "stochastic/composite.frag",
-                                              .set_layouts = layouts,
-                                              .color_formats = {kColorFormat},
-                                              .blends = {blend_over()},
-                                              .fragment_constants = constants});
+    composite_ = make_composite_pipeline(gpu, "stochastic/composite.frag", layouts, constants);
     fragments_ = s.complexity.total;  // the harness's count, to set what it composited beside
   }
 

@@ -16,9 +16,8 @@ class UnsortedBlend : public Technique {
     // Draws straight into the shared targets: its only memory is its counter.
     counters_ = s.memory.counters(sizeof(shaderio::BlendCounters));
     set_ = std::make_unique<DescriptorSet>(
-        gpu, std::vector{binding(OIT_BINDING_BLEND_COUNTERS, vk::DescriptorType::eStorageBuffer,
-                                 vk::ShaderStageFlagBits::eFragment)});
-    set_->write(OIT_BINDING_BLEND_COUNTERS, counters_.device);
+        gpu, std::vector{storage_buffer(OIT_BINDING_BLEND_COUNTERS, counters_.device,
+                                        vk::ShaderStageFlagBits::eFragment)});
     blend_ = make_graphics_pipeline(gpu, {.fragment = "unsorted_blend/blend.frag",
                                           .set_layouts = {s.scene.frame_layout(), set_->layout()},
                                           .color_formats = {kColorFormat},

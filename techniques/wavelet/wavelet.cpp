@@ -43,21 +43,16 @@ class Wavelet : public Technique {
     counters_ = s.memory.counters(sizeof(shaderio::WaveletCounters));
     sampler_ = make_nearest_sampler(gpu);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
-    const auto sampled = vk::DescriptorType::eCombinedImageSampler;
-    std::vector bindings{
-        binding(OIT_BINDING_WAVELET_COUNTERS, vk::DescriptorType::eStorageBuffer, frag),
-        binding(OIT_BINDING_WAVELET_LIGHT, sampled, frag),
-        binding(OIT_BINDING_WAVELET_BOUNDS, sampled, frag)};
-    for (uint32_t i = 0; i < shaderio::kWaveletTargets; ++i)
-      bindings.push_back(binding(OIT_BINDING_WAVELET_COEFFS + i, sampled, frag));
-    set_ = std::make_unique<DescriptorSet>(gpu, std::move(bindings));
-    set_->write(OIT_BINDING_WAVELET_COUNTERS, counters_.device);
-    set_->write(OIT_BINDING_WAVELET_LIGHT, light_, kShaderReadLayout, *sampler_);
-    set_->write(OIT_BINDING_WAVELET_BOUNDS, bounds_, kShaderReadLayout, *sampler_);
+    std::vector descriptors{
+        storage_buffer(OIT_BINDING_WAVELET_COUNTERS, counters_.device, frag),
+        sampled_image(OIT_BINDING_WAVELET_LIGHT, light_, kShaderReadLayout, *sampler_, frag),
+        sampled_image(OIT_BINDING_WAVELET_BOUNDS, bounds_, kShaderReadLayout, *sampler_, frag)};
     // The shaders read rank / 4 targets; the set's other bindings repeat the first.
     for (uint32_t i = 0; i < shaderio::kWaveletTargets; ++i)
-      set_->write(OIT_BINDING_WAVELET_COEFFS + i, coefficients_[i < coefficients_.size() ? i : 0],
-                  kShaderReadLayout, *sampler_);
+      descriptors.push_back(sampled_image(OIT_BINDING_WAVELET_COEFFS + i,
+                                          coefficients_[i < coefficients_.size() ? i : 0],
+                                          kShaderReadLayout, *sampler_, frag));
+    set_ = std::make_unique<DescriptorSet>(gpu, descriptors);
 
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
     const SpecConstants constants{{OIT_SPEC_WAVELET_RANK, uint32_t(rank_)},
@@ -85,12 +80,7 @@ class Wavelet : public Technique {
                                             .depth_format = kDepthFormat,
                                             .depth_test = true,
                                             .fragment_constants = constants});
-    composite_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
-                                              .fragment = "wavelet/composite.frag",
-                                              .set_layouts = layouts,
-                                              .color_formats = {kColorFormat},
-                                              .blends = {blend_over()},
-                                              .fragment_constants = constants});
+    composite_ = make_composite_pipeline(gpu, "wavelet/composite.frag", layouts, constants);
     fragments_ = s.complexity.total;  // the harness's count, to set what it composited beside
   }
 

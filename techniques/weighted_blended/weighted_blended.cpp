@@ -28,15 +28,12 @@ class WeightedBlended : public Technique {
     counters_ = s.memory.counters(sizeof(shaderio::WeightedCounters));
     sampler_ = make_nearest_sampler(gpu);
     const auto frag = vk::ShaderStageFlagBits::eFragment;
-    const auto sampled = vk::DescriptorType::eCombinedImageSampler;
     set_ = std::make_unique<DescriptorSet>(
-        gpu, std::vector{
-                 binding(OIT_BINDING_WEIGHTED_COUNTERS, vk::DescriptorType::eStorageBuffer, frag),
-                 binding(OIT_BINDING_WEIGHTED_ACCUM, sampled, frag),
-                 binding(OIT_BINDING_WEIGHTED_REVEAL, sampled, frag)});
-    set_->write(OIT_BINDING_WEIGHTED_COUNTERS, counters_.device);
-    set_->write(OIT_BINDING_WEIGHTED_ACCUM, accum_, kShaderReadLayout, *sampler_);
-    set_->write(OIT_BINDING_WEIGHTED_REVEAL, reveal_, kShaderReadLayout, *sampler_);
+        gpu, std::vector{storage_buffer(OIT_BINDING_WEIGHTED_COUNTERS, counters_.device, frag),
+                         sampled_image(OIT_BINDING_WEIGHTED_ACCUM, accum_, kShaderReadLayout,
+                                       *sampler_, frag),
+                         sampled_image(OIT_BINDING_WEIGHTED_REVEAL, reveal_, kShaderReadLayout,
+                                       *sampler_, frag)});
     const std::vector layouts{s.scene.frame_layout(), set_->layout()};
     accumulate_ = make_graphics_pipeline(
         gpu, {.fragment = "weighted_blended/accumulate.frag",
@@ -46,11 +43,7 @@ class WeightedBlended : public Technique {
               .depth_format = kDepthFormat,
               .depth_test = true,
               .fragment_constants = {{OIT_SPEC_WEIGHT, uint32_t(s.knobs.at("weight"))}}});
-    composite_ = make_graphics_pipeline(gpu, {.vertex = "common/fullscreen.vert",
-                                              .fragment = "weighted_blended/composite.frag",
-                                              .set_layouts = layouts,
-                                              .color_formats = {kColorFormat},
-                                              .blends = {blend_over()}});
+    composite_ = make_composite_pipeline(gpu, "weighted_blended/composite.frag", layouts);
     fragments_ = s.complexity.total;  // the harness's count, to set what it composited beside
   }
 
