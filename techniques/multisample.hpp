@@ -9,10 +9,15 @@
 
 namespace oit {
 
-// The knob that picks per-sample or per-pixel resolve, and the resolve shader for the frame,
-// "<folder>/resolve.frag" at one sample, else its resolve_sample or resolve_pixel variant.
+// The knob that picks per-sample or per-pixel resolve, and the resolve shader for the frame:
+// `one` at one sample, else `per_sample` or `per_pixel` (whole names, as the build checks them).
 // Throws DeviceError when per-sample needs sampleRateShading and the device lacks it.
 Knob per_pixel_resolve_knob();
-std::string resolve_shader(const Gpu& gpu, const TechniqueSetup& setup, const std::string& folder);
+struct ResolveVariants {
+  const char* one;
+  const char* per_sample;
+  const char* per_pixel;
+};
+std::string resolve_shader(const Gpu& gpu, const TechniqueSetup& setup, const ResolveVariants& v);
 
 }  // namespace oit

@@ -28,6 +28,11 @@ target_compile_definitions(oitbench_scene_tests PRIVATE
   OITBENCH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(oitbench_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenes)
 
+# Shader variants are declared once (shaders/*/variants.txt); a name the C++ spells that no file
+# or variant declares fails the build: the check itself, on a good and a misspelled name.
+add_test(NAME ShaderNamesCheck COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shader_names_test.sh
+         ${CMAKE_BINARY_DIR}/shaders/shader_names.txt ${CMAKE_SOURCE_DIR}/cmake/check_shader_names.cmake)
+
 # The model fetch: verified, cached, offline from the cache, a clear failure without either.
 add_test(NAME FetchModels COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch_models_test.sh
          ${CMAKE_SOURCE_DIR}/scripts/fetch-models.sh)

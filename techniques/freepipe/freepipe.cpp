@@ -64,7 +64,10 @@ class FreePipe : public Technique {
     if (tail_) tail_targets_.add_attachments(build);
     build_ = make_graphics_pipeline(gpu, build);
     const std::string resolve =
-        tail_ ? "freepipe/resolve_tail.frag" : resolve_shader(gpu, s, "freepipe");
+        tail_ ? "freepipe/resolve_tail.frag"
+              : resolve_shader(gpu, s,
+                               {"freepipe/resolve.frag", "freepipe/resolve_sample.frag",
+                                "freepipe/resolve_pixel.frag"});
     resolve_.allocate(gpu, s,
                       {.resolve = resolve, .classify = "freepipe/classify.frag", .tail = tail_},
                       layouts, k);

@@ -93,7 +93,10 @@ void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   if (tail_) tail_targets_.add_attachments(build);
   build_ = make_graphics_pipeline(gpu, build);
   const std::string resolve =
-      tail_ ? "linked_list/resolve_tail.frag" : resolve_shader(gpu, s, "linked_list");
+      tail_ ? "linked_list/resolve_tail.frag"
+            : resolve_shader(gpu, s,
+                             {"linked_list/resolve.frag", "linked_list/resolve_sample.frag",
+                              "linked_list/resolve_pixel.frag"});
   resolve_.allocate(gpu, s,
                     {.resolve = resolve, .classify = "linked_list/classify.frag", .tail = tail_},
                     layouts, {{OIT_SPEC_RESOLVE_ARRAY, array_size}, {OIT_SPEC_SAMPLES, samples}});

@@ -36,6 +36,26 @@ namespace {
 constexpr auto kLightFormat = vk::Format::eR16G16B16A16Sfloat;
 constexpr int kTrigonometric = 1;  // the basis knob's value for trigonometric moments
 
+// The moment shaders by [storage=16][basis=trigonometric][moments 4, 6, 8] (shaders/moment_based/
+// variants.txt declares them): whole names, so that the build checks every one.
+struct Variant {
+  const char* generate;
+  const char* resolve;
+};
+constexpr Variant kVariants[2][2][3] = {
+    {{{"moment_based/generate_power4.frag", "moment_based/resolve_power4.frag"},
+      {"moment_based/generate_power6.frag", "moment_based/resolve_power6.frag"},
+      {"moment_based/generate_power8.frag", "moment_based/resolve_power8.frag"}},
+     {{"moment_based/generate_trig4.frag", "moment_based/resolve_trig4.frag"},
+      {"moment_based/generate_trig6.frag", "moment_based/resolve_trig6.frag"},
+      {"moment_based/generate_trig8.frag", "moment_based/resolve_trig8.frag"}}},
+    {{{"moment_based/generate16_power4.frag", "moment_based/resolve16_power4.frag"},
+      {"moment_based/generate16_power6.frag", "moment_based/resolve16_power6.frag"},
+      {"moment_based/generate16_power8.frag", "moment_based/resolve16_power8.frag"}},
+     {{"moment_based/generate16_trig4.frag", "moment_based/resolve16_trig4.frag"},
+      {"moment_based/generate16_trig6.frag", "moment_based/resolve16_trig6.frag"},
+      {"moment_based/generate16_trig8.frag", "moment_based/resolve16_trig8.frag"}}}};
+
 // The paper's moment bias (its supplementary material), by real moments kept and storage bits.
 float moment_bias(int moments, bool trigonometric, bool half) {
   if (half && trigonometric) return moments == 4 ? 4e-4f : moments == 6 ? 6.5e-4f : 8.5e-4f;
@@ -74,11 +94,10 @@ class MomentBased : public Technique {
     counters_ = s.memory.counters(sizeof(shaderio::MomentCounters));
     sampler_ = make_nearest_sampler(gpu);
     const std::vector layouts{s.scene.frame_layout(), make_set(gpu, s)};
-    const std::string variant =
-        fmt::format("{}{}{}", half_ ? "16_" : "_", trigonometric_ ? "trig" : "power", moments_);
+    const Variant& variant = kVariants[half_][trigonometric_][moments_ / 2 - 2];
     SpecConstants constants = trigonometric_ ? wrapping_zone() : SpecConstants{};
     const auto add = blend_sum();
-    GraphicsPipelineDesc generate{.fragment = "moment_based/generate" + variant + ".frag",
+    GraphicsPipelineDesc generate{.fragment = variant.generate,
                                   .set_layouts = layouts,
                                   .depth_format = kDepthFormat,
                                   .depth_test = true,
@@ -91,7 +110,7 @@ class MomentBased : public Technique {
     generate_ = make_graphics_pipeline(gpu, generate);
     const float bias = moment_bias(moments_, trigonometric_, half_);
     constants.push_back({OIT_SPEC_MOMENT_BIAS, std::bit_cast<uint32_t>(bias)});
-    resolve_ = make_graphics_pipeline(gpu, {.fragment = "moment_based/resolve" + variant + ".frag",
+    resolve_ = make_graphics_pipeline(gpu, {.fragment = variant.resolve,
                                             .set_layouts = layouts,
                                             .color_formats = {kLightFormat},
                                             .blends = {add},

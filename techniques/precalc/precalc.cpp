@@ -72,7 +72,9 @@ class PreCalc : public Technique {
                                      .depth_format = depth_format,
                                      .depth_test = !ms,
                                      .samples = samples_});
-    const std::string resolve = resolve_shader(gpu, s, "precalc");
+    const std::string resolve = resolve_shader(
+        gpu, s,
+        {"precalc/resolve.frag", "precalc/resolve_sample.frag", "precalc/resolve_pixel.frag"});
     resolve_.allocate(gpu, s, {.resolve = resolve, .classify = "precalc/classify.frag"}, layouts,
                       {{OIT_SPEC_SAMPLES, samples_}});
 

@@ -1,7 +1,0 @@
-#version 460
-#extension GL_GOOGLE_include_directive : require
-// oit-spirv: 1.5
-#define OIT_MOMENTS 8
-#define OIT_TRIGONOMETRIC
-#define OIT_MOMENTS_16
-#include "moment_based/resolve.glsl"
