@@ -26,6 +26,16 @@ void LinkedList::make_nodes() {
   std::memcpy(params_.mapped, &params, sizeof(params));
 }
 
+std::string LinkedList::build_shader(bool multisampled) const {
+  if (aggregated_)
+    return multisampled ? "linked_list/build_aggregated_ms.frag"
+           : tail_      ? "linked_list/build_aggregated_tail.frag"
+                        : "linked_list/build_aggregated.frag";
+  return multisampled ? "linked_list/build_ms.frag"
+         : tail_      ? "linked_list/build_tail.frag"
+                      : "linked_list/build.frag";
+}
+
 void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   paged_.reset();
   if (const auto page = s.knobs.find("page"); page != s.knobs.end() && page->second > 1) {
@@ -84,7 +94,7 @@ void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   const std::vector layouts{s.scene.frame_layout(), set_->layout()};
   // Build: tested against the opaque depth, no depth writes, no color attachments but the
   // tail's (multisampled: no depth attachment either; the shader tests each sample).
-  GraphicsPipelineDesc build{.fragment = build_shader(samples > 1, tail_),
+  GraphicsPipelineDesc build{.fragment = build_shader(samples > 1),
                              .set_layouts = layouts,
                              .depth_format = samples > 1 ? vk::Format::eUndefined : kDepthFormat,
                              .depth_test = samples == 1,

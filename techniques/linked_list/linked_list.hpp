@@ -22,21 +22,18 @@ inline constexpr int kAutoNodes = -1;
 // Sized from the exact fragment count, every fragment composited: the reference mode.
 Knobs linked_list_lossless();
 
+// aggregated: linked-list-aggregated (techniques/linked_list_aggregated/), whose fragments take
+// their nodes with one atomic a subgroup; else one atomic a fragment.
 class LinkedList : public Technique {
  public:
+  explicit LinkedList(bool aggregated = false) : aggregated_(aggregated) {}
   void allocate(const Gpu& gpu, const TechniqueSetup& setup) override;
   void record(FrameRecorder& frame) override;
   TechniqueStats collect(const Gpu& gpu) override;
 
- protected:
-  // The build shader; linked-list-aggregated swaps in its subgroup-aggregated counter.
-  virtual std::string build_shader(bool multisampled, bool tail) const {
-    return multisampled ? "linked_list/build_ms.frag"
-           : tail       ? "linked_list/build_tail.frag"
-                        : "linked_list/build.frag";
-  }
-
  private:
+  std::string build_shader(bool multisampled) const;
+  bool aggregated_;
   void make_nodes();  // the node pool at pool_.capacity, and its address in the params
   MemoryLedger* memory_ = nullptr;
   bool tail_ = false;
