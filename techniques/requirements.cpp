@@ -45,6 +45,20 @@ DeviceFeature subgroup_ballot_arithmetic() {
           }};
 }
 
+DeviceFeature format_features(vk::Format format, vk::FormatFeatureFlags needed) {
+  std::string flags = vk::to_string(needed);  // "{ SampledImage | ColorAttachmentBlend }"
+  if (flags.size() > 4) flags = flags.substr(2, flags.size() - 4);
+  return {fmt::format("{} on {}", flags, vk::to_string(format)), [format, needed](const Gpu& gpu) {
+            return (gpu.physical().getFormatProperties(format).optimalTilingFeatures & needed) ==
+                   needed;
+          }};
+}
+
+DeviceFeature blended_target(vk::Format format) {
+  return format_features(format, vk::FormatFeatureFlagBits::eColorAttachmentBlend |
+                                     vk::FormatFeatureFlagBits::eSampledImage);
+}
+
 DeviceFeature sample_count(uint32_t n) {
   return {
       fmt::format("{}-sample rendering (color, depth and sampled depth, standard positions)", n),

@@ -26,6 +26,11 @@ DeviceFeature sample_count(uint32_t n);      // rendering, depth and sampled dep
 DeviceFeature independent_blend();           // independentBlend
 DeviceFeature logic_op();                    // logicOp
 DeviceFeature subgroup_ballot_arithmetic();  // both, in fragment shaders
+// `needed` (blending, sampling, storage atomics ...) on `format` with optimal tiling.
+DeviceFeature format_features(vk::Format format, vk::FormatFeatureFlags needed);
+// Blending as a color attachment, and sampling: what a target blended in one pass and read in
+// the next needs.
+DeviceFeature blended_target(vk::Format format);
 
 // What a technique needs of the device, at every setting or at some values of one knob. The
 // harness refuses a run whose setting needs what the device lacks ("not supported: no FEATURE,

@@ -19,10 +19,20 @@ vk::PipelineColorBlendAttachmentState blend_max() {
   return blend_op(vk::BlendOp::eMax, vk::BlendFactor::eOne, vk::BlendFactor::eOne);
 }
 
-void require_format(const Gpu& gpu, vk::Format format, vk::FormatFeatureFlags needed) {
-  if ((gpu.physical().getFormatProperties(format).optimalTilingFeatures & needed) != needed)
-    throw DeviceError(fmt::format("bucket depth peeling needs {} on {}, which {} lacks",
-                                  vk::to_string(needed), vk::to_string(format), gpu.info().name));
+// What the uniform variant needs of the device; the adaptive one adds its histogram's.
+std::vector<Requirement> bucket_needs(bool adaptive) {
+  using Feature = vk::FormatFeatureFlagBits;
+  std::vector<Requirement> needs{
+      {blended_target(kBoundsFormat), "its depth bounds"},
+      {blended_target(kDepthsFormat), "its buckets"},
+      {format_features(vk::Format::eR32Uint, Feature::eStorageImageAtomic), "its colors"}};
+  if (adaptive) {
+    needs.push_back({logic_op(), "its histogram's bits"});
+    needs.push_back(
+        {format_features(kHistogramFormat, Feature::eColorAttachment | Feature::eSampledImage),
+         "its histogram"});
+  }
+  return needs;
 }
 
 }  // namespace
@@ -45,14 +55,7 @@ void BucketDepthPeeling::allocate(const Gpu& gpu, const TechniqueSetup& s) {
         fmt::format("{} buckets need {} color attachments; {} has {} (at most {} "
                     "buckets)",
                     buckets_, depth_targets_, gpu.info().name, max_targets, 4 * max_targets));
-  using Feature = vk::FormatFeatureFlagBits;
-  require_format(gpu, kBoundsFormat, Feature::eColorAttachmentBlend | Feature::eSampledImage);
-  require_format(gpu, kDepthsFormat, Feature::eColorAttachmentBlend | Feature::eSampledImage);
-  require_format(gpu, vk::Format::eR32Uint, Feature::eStorageImageAtomic);
-  if (adaptive_) {
-    require_format(gpu, kHistogramFormat, Feature::eColorAttachment | Feature::eSampledImage);
-    histogram_targets_ = std::min(max_targets, shaderio::kMaxBucketTargets);
-  }
+  if (adaptive_) histogram_targets_ = std::min(max_targets, shaderio::kMaxBucketTargets);
 
   const auto target = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
   bounds_ = s.memory.image(kBoundsFormat, s.extent.size(), target, "depth bounds");
@@ -188,6 +191,7 @@ OIT_REGISTER_TECHNIQUE(
      .passes = {"bounds", "buckets", "colors", "resolve"},
      .one_sample_why = "its buckets are single-sampled render targets; per-sample buckets would "
                        "need 4x the attachments the device has",
+     .needs = bucket_needs(false),
      .create = [] { return std::make_unique<BucketDepthPeeling>(false); }});
 OIT_REGISTER_TECHNIQUE(
     BucketDepthPeeling,
@@ -199,7 +203,7 @@ OIT_REGISTER_TECHNIQUE(
      .passes = {"bounds", "histogram", "buckets", "colors", "resolve"},
      .one_sample_why = "its buckets are single-sampled render targets; per-sample buckets would "
                        "need 4x the attachments the device has",
-     .needs = {{logic_op(), "its histogram's bits"}},
+     .needs = bucket_needs(true),
      .create = [] { return std::make_unique<BucketDepthPeeling>(true); }});
 
 }  // namespace oit

@@ -33,11 +33,6 @@ class DualDepthPeeling : public Technique {
   void allocate(const Gpu& gpu, const TechniqueSetup& s) override {
     max_passes_ = uint32_t(s.knobs.at("max_passes"));
     reuse_ = s.knobs.at("reuse_passes") != 0;
-    for (vk::Format f : {kMinMaxFormat, kAccumulationFormat})
-      if (!(gpu.physical().getFormatProperties(f).optimalTilingFeatures &
-            vk::FormatFeatureFlagBits::eColorAttachmentBlend))
-        throw DeviceError(fmt::format("dual-depth-peeling needs blending on {}, which {} lacks",
-                                      vk::to_string(f), gpu.info().name));
     const auto usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
     for (int i = 0; i < 2; ++i)
       minmax_[i] =
@@ -179,6 +174,8 @@ OIT_REGISTER_TECHNIQUE(
      .lossless = Knobs{{"max_passes", int(shaderio::kMaxPeelPasses)}},
      .passes = {"init", "peel *", "readback wait", "composite"},
      .one_sample_why = "its min-max depths and accumulations are single-sampled",
-     .needs = {{independent_blend(), "its min-max and accumulation targets' own blends"}}});
+     .needs = {{independent_blend(), "its min-max and accumulation targets' own blends"},
+               {blended_target(kMinMaxFormat), "its min-max depths"},
+               {blended_target(kAccumulationFormat), "its accumulations"}}});
 
 }  // namespace oit::dual_depth_peeling

@@ -22,9 +22,6 @@ constexpr auto kRevealFormat = vk::Format::eR16Unorm;
 class Learned : public Technique {
  public:
   void allocate(const Gpu& gpu, const TechniqueSetup& s) override {
-    for (vk::Format f : {kPlainFormat, kFrontFormat, kSharpFormat, kRevealFormat})
-      if (!color_blendable(gpu, f))
-        throw DeviceError(vk::to_string(f) + " is not a blendable color attachment here");
     const auto usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
     plain_ = s.memory.image(kPlainFormat, s.extent.size(), usage, "plain sums");
     front_ = s.memory.image(kFrontFormat, s.extent.size(), usage, "front-weighted sums");
@@ -103,6 +100,10 @@ OIT_REGISTER_TECHNIQUE(
                 {0, 1}}},
      .passes = {"accumulate", "composite"},
      .one_sample_why = "its feature targets are single-sampled",
+     .needs = {{blended_target(kPlainFormat), "its plain sums"},
+               {blended_target(kFrontFormat), "its front-weighted sums"},
+               {blended_target(kSharpFormat), "its sharp-weighted alpha"},
+               {blended_target(kRevealFormat), "its revealage"}},
      // Measured on lavapipe at 160x120 with the committed weights: 1.3x the RMSE and the
      // fraction seen plus 1%, as the other blended methods'. One layer is exact (either average
      // is its color). Retraining moves them: measure again (docs/techniques.md).

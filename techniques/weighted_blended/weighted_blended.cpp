@@ -19,9 +19,6 @@ class WeightedBlended : public Technique {
   void allocate(const Gpu& gpu, const TechniqueSetup& s) override {
     const vk::Format reveal_format =
         s.knobs.at("r8_revealage") ? vk::Format::eR8Unorm : vk::Format::eR16Unorm;
-    for (vk::Format f : {kAccumFormat, reveal_format})
-      if (!color_blendable(gpu, f))
-        throw DeviceError(vk::to_string(f) + " is not a blendable color attachment here");
     const auto usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled;
     accum_ = s.memory.image(kAccumFormat, s.extent.size(), usage, "accumulation");
     reveal_ = s.memory.image(reveal_format, s.extent.size(), usage, "revealage");
@@ -94,6 +91,9 @@ OIT_REGISTER_TECHNIQUE(
                {"r8_revealage", 0, 0, 1, "1: an R8 revealage target; 0: R16", {0, 1}}},
      .passes = {"accumulate", "composite"},
      .one_sample_why = "its accumulation targets are single-sampled",
+     .needs = {{blended_target(kAccumFormat), "its accumulation"},
+               {blended_target(vk::Format::eR16Unorm), "its revealage", "r8_revealage", {0}},
+               {blended_target(vk::Format::eR8Unorm), "its revealage", "r8_revealage", {1}}},
      // Measured on lavapipe at 160x120 and 512x384 (the same to 3%; docs/techniques.md): one layer
      // is exact by the paper's argument; elsewhere 1.3x the RMSE and the fraction seen, plus 1% of
      // pixels, to hold on other rasterizers. The stability suite's scenes are all here.
