@@ -7,16 +7,15 @@ import os
 import re
 
 # The talk's table (McKee, AMD 2011; Radeon HD 5870 era), in fps.
-TALK_FPS = {
-    "linked-list": {"teapot": 743, "dragon": 338},
-    "precalc": {"teapot": 285, "dragon": 143},
-    "depth-peeling": {"teapot": 579, "dragon": 45},
-    "bucket-depth-peeling": {"dragon": 256},
-    "dual-depth-peeling": {"dragon": 94},
-}
-TALK_ROWS = [("Linked List", "linked-list"), ("Precalc", "precalc"),
-             ("Depth Peeling", "depth-peeling"), ("Bucket Depth Peeling", "bucket-depth-peeling"),
-             ("Dual Depth Peeling", "dual-depth-peeling")]
+# The talk's table (fps, Radeon HD 5870 era): its rows in order, each its label, our technique
+# and its fps per scene ("---" where it has none). The rows and the fps below are read off it.
+TALK_TABLE = [("Linked List", "linked-list", {"teapot": 743, "dragon": 338}),
+              ("Precalc", "precalc", {"teapot": 285, "dragon": 143}),
+              ("Depth Peeling", "depth-peeling", {"teapot": 579, "dragon": 45}),
+              ("Bucket Depth Peeling", "bucket-depth-peeling", {"dragon": 256}),
+              ("Dual Depth Peeling", "dual-depth-peeling", {"dragon": 94})]
+TALK_ROWS = [(label, technique) for label, technique, _ in TALK_TABLE]
+TALK_FPS = {technique: fps for _, technique, fps in TALK_TABLE}
 TALK_SCENES = [("Teapot", "teapot"), ("Dragon", "dragon")]
 # A technique "fails" a scene when more pixels than this are off by over 2/255.
 FAIL_FRACTION = 0.01
