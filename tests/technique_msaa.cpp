@@ -13,6 +13,16 @@ namespace {
 
 const Extent kExtent{256, 192, 4};
 
+// The registered techniques that have a knob of this name, in registry order.
+std::vector<TechniqueInfo> techniques_with_knob(const std::string& name) {
+  std::vector<TechniqueInfo> out;
+  for (const TechniqueInfo& info : technique_registry())
+    if (std::any_of(info.knobs.begin(), info.knobs.end(),
+                    [&](const Knob& k) { return k.name == name; }))
+      out.push_back(info);
+  return out;
+}
+
 class MsaaTest : public GpuTest, public ::testing::WithParamInterface<const char*> {
  protected:
   Result run(const std::string& technique, Knobs knobs = {}, bool compare = true) {
@@ -65,11 +75,10 @@ TEST_P(MsaaTest, PerPixelResolveIsWithinItsToleranceOfPerSample) {
   // Per pixel composites the averaged transparency over the averaged opaque color, which equals
   // per sample except where coverage and the opaque color both change inside a pixel (edges of
   // transparent surfaces over opaque edges): stated tolerance, 1% of pixels over 2/255.
-  const std::pair<const char*, Knobs> runs[] = {
-      {"linked-list", {{"nodes_per_pixel", 0}, {"array_size", 0}}},
-      {"precalc", {}},
-      {"freepipe", {{"k", 64}}}};
-  for (auto [technique, knobs] : runs) {
+  // Every technique with the knob (the resolve family), lossless.
+  for (const TechniqueInfo& info : techniques_with_knob("per_pixel_resolve")) {
+    const std::string& technique = info.name;
+    Knobs knobs = info.lossless.value_or(Knobs{});
     knobs["per_pixel_resolve"] = 1;
     const Result per_pixel = run(technique, knobs);
     ASSERT_TRUE(per_pixel.error);
@@ -140,8 +149,8 @@ TEST_F(MsaaLimitsTest, RegisterSortMatchesTheNetworkAndBinnedSaysNotSupported) {
         << "per_pixel_resolve=" << per_pixel;
     EXPECT_EQ(registers.stats.stored, network.stats.stored);
   }
-  for (const char* technique : {"linked-list", "freepipe", "precalc"})
-    EXPECT_THROW(run(technique, {{"sort", 2}}), UnsupportedError) << technique;
+  for (const TechniqueInfo& info : techniques_with_knob("sort"))  // binned: one sample only
+    EXPECT_THROW(run(info.name.c_str(), {{"sort", 2}}), UnsupportedError) << info.name;
 }
 
 TEST_F(MsaaLimitsTest, UnavailableSampleCountsAreAClearError) {
