@@ -190,6 +190,7 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
   if (!results.empty()) {
     reporter = std::make_unique<ResultsReporter>(display.get(), results, order, std::move(resumed));
     reporter->add_context("oitbench_techniques", technique_registry_json());  // self-describing
+    reporter->add_context("oitbench_workloads", {{kShadowWorkload, {{"passes", shadow_passes()}}}});
   }
 
   Runner runner(gpu);

@@ -29,6 +29,12 @@ const std::vector<Knob>& shadow_knobs() {
   return knobs;
 }
 
+const std::vector<std::string>& shadow_passes() {
+  static const std::vector<std::string> passes = {"gbuffer",  "rsm",  "grid build",
+                                                  "indirect", "rays", "composite"};
+  return passes;
+}
+
 size_t ShadowScene::blocker_triangles() const {
   size_t n = 0;
   for (size_t i : blockers) n += scene.meshes[i].triangles();

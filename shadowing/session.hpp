@@ -28,6 +28,10 @@ inline constexpr const char* kShadowWorkload = "shadow";
 // pixel), ray (the ray length bound, percent of the scene's diagonal; 100: none), nodes (the node
 // pool, in thousands; auto sizes it from the blockers' cell overlaps).
 const std::vector<Knob>& shadow_knobs();
+// The frame's passes in the order it records them, as a technique's registration names its own:
+// results files say so in their context (oitbench_workloads), for the report's order; a test
+// holds the frame to it.
+const std::vector<std::string>& shadow_passes();
 
 // A catalog scene made ready for shadowing: its floor replaced by a room (a floor and two walls
 // that receive light and bounce it), every other mesh a blocker.

@@ -166,6 +166,9 @@ TEST_F(GpuTest, ShadowAnimationRebuildsTheGridEveryFrame) {
   ShadowSession session(gpu(), make_shadow_scene(boxes(), true), {{"grid", 32}, {"samples", 4}},
                         Extent{64, 48}, 10);
   const ShadowResult first = session.finish({session.render(true)});
+  std::vector<std::string> recorded;  // what results files' context says of the frame
+  for (const PassTime& p : first.passes) recorded.push_back(p.name);
+  EXPECT_EQ(recorded, shadow_passes());
   session.animate(0.5f);
   const ShadowResult turned = session.finish({session.render(true)});
   EXPECT_FALSE(first.image == turned.image);

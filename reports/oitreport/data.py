@@ -19,13 +19,11 @@ TALK_FPS = {technique: fps for _, technique, fps in TALK_TABLE}
 TALK_SCENES = [("Teapot", "teapot"), ("Dragon", "dragon")]
 # A technique "fails" a scene when more pixels than this are off by over 2/255.
 FAIL_FRACTION = 0.01
-# Workloads bench runs that are not OIT techniques: their entries' technique, the suites that
-# run them, and each one's passes in frame order (no registration names them). The OIT sections
-# read the runs without them (oit_runs); each has its own section (shadowing.py).
+# Workloads bench runs that are not OIT techniques: their entries' technique and the suites that
+# run them (their passes in frame order: the file's context, workloads()). The OIT sections read
+# the runs without them (oit_runs); each has its own section (shadowing.py).
 WORKLOAD_TECHNIQUES = {"shadow"}
 WORKLOAD_SUITES = {"shadowing"}
-WORKLOAD_PASSES = {"shadow": ["gbuffer", "rsm", "grid build", "indirect", "rays", "composite",
-                              "untimed"]}
 
 
 def registry(run):
@@ -35,6 +33,13 @@ def registry(run):
     if not isinstance(techniques, list):
         return {}
     return {t["name"]: t for t in techniques if isinstance(t, dict) and "name" in t}
+
+
+def workloads(run):
+    """{workload: {"passes": [...]}} from a results file's context (oitbench_workloads), or {}
+    for files written before bench recorded it."""
+    found = run.context.get("oitbench_workloads") if run else None
+    return found if isinstance(found, dict) else {}
 
 
 def extra_rows(runs):
@@ -165,7 +170,8 @@ class Row(dict):
                 if re.fullmatch(r"peel \d+", name):
                     name = "peel passes"
                 out[name] = out.get(name, 0.0) + v
-        order = (WORKLOAD_PASSES.get(self["technique"]) or
+        workload = workloads(self.run).get(self["technique"])
+        order = (workload["passes"] + ["untimed"] if workload else
                  pass_order(registry(self.run).get(self["technique"], {})))
         rank = {n: i for i, n in enumerate(order)}
         return dict(sorted(out.items(), key=lambda kv: (rank.get(kv[0], len(rank)), kv[0])))

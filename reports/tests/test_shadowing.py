@@ -142,9 +142,12 @@ class OitSectionsTest(unittest.TestCase):
         self.assertNotIn("shadow", data.extra_rows([talk, run]))
 
     def test_shadow_passes_in_frame_order(self):
-        row = next(r for r in load().rows if r["name"] == VIEWED)
-        self.assertEqual(list(row.passes_ms()), ["gbuffer", "rsm", "grid build", "indirect",
-                                                 "rays", "composite", "untimed"])
+        run = load()
+        row = next(r for r in run.rows if r["name"] == VIEWED)
+        order = ["gbuffer", "rsm", "grid build", "indirect", "rays", "composite"]
+        self.assertEqual(set(row.passes_ms()), set(order + ["untimed"]))  # no context: by name
+        run.context["oitbench_workloads"] = {"shadow": {"passes": order}}  # as bench writes it
+        self.assertEqual(list(row.passes_ms()), order + ["untimed"])
 
     def test_tables_called_with_the_workload_do_not_list_it(self):
         runs = [load(), data.load(fixture("talk_a.json"))]
