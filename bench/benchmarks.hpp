@@ -26,6 +26,8 @@ template <class Render>
 void warm_up(int frames, double ms, Render render) {
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < frames; ++i) render();
+  if (frames == 0)
+    return;  // a suite that asks for no warm-up (temporal: its first frame) gets none
   while (
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() <
       ms)

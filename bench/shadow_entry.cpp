@@ -20,9 +20,13 @@ void run_shadow_entry(const Gpu& gpu, const BenchEntry& e, const Suite& suite,
   const auto next = [&] {
     if (animated) session.animate(step * float(++turn));
   };
-  for (int i = 0; i < suite.warmup; ++i) next(), session.render(false);
-  // The rest of the warm-up keeps the geometry where it is: the timed frames' turns stay fixed.
-  warm_up(0, suite.warmup_ms, [&] { session.render(false); });
+  // Past the warm-up frames (each turning the blockers) the geometry stays where it is, so the
+  // timed frames' turns do not depend on the clock.
+  int warmed = 0;
+  warm_up(suite.warmup, suite.warmup_ms, [&] {
+    if (warmed++ < suite.warmup) next();
+    session.render(false);
+  });
   std::vector<ShadowFrame> frames;
   for (auto _ : state) {
     next();

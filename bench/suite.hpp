@@ -32,9 +32,9 @@ struct BenchEntry {
 struct Suite {
   std::string name, description;
   int frames = 5, warmup = 1;  // timed iterations and discarded frames per entry
-  // After the warm-up frames, discarded frames go on until this much wall time has passed: a GPU
-  // left idle while an entry is prepared lowers its clocks, and a few frames do not raise them
-  // (the H200's unchanged opaque pass read 0.2 to 1.2 ms from entry to entry without it).
+  // After the warm-up frames (at least one), discarded frames go on until this much wall time has
+  // passed: a GPU left idle while an entry is prepared lowers its clocks, and a few frames do not
+  // raise them (the H200's unchanged opaque pass read 0.2 to 1.2 ms from entry to entry without).
   double warmup_ms = 0;
   std::vector<BenchEntry> entries;  // sorted by scene and extent, so scenes upload once
   std::string shard;                // "K/N" when this is one shard of the suite (shard_suite)

@@ -52,7 +52,8 @@ void setup_bench(CLI::App& app, int& exit_code) {
   cmd->add_option("--warmup-ms", o->warmup_ms,
                   "after the suite's warm-up frames, go on rendering discarded frames until this "
                   "many ms have passed, so that a GPU idle while the entry was prepared is back "
-                  "at its clocks (default 200 on a GPU, 0 on a CPU device such as lavapipe)")
+                  "at its clocks (default 200 on a GPU, 0 on a CPU device such as lavapipe; none "
+                  "in a suite of no warm-up frames, such as temporal)")
       ->check(CLI::Range(0.0, 10000.0));
   add_device_options(*cmd, o->device);
   cmd->allow_extras();  // Google Benchmark's flags

@@ -1,7 +1,7 @@
 // Build pass of the talk's per-pixel linked list: every transparent fragment that survives the
 // opaque depth test takes a node from one global counter and pushes itself onto its pixel's list.
-// Included by build.frag.glsl (one atomic per fragment) and build_aggregated.frag.glsl (one
-// atomic per subgroup, OIT_AGGREGATED_COUNTER).
+// Its stages are variants (variants.txt): build.frag (one atomic per fragment) and
+// build_aggregated.frag (one atomic per subgroup, OIT_AGGREGATED_COUNTER), each also _ms, _tail.
 #include "common/shading.glsl"
 #include "linked_list/list.glsl"
 #ifdef OIT_TAIL

@@ -26,6 +26,19 @@
 namespace oit::wavelet {
 namespace {
 
+// The coefficient pass by rank (shaders/wavelet/variants.txt): whole names, as the build checks.
+const char* generate_shader(uint32_t rank) {
+  switch (rank) {
+    case 4:
+      return "wavelet/generate4.frag";
+    case 8:
+      return "wavelet/generate8.frag";
+    case 16:
+      return "wavelet/generate16.frag";
+  }
+  throw std::logic_error(fmt::format("wavelet: no coefficient pass for rank {}", rank));
+}
+
 constexpr auto kLightFormat = vk::Format::eR16G16B16A16Sfloat;
 constexpr auto kCoefficientFormat = vk::Format::eR32G32B32A32Sfloat;
 constexpr auto kBoundsFormat = vk::Format::eR32G32Sfloat;
@@ -65,14 +78,13 @@ class Wavelet : public Technique {
               .depth_format = kDepthFormat,
               .depth_test = true});
     const std::vector<vk::Format> formats(coefficients_.size(), kCoefficientFormat);
-    generate_ =
-        make_graphics_pipeline(gpu, {.fragment = fmt::format("wavelet/generate{}.frag", rank_),
-                                     .set_layouts = layouts,
-                                     .color_formats = formats,
-                                     .blends = std::vector(formats.size(), blend_sum()),
-                                     .depth_format = kDepthFormat,
-                                     .depth_test = true,
-                                     .fragment_constants = constants});
+    generate_ = make_graphics_pipeline(gpu, {.fragment = generate_shader(rank_),
+                                             .set_layouts = layouts,
+                                             .color_formats = formats,
+                                             .blends = std::vector(formats.size(), blend_sum()),
+                                             .depth_format = kDepthFormat,
+                                             .depth_test = true,
+                                             .fragment_constants = constants});
     resolve_ = make_graphics_pipeline(gpu, {.fragment = "wavelet/resolve.frag",
                                             .set_layouts = layouts,
                                             .color_formats = {kLightFormat},
