@@ -145,7 +145,9 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
       {"oitbench_driver", d.driver},
       {"oitbench_vulkan", d.api_version},
       {"oitbench_build_type", OITBENCH_BUILD_TYPE},
-      {"oitbench_warmup", fmt::format("{} frames, then to {:g} ms", suite.warmup, suite.warmup_ms)},
+      {"oitbench_warmup", suite.warmup == 0 ? std::string("none")  // warm_up() does none then
+                                            : fmt::format("{} frames, then to {:g} ms",
+                                                          suite.warmup, suite.warmup_ms)},
       {"oitbench_revision", git_revision()},
       // A correctness run: the layers slow it, so the report and the history take no times from it.
       {"oitbench_validation", gpu.validation_enabled() ? "on" : "off"}};
@@ -214,7 +216,8 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
          std::regex_search(e.name() + fmt::format("/iterations:{}/manual_time", suite.frames),
                            filter_re) != negate))
       ++total;
-  std::set<std::string> called;  // entries Google Benchmark ran (the filter passed them)
+  std::set<std::string> called;   // entries Google Benchmark ran (the filter passed them)
+  std::set<std::string> stopped;  // and of those, the ones a stop request skipped
   g_stop_signal = 0;
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
@@ -223,8 +226,11 @@ int run_benchmarks(const Gpu& gpu, const Suite& suite, int argc, char** argv,
     benchmark::RegisterBenchmark(
         e.name().c_str(),
         [&, e](benchmark::State& state) {
-          called.insert(e.name());
-          if (g_stop_signal) {
+          // A stop skips whole entries, every repetition of those not yet begun: Google
+          // Benchmark aborts on an entry whose repetitions ran different iteration counts.
+          const bool begun = !called.insert(e.name()).second;
+          if (g_stop_signal && !begun) stopped.insert(e.name());
+          if (stopped.count(e.name())) {
             if (reporter) reporter->drop(e.name());
             state.SkipWithError("stopped before it ran");
             return;

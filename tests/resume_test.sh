@@ -116,9 +116,30 @@ for e in ("quads/precalc/160x120", "quads/freepipe/160x120"):
     kinds = sorted(b.get("aggregate_name", "iteration") for b in runs)
     assert kinds.count("iteration") == 2 and "mean" in kinds and "median" in kinds, (e, kinds)
 PY
+# SIGINT amid an entry's repetitions: that entry runs them all (Google Benchmark aborts on an
+# entry whose repetitions disagree), later ones are left, and the run stops as stopped.
+(bench_bg --benchmark_repetitions=20 --benchmark_out="$work/ri.json" >/dev/null 2>"$work/ri.log") &
+pid=$!
+wait_entries "$work/ri.partial.jsonl" 1
+kill -INT $pid
+rc=0; wait $pid || rc=$?
+[ "$rc" = 130 ] || fail "a run stopped amid repetitions exited $rc, not 130"
+python3 - "$work/ri.json" <<'PY' || fail "a stopped entry's repetitions are not whole"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["context"]["oitbench_complete"] == "false", j["context"]
+runs = {}
+for b in j["benchmarks"]:
+    if b.get("run_type") == "iteration":
+        runs.setdefault(b["run_name"], []).append(b)
+assert runs
+for name, rs in runs.items():  # 20 that ran, or 20 the device cannot run (data), never a mix
+    errors = {r.get("error_message") for r in rs}
+    assert len(rs) == 20 and len(errors) == 1 and "stopped before it ran" not in errors, (name, errors)
+PY
 # A filter that matches nothing leaves an existing results file alone.
 cp "$work/full.json" "$work/keep.json"
 bench --benchmark_filter='^no-such-entry' --benchmark_out="$work/keep.json" >/dev/null \
   2>"$work/none.log" || true
 cmp -s "$work/full.json" "$work/keep.json" || fail "a run that measured nothing replaced the results"
-echo "resume: SIGINT, SIGKILL, a torn line, a foreign journal, repetitions and an empty filter behave ($total entries)"
+echo "resume: SIGINT (between entries and amid repetitions), SIGKILL, a torn line, a foreign journal, repetitions and an empty filter behave ($total entries)"
