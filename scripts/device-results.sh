@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
-# Takes what a device run (scripts/device-run.sh) brought back: replaces
-# reports/results/DEVICE/ entirely with its results JSON (complete files only: an incomplete
-# one is refused, resume it first) and unpacks the talk suite's artifacts into out/DEVICE/.
+# Takes what a device run (scripts/device-run.sh) brought back: puts its results JSON into
+# reports/results/DEVICE/ (complete files only: an incomplete one is refused, resume it first),
+# replacing those suites' files and keeping the folder's others (and its README, which says
+# each file's revision), and unpacks the talk and shadowing suites' artifacts into out/DEVICE/.
 # Usage: scripts/device-results.sh FILES_AT... DEVICE   (e.g. scripts/device-results.sh /work/.device/x h100)
 # Several FILES_AT (the calls of one run at one revision, each with its suites) are taken
 # together; a suite in a later one replaces the earlier one's.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[ $# -ge 2 ] || { sed -n '2,9p' "$0"; exit 1; }
+[ $# -ge 2 ] || { sed -n '2,8p' "$0"; exit 1; }
 device="${*: -1}"
 from=$(mktemp -d)
 trap 'rm -rf "$from"' EXIT
@@ -25,7 +26,7 @@ j = json.load(open(sys.argv[1]))
 assert "benchmarks" in j and j["context"].get("oitbench_complete") != "false"
 PY
 done
-rm -rf "reports/results/$device" && mkdir -p "reports/results/$device"
+mkdir -p "reports/results/$device"
 cp "${files[@]}" "reports/results/$device/"
 rm -rf "out/$device" && mkdir -p "out/$device"
 for d in "${@:1:$#-1}"; do  # each call's images, in order
