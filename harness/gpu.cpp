@@ -74,7 +74,6 @@ std::vector<const char*> missing_features(const vk::raii::PhysicalDevice& pd) {
   const auto& f10 = chain.get<vk::PhysicalDeviceFeatures2>().features;
   const auto& f13 = chain.get<vk::PhysicalDeviceVulkan13Features>();
   if (!f10.fragmentStoresAndAtomics) missing.push_back("fragmentStoresAndAtomics");
-  if (!f10.occlusionQueryPrecise) missing.push_back("occlusionQueryPrecise");
   if (!f13.dynamicRendering) missing.push_back("dynamicRendering");
   if (!f13.synchronization2) missing.push_back("synchronization2");
   if (!f13.maintenance4) missing.push_back("maintenance4");
@@ -193,7 +192,7 @@ Gpu::Gpu(const GpuOptions& options) {
         fmt::format("{} cannot present to this window from its graphics queue", info_.name));
   timestamp_valid_bits_ = family->timestampValidBits;
 
-  // Enable what every pass needs, plus optional features that later techniques check for.
+  // Enable what every pass needs, and the optional features asked for that the device has.
   const auto available = physical_.enumerateDeviceExtensionProperties();
   const auto has_extension = [&](const char* name) {
     return std::any_of(available.begin(), available.end(), [&](const vk::ExtensionProperties& e) {
@@ -212,31 +211,55 @@ Gpu::Gpu(const GpuOptions& options) {
                      vk::PhysicalDeviceVulkan13Features, InterlockFeatures>
       enable;
   auto& e10 = enable.get<vk::PhysicalDeviceFeatures2>().features;
-  e10.fragmentStoresAndAtomics = VK_TRUE;
-  e10.independentBlend = s10.independentBlend;
-  e10.logicOp = s10.logicOp;
-  e10.sampleRateShading = s10.sampleRateShading;
-  e10.shaderInt64 = s10.shaderInt64;
-  e10.occlusionQueryPrecise = s10.occlusionQueryPrecise;
   auto& e12 = enable.get<vk::PhysicalDeviceVulkan12Features>();
-  e12.bufferDeviceAddress = s12.bufferDeviceAddress;
-  buffer_device_address_ = s12.bufferDeviceAddress;
-  e12.shaderBufferInt64Atomics = s12.shaderBufferInt64Atomics && s10.shaderInt64;
-  buffer_int64_atomics_ = e12.shaderBufferInt64Atomics;
+  e10.fragmentStoresAndAtomics = VK_TRUE;
   enable.get<vk::PhysicalDeviceVulkan13Features>().dynamicRendering = VK_TRUE;
   enable.get<vk::PhysicalDeviceVulkan13Features>().synchronization2 = VK_TRUE;
   // glslang emits LocalSizeId for SPIR-V 1.6 compute shaders, which needs maintenance4.
   enable.get<vk::PhysicalDeviceVulkan13Features>().maintenance4 = s13.maintenance4;
-  // Asked only of a device that has the extension.
-  pixel_interlock_ = interlock_extension &&
-                     physical_.getFeatures2<vk::PhysicalDeviceFeatures2, InterlockFeatures>()
-                         .get<InterlockFeatures>()
-                         .fragmentShaderPixelInterlock;
-  enable.get<InterlockFeatures>().fragmentShaderPixelInterlock = pixel_interlock_;
-  if (!pixel_interlock_) enable.unlink<InterlockFeatures>();
+  const bool pixel_interlock =  // asked only of a device that has the extension
+      interlock_extension &&
+      physical_.getFeatures2<vk::PhysicalDeviceFeatures2, InterlockFeatures>()
+          .get<InterlockFeatures>()
+          .fragmentShaderPixelInterlock;
+  for (const Feature f : options.features) {
+    bool on = false;
+    switch (f) {  // a Vulkan feature bit per Feature: the one place they meet
+      case Feature::kPixelInterlock:
+        on = pixel_interlock;
+        enable.get<InterlockFeatures>().fragmentShaderPixelInterlock = on;
+        break;
+      case Feature::kBufferInt64Atomics:
+        on = s12.shaderBufferInt64Atomics && s10.shaderInt64;
+        e10.shaderInt64 = e12.shaderBufferInt64Atomics = on;
+        break;
+      case Feature::kBufferDeviceAddress:
+        on = s12.bufferDeviceAddress;
+        e12.bufferDeviceAddress = on;
+        break;
+      case Feature::kIndependentBlend:
+        on = s10.independentBlend;
+        e10.independentBlend = on;
+        break;
+      case Feature::kLogicOp:
+        on = s10.logicOp;
+        e10.logicOp = on;
+        break;
+      case Feature::kSampleRateShading:
+        on = s10.sampleRateShading;
+        e10.sampleRateShading = on;
+        break;
+      case Feature::kOcclusionQueryPrecise:
+        on = s10.occlusionQueryPrecise;
+        e10.occlusionQueryPrecise = on;
+        break;
+    }
+    if (on) enabled_ |= 1u << unsigned(f);
+  }
+  if (!enabled(Feature::kPixelInterlock)) enable.unlink<InterlockFeatures>();
   std::vector<const char*> device_extensions;
   if (*surface_) device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-  if (pixel_interlock_)
+  if (enabled(Feature::kPixelInterlock))
     device_extensions.push_back(VK_EXT_FRAGMENT_SHADER_INTERLOCK_EXTENSION_NAME);
 
   const float priority = 1.0f;

@@ -14,6 +14,19 @@
 
 namespace oit {
 
+// Device features beyond those every pass relies on. A Gpu enables one where its options ask
+// for it and the device has it; the apps and tests ask for those the registered techniques
+// need (technique_features()), so each is named once, in a technique's registration.
+enum class Feature {
+  kPixelInterlock,         // VK_EXT_fragment_shader_interlock, fragmentShaderPixelInterlock
+  kBufferInt64Atomics,     // shaderBufferInt64Atomics (and shaderInt64)
+  kBufferDeviceAddress,    // bufferDeviceAddress
+  kIndependentBlend,       // independentBlend
+  kLogicOp,                // logicOp
+  kSampleRateShading,      // sampleRateShading
+  kOcclusionQueryPrecise,  // occlusionQueryPrecise
+};
+
 struct GpuOptions {
   std::string device;       // substring of the device name; empty: discrete GPU, else any
   bool validation = false;  // VK_LAYER_KHRONOS_validation with synchronization validation
@@ -23,6 +36,7 @@ struct GpuOptions {
   // VK_KHR_swapchain.
   std::vector<std::string> instance_extensions;
   std::function<VkSurfaceKHR(VkInstance)> make_surface;
+  std::vector<Feature> features;  // to enable where the device has them
 };
 
 struct DeviceInfo {
@@ -56,10 +70,8 @@ class Gpu {
   const vk::PhysicalDeviceLimits& limits() const { return properties_.limits; }
   const vk::PhysicalDeviceSubgroupProperties& subgroup() const { return subgroup_; }
   uint32_t timestamp_valid_bits() const { return timestamp_valid_bits_; }
-  bool buffer_device_address() const { return buffer_device_address_; }
-  // Optional features techniques check for (enabled where the device has them).
-  bool buffer_int64_atomics() const { return buffer_int64_atomics_; }  // 64-bit storage atomics
-  bool pixel_interlock() const { return pixel_interlock_; }  // VK_EXT_fragment_shader_interlock
+  // Whether `feature` was asked for (GpuOptions::features) and the device has it.
+  bool enabled(Feature feature) const { return (enabled_ >> unsigned(feature)) & 1u; }
   const DeviceInfo& info() const { return info_; }
   const vk::raii::SurfaceKHR& surface() const { return surface_; }  // null when headless
   bool validation_enabled() const { return log_ != nullptr; }
@@ -90,9 +102,7 @@ class Gpu {
   vk::raii::Fence fence_{nullptr};
   uint32_t queue_family_ = 0;
   uint32_t timestamp_valid_bits_ = 0;
-  bool buffer_device_address_ = false;
-  bool buffer_int64_atomics_ = false;
-  bool pixel_interlock_ = false;
+  uint32_t enabled_ = 0;  // bit per Feature
   vk::PhysicalDeviceProperties properties_;
   vk::PhysicalDeviceSubgroupProperties subgroup_;
   vk::PhysicalDeviceMemoryProperties memory_;

@@ -76,7 +76,7 @@ Buffer make_buffer(const Gpu& gpu, vk::DeviceSize size, vk::BufferUsageFlags usa
           ? vk::MemoryPropertyFlagBits::eDeviceLocal
           : vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent;
   const bool device_address = bool(usage & vk::BufferUsageFlagBits::eShaderDeviceAddress);
-  if (device_address && !gpu.buffer_device_address())
+  if (device_address && !gpu.enabled(Feature::kBufferDeviceAddress))
     throw DeviceError(
         fmt::format("{} needs bufferDeviceAddress, which {} lacks", b.purpose, gpu.info().name));
   b.memory = allocate(gpu, req, props, b.purpose, device_address);

@@ -146,7 +146,7 @@ Runner::Session::Session(const Gpu& gpu, Prepared& p, const RunRequest& req,
   // before allocate: a sample count first, then the device's features.
   if (const std::string why = info.sample_refusal(req.extent.samples, knobs); !why.empty())
     throw UnsupportedError(why);
-  if (const Requirement* r = unmet_requirement(info, knobs, gpu))
+  if (const Requirement* r = unmet_requirement(info, knobs, req.extent.samples, gpu))
     throw DeviceError("not supported: " + requirement_reason(info, *r));
   technique_ = info.create();
   technique_->allocate(gpu, {.extent = req.extent,

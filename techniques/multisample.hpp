@@ -9,15 +9,16 @@
 
 namespace oit {
 
-// The knob that picks per-sample or per-pixel resolve, and the resolve shader for the frame:
-// `one` at one sample, else `per_sample` or `per_pixel` (whole names, as the build checks them).
-// Throws DeviceError when per-sample needs sampleRateShading and the device lacks it.
+// The knob that picks per-sample or per-pixel resolve, what the per-sample one needs of the
+// device (a registration's `needs`), and the resolve shader for the frame: `one` at one sample,
+// else `per_sample` or `per_pixel` (whole names, as the build checks them).
 Knob per_pixel_resolve_knob();
+Requirement per_sample_resolve_need();
 struct ResolveVariants {
   const char* one;
   const char* per_sample;
   const char* per_pixel;
 };
-std::string resolve_shader(const Gpu& gpu, const TechniqueSetup& setup, const ResolveVariants& v);
+std::string resolve_shader(const TechniqueSetup& setup, const ResolveVariants& v);
 
 }  // namespace oit

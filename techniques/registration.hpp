@@ -92,10 +92,14 @@ std::string knob_text(const TechniqueInfo& info, const std::string& knob, int va
 std::string requirement_setting(const TechniqueInfo& info, const Requirement& r);
 // "no FEATURE, which WHY needs": why the device cannot run the setting.
 std::string requirement_reason(const TechniqueInfo& info, const Requirement& r);
-// The first requirement of `info` at `knobs` (resolved) that `gpu` lacks, or null.
-const Requirement* unmet_requirement(const TechniqueInfo& info, const Knobs& knobs, const Gpu& gpu);
+// The first requirement of `info` at `knobs` (resolved) and `samples` that `gpu` lacks, or null.
+const Requirement* unmet_requirement(const TechniqueInfo& info, const Knobs& knobs,
+                                     uint32_t samples, const Gpu& gpu);
 // Every requirement of `info` that `gpu` lacks, at any setting.
 std::vector<const Requirement*> unmet_requirements(const TechniqueInfo& info, const Gpu& gpu);
+// The Gpu features the registered techniques' requirements name, each once: what the apps and
+// tests ask a Gpu to enable (GpuOptions::features).
+std::vector<Feature> technique_features();
 
 }  // namespace oit
 

@@ -12,27 +12,43 @@ namespace oit {
 
 DeviceFeature fragment_shader_interlock() {
   return {"fragment shader interlock (VK_EXT_fragment_shader_interlock)",
-          [](const Gpu& gpu) { return gpu.pixel_interlock(); }};
+          [](const Gpu& gpu) { return gpu.enabled(Feature::kPixelInterlock); },
+          Feature::kPixelInterlock};
 }
 
 DeviceFeature buffer_int64_atomics() {
   return {"64-bit buffer atomics (shaderBufferInt64Atomics)",
-          [](const Gpu& gpu) { return gpu.buffer_int64_atomics(); }};
+          [](const Gpu& gpu) { return gpu.enabled(Feature::kBufferInt64Atomics); },
+          Feature::kBufferInt64Atomics};
 }
 
 DeviceFeature buffer_device_address() {
   return {"buffer device addresses (bufferDeviceAddress)",
-          [](const Gpu& gpu) { return gpu.buffer_device_address(); }};
+          [](const Gpu& gpu) { return gpu.enabled(Feature::kBufferDeviceAddress); },
+          Feature::kBufferDeviceAddress};
 }
 
 DeviceFeature independent_blend() {
   return {"independent blending per color target (independentBlend)",
-          [](const Gpu& gpu) { return bool(gpu.physical().getFeatures().independentBlend); }};
+          [](const Gpu& gpu) { return gpu.enabled(Feature::kIndependentBlend); },
+          Feature::kIndependentBlend};
 }
 
 DeviceFeature logic_op() {
   return {"logic operations on color targets (logicOp)",
-          [](const Gpu& gpu) { return bool(gpu.physical().getFeatures().logicOp); }};
+          [](const Gpu& gpu) { return gpu.enabled(Feature::kLogicOp); }, Feature::kLogicOp};
+}
+
+DeviceFeature sample_rate_shading() {
+  return {"per-sample shading (sampleRateShading)",
+          [](const Gpu& gpu) { return gpu.enabled(Feature::kSampleRateShading); },
+          Feature::kSampleRateShading};
+}
+
+DeviceFeature occlusion_query_precise() {
+  return {"precise occlusion queries (occlusionQueryPrecise)",
+          [](const Gpu& gpu) { return gpu.enabled(Feature::kOcclusionQueryPrecise); },
+          Feature::kOcclusionQueryPrecise};
 }
 
 DeviceFeature subgroup_ballot_arithmetic() {
@@ -72,17 +88,24 @@ DeviceFeature sample_count(uint32_t n) {
       }};
 }
 
-bool Requirement::applies(const Knobs& knobs) const {
+std::vector<Requirement> joined(std::vector<Requirement> a, const std::vector<Requirement>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+bool Requirement::applies(const Knobs& knobs, uint32_t samples) const {
+  if (multisampled && samples == 1) return false;
   if (knob.empty()) return true;
   const auto k = knobs.find(knob);
   return k != knobs.end() && std::find(values.begin(), values.end(), k->second) != values.end();
 }
 
 std::string requirement_setting(const TechniqueInfo& info, const Requirement& r) {
-  if (r.knob.empty()) return "";
+  const char* at = r.multisampled ? " at samples > 1" : "";
+  if (r.knob.empty()) return r.multisampled ? "samples > 1" : "";
   std::vector<std::string> texts;
   for (int v : r.values) texts.push_back(knob_text(info, r.knob, v));
-  return fmt::format("{}={}", r.knob, fmt::join(texts, "|"));
+  return fmt::format("{}={}{}", r.knob, fmt::join(texts, "|"), at);
 }
 
 std::string requirement_reason(const TechniqueInfo& info, const Requirement& r) {
@@ -91,9 +114,9 @@ std::string requirement_reason(const TechniqueInfo& info, const Requirement& r) 
 }
 
 const Requirement* unmet_requirement(const TechniqueInfo& info, const Knobs& knobs,
-                                     const Gpu& gpu) {
+                                     uint32_t samples, const Gpu& gpu) {
   for (const Requirement& r : info.needs)
-    if (r.applies(knobs) && !r.feature.present(gpu)) return &r;
+    if (r.applies(knobs, samples) && !r.feature.present(gpu)) return &r;
   return nullptr;
 }
 
@@ -101,6 +124,16 @@ std::vector<const Requirement*> unmet_requirements(const TechniqueInfo& info, co
   std::vector<const Requirement*> out;
   for (const Requirement& r : info.needs)
     if (!r.feature.present(gpu)) out.push_back(&r);
+  return out;
+}
+
+std::vector<Feature> technique_features() {
+  std::vector<Feature> out;
+  for (const TechniqueInfo& t : technique_registry())
+    for (const Requirement& r : t.needs)
+      if (r.feature.enables && std::find(out.begin(), out.end(), *r.feature.enables) == out.end())
+        out.push_back(*r.feature.enables);
+  std::sort(out.begin(), out.end());
   return out;
 }
 

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@ namespace oit {
 struct DeviceFeature {
   std::string name;
   std::function<bool(const Gpu&)> present;
+  std::optional<Feature> enables = {};  // the Gpu feature it is, where one must be enabled
 };
 // VK_EXT_fragment_shader_interlock (pixel, ordered): for critical sections per pixel, never a
 // spinlock that could hang a lane group.
@@ -25,6 +27,8 @@ DeviceFeature buffer_device_address();       // bufferDeviceAddress
 DeviceFeature sample_count(uint32_t n);      // rendering, depth and sampled depth at n samples
 DeviceFeature independent_blend();           // independentBlend
 DeviceFeature logic_op();                    // logicOp
+DeviceFeature sample_rate_shading();         // sampleRateShading: shaders run per sample
+DeviceFeature occlusion_query_precise();     // occlusionQueryPrecise: counted samples
 DeviceFeature subgroup_ballot_arithmetic();  // both, in fragment shaders
 // `needed` (blending, sampling, storage atomics ...) on `format` with optimal tiling.
 DeviceFeature format_features(vk::Format format, vk::FormatFeatureFlags needed);
@@ -40,7 +44,10 @@ struct Requirement {
   std::string why = {};          // what needs it; empty: the knob setting
   std::string knob = {};         // empty: every setting needs it
   std::vector<int> values = {};  // the knob's values that need it
-  bool applies(const Knobs& knobs) const;
+  bool multisampled = false;     // needed at more than one sample only
+  bool applies(const Knobs& knobs, uint32_t samples) const;
 };
+// The needs of a registration made of parts (a shared pass's, the technique's own).
+std::vector<Requirement> joined(std::vector<Requirement> a, const std::vector<Requirement>& b);
 
 }  // namespace oit

@@ -12,6 +12,19 @@ SampleLimit tail_one_sample() {
   return {"tail", {1}, "tail=1: the tail targets are single-sampled"};
 }
 
+std::vector<Requirement> tail_needs(bool every_setting) {
+  std::vector<Requirement> needs{
+      {independent_blend(), "its tail's sum beside its revealage's product"},
+      {blended_target(kAccumFormat), "its tail's accumulation"},
+      {blended_target(kRevealFormat), "its tail's revealage"}};
+  if (!every_setting)
+    for (Requirement& r : needs) {
+      r.knob = "tail";
+      r.values = {1};
+    }
+  return needs;
+}
+
 Knob tail_knob() {
   return {"tail", 0, 0, 1,
           "1: what does not fit is blended unsorted behind the rest (tail blending), not dropped"};

@@ -14,6 +14,8 @@ namespace oit {
 Knob tail_knob();
 // tail=1 takes one sample (its targets are single-sampled).
 SampleLimit tail_one_sample();
+// What the tail's targets need of the device: at tail=1, or at every setting (hybrid's tail).
+std::vector<Requirement> tail_needs(bool every_setting = false);
 
 class TailTargets {
  public:

@@ -15,6 +15,9 @@
 namespace oit::test {
 
 const Gpu& gpu();
+// The options it was made with: validation on, the device OITBENCH_DEVICE names, and `features`
+// (the tests' device: every feature a registered technique needs).
+GpuOptions gpu_options(std::vector<Feature> features);
 
 // A test's name from its scene: gtest takes letters, digits and '_' only ("layers:n=24" is
 // layers_n_24).

@@ -2,6 +2,7 @@
 // counts, lossless knobs, sweeps) is checked against what it does, for every technique, so a
 // new one is covered without being named here.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -35,7 +36,7 @@ TEST_F(GpuTest, EveryTechniqueRecordsThePassesItRegistersAndNothingOutside) {
                         .compare = false});
     } catch (const DeviceError& e) {  // a feature this device lacks (interlock on lavapipe)
       EXPECT_TRUE(std::string(e.what()).starts_with("not supported")) << t.name << ": " << e.what();
-      EXPECT_NE(unmet_requirement(t, resolve_knobs(t, {}), gpu()), nullptr)
+      EXPECT_NE(unmet_requirement(t, resolve_knobs(t, {}), 1, gpu()), nullptr)
           << t.name << " refuses what its registration does not say it needs: " << e.what();
       continue;
     }
@@ -79,7 +80,7 @@ TEST_F(GpuTest, EverySettingThatNeedsAFeatureRunsExactlyWhereTheDeviceHasIt) {
           runner().run({.scene = "quads",
                         .technique = t.name,
                         .knobs = knobs,
-                        .extent = {64, 48},
+                        .extent = {64, 48, need.multisampled ? 4u : 1u},
                         .warmup = 0,
                         .frames = 1,
                         .compare = false});
@@ -92,6 +93,54 @@ TEST_F(GpuTest, EverySettingThatNeedsAFeatureRunsExactlyWhereTheDeviceHasIt) {
       }
   std::cout << settings << " settings that need a feature, " << refused << " refused here\n";
   EXPECT_GE(settings, 5u);  // interlock (mlab, adaptive, storage=16), 64-bit atomics, samples
+}
+
+// The device features a registration names are all its technique uses: on a device that
+// enables those alone (none that another technique names), it runs at its defaults, at 4
+// samples where it takes them, at each knob's end and named values one knob at a time,
+// and at each value a need names, validation-clean; where the device lacks a feature, it is
+// refused by that need.
+TEST(Registry, EachTechniqueRunsOnTheFeaturesItNamesAlone) {
+  size_t runs = 0;
+  for (const TechniqueInfo& t : technique_registry()) {
+    std::vector<Feature> own;
+    for (const Requirement& r : t.needs)
+      if (r.feature.enables) own.push_back(*r.feature.enables);
+    const Gpu alone(gpu_options(own));
+    Runner runner(alone);
+    std::vector<std::pair<Knobs, uint32_t>> settings{{{}, 1}};
+    if (t.runs_at(4)) settings.push_back({{}, 4});
+    for (const Knob& k : t.knobs) {
+      // Its ends (not of absolute counts: node_capacity) and names; the sweeps between are
+      // sizes, the same code (and a resolve family's run compiles for seconds on lavapipe).
+      std::vector<int> values;
+      if (k.min <= k.max && k.max - k.min <= 256) values = {k.min, k.max};
+      for (const auto& [name, v] : k.names) values.push_back(v);
+      for (int v : values) settings.push_back({{{k.name, v}}, 1});
+    }
+    for (const Requirement& r : t.needs)
+      for (int v : r.values) settings.push_back({{{r.knob, v}}, r.multisampled ? 4u : 1u});
+    for (const auto& [knobs, samples] : settings) {
+      const std::string what = fmt::format("{} {} at {} samples", t.name, knobs, samples);
+      try {
+        runner.run({.scene = "quads",
+                    .technique = t.name,
+                    .knobs = knobs,
+                    .extent = {64, 48, samples},
+                    .warmup = 0,
+                    .frames = 1,
+                    .compare = false});
+        ++runs;
+      } catch (const UnsupportedError&) {  // a sample count or knob value it does not take
+      } catch (const DeviceError& e) {
+        EXPECT_NE(unmet_requirement(t, resolve_knobs(t, knobs), samples, alone), nullptr)
+            << what << " refuses what its registration does not say it needs: " << e.what();
+      }
+    }
+    EXPECT_EQ(alone.validation_messages(), 0u)
+        << t.name << " uses a device feature its registration does not name (printed above)";
+  }
+  EXPECT_GT(runs, technique_registry().size());
 }
 
 TEST(Registry, DescribesEveryTechniqueCompletely) {

@@ -37,7 +37,8 @@ TEST_F(GpuTest, ApproximateTechniquesStayWithinTheirStatedErrorBounds) {
         const std::string why = e.what();
         ASSERT_TRUE(why.starts_with("not supported")) << what << ": " << why;
         // Only what the registration says this device lacks.
-        EXPECT_NE(unmet_requirement(t, resolve_knobs(t, b.knobs), gpu()), nullptr) << what;
+        EXPECT_NE(unmet_requirement(t, resolve_knobs(t, b.knobs), kExtent.samples, gpu()), nullptr)
+            << what;
         std::cout << what << ": " << why << "\n";
         continue;  // the technique's other bounds may not need it (a knob's value may)
       }
@@ -68,7 +69,7 @@ TEST_F(GpuTest, MomentsIn16BitsNeedInterlockAndCostLittleAccuracy) {
                                .frames = 1});
         };
         const std::string what = fmt::format("{} moments={} basis={}", scene, moments, basis);
-        if (!gpu().pixel_interlock()) {
+        if (!gpu().enabled(Feature::kPixelInterlock)) {
           try {
             run(16);
             ADD_FAILURE() << what << ": ran without interlock";

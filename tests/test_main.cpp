@@ -1,14 +1,19 @@
 #include <gtest/gtest.h>
 
+#include "techniques/registration.hpp"
 #include "tests/gpu_test.hpp"
 
 namespace oit::test {
 
-const Gpu& gpu() {
+GpuOptions gpu_options(std::vector<Feature> features) {
   // Validation is part of every test run; OITBENCH_DEVICE picks another device for local runs.
-  static const Gpu instance(
-      {.device = std::getenv("OITBENCH_DEVICE") ? std::getenv("OITBENCH_DEVICE") : "",
-       .validation = true});
+  return {.device = std::getenv("OITBENCH_DEVICE") ? std::getenv("OITBENCH_DEVICE") : "",
+          .validation = true,
+          .features = std::move(features)};
+}
+
+const Gpu& gpu() {
+  static const Gpu instance(gpu_options(technique_features()));
   return instance;
 }
 

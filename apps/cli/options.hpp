@@ -15,7 +15,9 @@ namespace oit::cli {
 struct DeviceOptions {
   std::string device;
   bool validate = false;
-  GpuOptions gpu() const { return {.device = device, .validation = validate}; }
+  GpuOptions gpu() const {
+    return {.device = device, .validation = validate, .features = technique_features()};
+  }
 };
 void add_device_options(CLI::App& app, DeviceOptions& options);
 

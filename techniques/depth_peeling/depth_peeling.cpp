@@ -227,6 +227,8 @@ OIT_REGISTER_TECHNIQUE(DepthPeeling,
                                   reuse_passes_knob()},
                         .lossless = Knobs{{"max_passes", int(shaderio::kMaxPeelPasses)}},
                         .passes = {"peel *", "readback wait", "composite"},
-                        .one_sample_why = "its peel depths and layer colors are single-sampled"});
+                        .one_sample_why = "its peel depths and layer colors are single-sampled",
+                        .needs = {{occlusion_query_precise(),
+                                   "its count of each layer's fragments (when to stop)"}}});
 
 }  // namespace oit::depth_peeling

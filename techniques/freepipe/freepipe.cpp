@@ -65,9 +65,8 @@ class FreePipe : public Technique {
     build_ = make_graphics_pipeline(gpu, build);
     const std::string resolve =
         tail_ ? "freepipe/resolve_tail.frag"
-              : resolve_shader(gpu, s,
-                               {"freepipe/resolve.frag", "freepipe/resolve_sample.frag",
-                                "freepipe/resolve_pixel.frag"});
+              : resolve_shader(s, {"freepipe/resolve.frag", "freepipe/resolve_sample.frag",
+                                   "freepipe/resolve_pixel.frag"});
     resolve_.allocate(gpu, s,
                       {.resolve = resolve, .classify = "freepipe/classify.frag", .tail = tail_},
                       layouts, k);
@@ -141,6 +140,7 @@ OIT_REGISTER_TECHNIQUE(
                .lossless = Knobs{{"k", 64}},  // for scenes at most 64 deep
                .passes = {"clear", "build", "resolve"},
                .samples = {1, 2, 4, 8},
-               .one_sample_at = {tail_one_sample(), binned_sort_one_sample()}});
+               .one_sample_at = {tail_one_sample(), binned_sort_one_sample()},
+               .needs = joined({per_sample_resolve_need()}, tail_needs())});
 
 }  // namespace oit::freepipe

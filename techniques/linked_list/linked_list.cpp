@@ -104,9 +104,8 @@ void LinkedList::allocate(const Gpu& gpu, const TechniqueSetup& s) {
   build_ = make_graphics_pipeline(gpu, build);
   const std::string resolve =
       tail_ ? "linked_list/resolve_tail.frag"
-            : resolve_shader(gpu, s,
-                             {"linked_list/resolve.frag", "linked_list/resolve_sample.frag",
-                              "linked_list/resolve_pixel.frag"});
+            : resolve_shader(s, {"linked_list/resolve.frag", "linked_list/resolve_sample.frag",
+                                 "linked_list/resolve_pixel.frag"});
   resolve_.allocate(gpu, s,
                     {.resolve = resolve, .classify = "linked_list/classify.frag", .tail = tail_},
                     layouts, {{OIT_SPEC_RESOLVE_ARRAY, array_size}, {OIT_SPEC_SAMPLES, samples}});
@@ -188,6 +187,10 @@ std::vector<Knob> linked_list_knobs() {
       tail_knob()};
 }
 
+Requirement linked_list_address_need() {
+  return {buffer_device_address(), "its node pool's address (a pool may exceed a binding's range)"};
+}
+
 Knobs linked_list_lossless() {
   return {{"nodes_per_pixel", 0}, {"node_capacity", 0}, {"array_size", 0}, {"tail", 0}};
 }
@@ -210,13 +213,12 @@ OIT_REGISTER_TECHNIQUE(
      .one_sample_at = {tail_one_sample(),
                        binned_sort_one_sample(),
                        {"page", {2, 4, 8}, "page > 1: a slot has no room for coverage"}},
-     .needs = {{.feature = buffer_int64_atomics(),
-                .why = "a page's 64-bit head",
-                .knob = "page",
-                .values = {2, 4, 8}},
-               {.feature = buffer_device_address(),
-                .why = "the pages' addresses",
-                .knob = "page",
-                .values = {2, 4, 8}}}});
+     .needs = joined({linked_list_address_need(),
+                      {.feature = buffer_int64_atomics(),
+                       .why = "a page's 64-bit head",
+                       .knob = "page",
+                       .values = {2, 4, 8}},
+                      per_sample_resolve_need()},
+                     tail_needs())});
 
 }  // namespace oit

@@ -21,6 +21,8 @@ std::vector<Knob> linked_list_knobs();
 inline constexpr int kAutoNodes = -1;
 // Sized from the exact fragment count, every fragment composited: the reference mode.
 Knobs linked_list_lossless();
+// The nodes (and pages) are reached by device address: a pool may exceed maxStorageBufferRange.
+Requirement linked_list_address_need();
 
 // aggregated: linked-list-aggregated (techniques/linked_list_aggregated/), whose fragments take
 // their nodes with one atomic a subgroup; else one atomic a fragment.

@@ -73,8 +73,7 @@ class PreCalc : public Technique {
                                      .depth_test = !ms,
                                      .samples = samples_});
     const std::string resolve = resolve_shader(
-        gpu, s,
-        {"precalc/resolve.frag", "precalc/resolve_sample.frag", "precalc/resolve_pixel.frag"});
+        s, {"precalc/resolve.frag", "precalc/resolve_sample.frag", "precalc/resolve_pixel.frag"});
     resolve_.allocate(gpu, s, {.resolve = resolve, .classify = "precalc/classify.frag"}, layouts,
                       {{OIT_SPEC_SAMPLES, samples_}});
 
@@ -190,6 +189,7 @@ OIT_REGISTER_TECHNIQUE(PreCalc, {.name = "precalc",
                                  .lossless = Knobs{},
                                  .passes = {"count", "scan", "fill", "resolve"},
                                  .samples = {1, 2, 4, 8},
-                                 .one_sample_at = {binned_sort_one_sample()}});
+                                 .one_sample_at = {binned_sort_one_sample()},
+                                 .needs = {per_sample_resolve_need()}});
 
 }  // namespace oit::precalc

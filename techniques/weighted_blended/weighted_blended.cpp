@@ -91,7 +91,8 @@ OIT_REGISTER_TECHNIQUE(
                {"r8_revealage", 0, 0, 1, "1: an R8 revealage target; 0: R16", {0, 1}}},
      .passes = {"accumulate", "composite"},
      .one_sample_why = "its accumulation targets are single-sampled",
-     .needs = {{blended_target(kAccumFormat), "its accumulation"},
+     .needs = {{independent_blend(), "its accumulation's sum beside its revealage's product"},
+               {blended_target(kAccumFormat), "its accumulation"},
                {blended_target(vk::Format::eR16Unorm), "its revealage", "r8_revealage", {0}},
                {blended_target(vk::Format::eR8Unorm), "its revealage", "r8_revealage", {1}}},
      // Measured on lavapipe at 160x120 and 512x384 (the same to 3%; docs/techniques.md): one layer
