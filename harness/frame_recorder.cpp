@@ -54,8 +54,12 @@ void FrameRecorder::use_depth(vk::CommandBuffer cmd, OpaqueDepth depth) {
 }
 
 void FrameRecorder::geometry(std::string name, const GeometryPass& g) {
-  // Multisampled, no depth attachment: the shader tests each sample against the opaque depth.
-  const bool attachment = g.depth == OpaqueDepth::kAttachment && targets_.samples == 1;
+  // Multisampled, no depth attachment: the shader tests each sample against the opaque depth
+  // (but onto the frame's color, whose samples the fixed-function test matches).
+  const bool attachment =
+      g.onto_frame_color || (g.depth == OpaqueDepth::kAttachment && targets_.samples == 1);
+  std::vector<ColorTarget> colors = g.colors;
+  if (g.onto_frame_color) colors.insert(colors.begin(), ColorTarget{.image = &targets_.color});
   pass(
       std::move(name),
       [&](vk::CommandBuffer cmd) {
@@ -68,7 +72,7 @@ void FrameRecorder::geometry(std::string name, const GeometryPass& g) {
                         Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
         }
         begin_rendering(
-            cmd, extent_.size(), g.colors,
+            cmd, extent_.size(), colors,
             attachment ? std::optional(DepthTarget{.image = &targets_.depth}) : std::nullopt);
         cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, **g.pipeline);
         cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *g.pipeline->layout,

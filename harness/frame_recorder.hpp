@@ -40,6 +40,10 @@ struct GeometryPass {
   // each sample, reading it as a texture; common/msaa.glsl); kSampled gives no depth attachment.
   OpaqueDepth depth = OpaqueDepth::kAttachment;
   std::function<void(vk::CommandBuffer)> before = {};  // first in the pass: clears, uniforms
+  // Drawn onto the frame's color too (its first attachment, loaded: blended over the opaque
+  // image), with the opaque depth as the attachment at every sample count (fixed-function
+  // tests per sample, as the color is per sample): plain blending, MSAA included.
+  bool onto_frame_color = false;
 };
 
 class FrameRecorder {

@@ -28,6 +28,9 @@ struct FrameTimes {
 
 // The median of per-frame values (0 for none): what results report of timed frames.
 double median(std::vector<double> v);
+// A counter's key from a pass's or a memory purpose's words: letters, digits and '_' ("grid
+// build" is grid_build), as techniques' and the shadow workload's counters both name them.
+std::string counter_name(std::string words);
 
 class PassTimer {
  public:

@@ -55,12 +55,6 @@ nlohmann::json knobs_json(const std::string& technique, const Knobs& knobs) {
 
 }  // namespace
 
-std::string counter_name(std::string s) {
-  for (char& c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return s;
-}
-
 std::map<std::string, double> result_counters(const Result& r) {
   std::map<std::string, double> c;
   c["gpu_ms"] = r.gpu_ms;

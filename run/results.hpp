@@ -14,8 +14,6 @@ namespace oit {
 // (gpu_ms, pass_<name>_ms, bytes_<purpose>, stored, dropped, rmse, frac_over_2_255, ...):
 // renaming one loses its history. `render --json` prints the same under "measurements".
 std::map<std::string, double> result_counters(const Result& result);
-// A name made of letters, digits and '_' (a pass's or a purpose's words joined).
-std::string counter_name(std::string words);
 
 nlohmann::json to_json(const Result& result);
 nlohmann::json to_json(const DeviceInfo& device);

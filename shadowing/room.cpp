@@ -143,21 +143,13 @@ std::vector<std::pair<std::string, double>> ShadowResult::counters() const {
       {"list_max", double(lists.max)},
       {"bytes", double(memory.total())},
   };
-  for (const PassTime& p : passes) {
-    std::string name = p.name;
-    std::replace(name.begin(), name.end(), ' ', '_');
-    c.emplace_back("pass_" + name + "_ms", p.ms);
-  }
+  for (const PassTime& p : passes) c.emplace_back("pass_" + counter_name(p.name) + "_ms", p.ms);
   c.emplace_back("pass_untimed_ms", untimed_ms);
   for (size_t i = 0; i < lists.histogram.size(); ++i)
     c.emplace_back("list_hist_" + std::to_string(i == 0 ? 0 : 1u << (i - 1)),
                    double(lists.histogram[i]));
-  for (const auto& [purpose, bytes] : memory.items) {
-    std::string name = purpose;
-    for (char& ch : name)
-      if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-    c.emplace_back("bytes_" + name, double(bytes));
-  }
+  for (const auto& [purpose, bytes] : memory.items)
+    c.emplace_back("bytes_" + counter_name(purpose), double(bytes));
   return c;
 }
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <memory>
 #include <optional>
@@ -11,6 +12,7 @@
 
 #include "harness/gpu.hpp"
 #include "run/run.hpp"
+#include "techniques/registration.hpp"
 
 namespace oit::test {
 
@@ -38,6 +40,19 @@ inline uint64_t counter(const Result& r, const std::string& name) {
   const auto v = find_counter(r, name);
   if (!v) ADD_FAILURE() << r.technique << " reports no counter " << name;
   return v.value_or(0);
+}
+
+// Whether a registered technique has a knob of this name, and those that have one, in registry
+// order.
+inline bool has_knob(const TechniqueInfo& info, const std::string& name) {
+  return std::any_of(info.knobs.begin(), info.knobs.end(),
+                     [&](const Knob& k) { return k.name == name; });
+}
+inline std::vector<TechniqueInfo> techniques_with_knob(const std::string& name) {
+  std::vector<TechniqueInfo> out;
+  for (const TechniqueInfo& info : technique_registry())
+    if (has_knob(info, name)) out.push_back(info);
+  return out;
 }
 
 class GpuTest : public ::testing::Test {

@@ -13,16 +13,6 @@ namespace {
 
 const Extent kExtent{256, 192, 4};
 
-// The registered techniques that have a knob of this name, in registry order.
-std::vector<TechniqueInfo> techniques_with_knob(const std::string& name) {
-  std::vector<TechniqueInfo> out;
-  for (const TechniqueInfo& info : technique_registry())
-    if (std::any_of(info.knobs.begin(), info.knobs.end(),
-                    [&](const Knob& k) { return k.name == name; }))
-      out.push_back(info);
-  return out;
-}
-
 class MsaaTest : public GpuTest, public ::testing::WithParamInterface<const char*> {
  protected:
   Result run(const std::string& technique, Knobs knobs = {}, bool compare = true) {

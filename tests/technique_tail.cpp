@@ -33,8 +33,7 @@ class TailTest : public GpuTest {
 
 TEST_F(TailTest, EveryTechniqueWithATailIsTested) {
   for (const TechniqueInfo& t : technique_registry()) {
-    const bool tail =
-        std::any_of(t.knobs.begin(), t.knobs.end(), [](const Knob& k) { return k.name == "tail"; });
+    const bool tail = has_knob(t, "tail");
     const bool listed = std::any_of(kBounded.begin(), kBounded.end(),
                                     [&](const Bounded& b) { return b.technique == t.name; });
     EXPECT_EQ(tail, listed) << t.name;

@@ -30,20 +30,14 @@ class UnsortedBlend : public Technique {
 
   void record(FrameRecorder& frame) override {
     frame.read_back(counters_);
-    frame.pass(
-        "blend",
-        [&](vk::CommandBuffer cmd) {
-          clear_counters(cmd, counters_.device, vk::PipelineStageFlagBits2::eFragmentShader);
-          const ColorTarget color{.image = &frame.targets().color};
-          begin_rendering(cmd, frame.extent().size(), {&color, 1},
-                          DepthTarget{.image = &frame.targets().depth});
-          cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *blend_);
-          cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *blend_.layout,
-                                 OIT_SET_TECHNIQUE, set_->set(), nullptr);
-          frame.scene().draw(cmd, *blend_.layout, true);
-          cmd.endRendering();
-        },
-        OpaqueDepth::kAttachment);
+    frame.geometry("blend", {.pipeline = &blend_,
+                             .set = set_->set(),
+                             .before =
+                                 [&](vk::CommandBuffer cmd) {
+                                   clear_counters(cmd, counters_.device,
+                                                  vk::PipelineStageFlagBits2::eFragmentShader);
+                                 },
+                             .onto_frame_color = true});
   }
 
   TechniqueStats collect(const Gpu&) override {
