@@ -14,6 +14,39 @@ using Stage = vk::PipelineStageFlagBits2;
 using Access = vk::AccessFlagBits2;
 constexpr auto kShaderRead = vk::ImageLayout::eShaderReadOnlyOptimal;
 constexpr auto kFragmentTests = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests;
+
+// A use's layout, the stages and accesses it works in, and its writes.
+struct UseScope {
+  vk::ImageLayout layout;
+  vk::PipelineStageFlags2 stages;
+  vk::AccessFlags2 access, writes;
+};
+UseScope scope(ImageUse use, const Image& image) {
+  switch (use) {
+    case ImageUse::kColorAttachment:
+      return {vk::ImageLayout::eColorAttachmentOptimal, Stage::eColorAttachmentOutput,
+              Access::eColorAttachmentRead | Access::eColorAttachmentWrite,
+              Access::eColorAttachmentWrite};
+    case ImageUse::kDepthAttachment:
+      return {vk::ImageLayout::eDepthAttachmentOptimal, kFragmentTests,
+              Access::eDepthStencilAttachmentRead | Access::eDepthStencilAttachmentWrite,
+              Access::eDepthStencilAttachmentWrite};
+    case ImageUse::kSampled:
+      return {image.aspect & vk::ImageAspectFlagBits::eDepth ? kSampledDepthLayout : kShaderRead,
+              Stage::eFragmentShader,
+              Access::eShaderSampledRead,
+              {}};
+    case ImageUse::kTransferDst:
+      return {vk::ImageLayout::eTransferDstOptimal, Stage::eTransfer, Access::eTransferWrite,
+              Access::eTransferWrite};
+  }
+  throw std::logic_error("unknown image use");
+}
+// Whatever an earlier frame did with an image: what its first use this frame waits for.
+constexpr auto kAnyUseStages =
+    Stage::eColorAttachmentOutput | kFragmentTests | Stage::eFragmentShader | Stage::eTransfer;
+constexpr auto kAnyUseWrites =
+    Access::eColorAttachmentWrite | Access::eDepthStencilAttachmentWrite | Access::eTransferWrite;
 }  // namespace
 
 FrameRecorder::FrameRecorder(const Gpu& gpu, const SceneGpu& scene, const FrameTargets& targets,
@@ -32,8 +65,29 @@ void FrameRecorder::begin() { timer_.begin_frame(cmd_); }
 void FrameRecorder::pass(std::string name, const std::function<void(vk::CommandBuffer)>& body,
                          std::optional<OpaqueDepth> depth) {
   timer_.next(cmd_, std::move(name));
+  ++pass_;
   if (depth) use_depth(cmd_, *depth);
   body(cmd_);
+}
+
+void FrameRecorder::use(vk::CommandBuffer cmd, const Image& image, ImageUse use,
+                        Contents contents) {
+  const UseScope to = scope(use, image);
+  const auto last = images_.find(&image);
+  if (last == images_.end()) {
+    image_barrier(cmd, image, vk::ImageLayout::eUndefined, to.layout, kAnyUseStages, kAnyUseWrites,
+                  to.stages, to.access);
+  } else {
+    const UseScope from = scope(last->second.use, image);
+    const bool discard = contents == Contents::kDiscard;
+    // A pass boundary is a full memory barrier (PassTimer): within one pass a write needs its
+    // own.
+    const bool ordered = last->second.pass != pass_ || (!from.writes && !to.writes);
+    if (discard || from.layout != to.layout || !ordered)
+      image_barrier(cmd, image, discard ? vk::ImageLayout::eUndefined : from.layout, to.layout,
+                    from.stages, from.writes, to.stages, to.access);
+  }
+  images_[&image] = {use, pass_};
 }
 
 void FrameRecorder::use_depth(vk::CommandBuffer cmd, OpaqueDepth depth) {
@@ -79,10 +133,12 @@ void FrameRecorder::geometry(std::string name, const GeometryPass& g) {
                                OIT_SET_TECHNIQUE, g.set, nullptr);
         scene_.draw(cmd, *g.pipeline->layout, true);
         cmd.endRendering();
-        for (const ColorTarget& t : g.colors)
+        for (const ColorTarget& t : g.colors) {
           image_barrier(cmd, *t.image, vk::ImageLayout::eColorAttachmentOptimal, kShaderRead,
                         Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite,
                         Stage::eFragmentShader, Access::eShaderSampledRead);
+          images_[t.image] = {ImageUse::kSampled, pass_};
+        }
       },
       attachment ? OpaqueDepth::kAttachment : OpaqueDepth::kSampled);
 }
@@ -132,6 +188,7 @@ void FrameRecorder::wait_for_gpu() {
   if (!wait_) throw std::logic_error("this frame cannot wait for the GPU");
   copy_read_backs(cmd_);
   timer_.next(cmd_, "readback wait");  // ended by the next pass's stamp, in the next submission
+  ++pass_;
   wait_();
 }
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,11 @@ namespace oit {
 // transparent passes), or read as a texture (kSampledDepthLayout) by shaders that test it
 // themselves.
 enum class OpaqueDepth { kAttachment, kSampled };
+
+// How a pass uses one of the technique's own images (FrameRecorder::use), and whether what the
+// image holds is kept into that use or discarded (it is cleared or overwritten whole).
+enum class ImageUse { kColorAttachment, kDepthAttachment, kSampled, kTransferDst };
+enum class Contents { kKeep, kDiscard };
 
 // A pass that draws the transparent geometry once with `pipeline` (technique set: `set`).
 struct GeometryPass {
@@ -73,6 +79,13 @@ class FrameRecorder {
                   const std::function<void(uint32_t, vk::CommandBuffer)>& body,
                   const std::function<bool(uint32_t)>& again = {},
                   std::optional<OpaqueDepth> depth = std::nullopt);
+  // Puts the technique's `image` in `use` for what the pass records next: the recorder places
+  // the barrier from its last use this frame (none where a pass boundary ordered the two and
+  // the layout holds), so a technique places no image barrier of its own. Its first use in a
+  // frame discards what it held, as does kDiscard. A geometry pass's colors count as uses
+  // (left sampled).
+  void use(vk::CommandBuffer cmd, const Image& image, ImageUse use,
+           Contents contents = Contents::kKeep);
   // Copies `src` (device, written by this frame's shaders) to the host-visible `dst` before each
   // wait and at the end of the technique's last pass: its counters, read in collect().
   void read_back(const Buffer& src, const Buffer& dst);
@@ -99,6 +112,12 @@ class FrameRecorder {
   std::function<void()> wait_;
   OpaqueDepth depth_ = OpaqueDepth::kAttachment;
   std::vector<std::pair<const Buffer*, const Buffer*>> read_backs_;
+  struct ImageState {
+    ImageUse use;
+    uint32_t pass;  // pass_ when it was put there
+  };
+  std::map<const Image*, ImageState> images_;  // the technique's images used this frame
+  uint32_t pass_ = 0;                          // counts the frame's passes
 };
 
 }  // namespace oit

@@ -89,11 +89,8 @@ void ResolvePass::allocate(const Gpu& gpu, const TechniqueSetup& s, const Resolv
 void ResolvePass::record(FrameRecorder& frame, vk::DescriptorSet set) const {
   if (!binned_) return frame.composite("resolve", resolves_.front(), set);
   frame.pass("resolve", [&](vk::CommandBuffer cmd) {
-    // The bins are the pass's own: last frame's tests are done with them before the clear.
-    image_barrier(cmd, bins_, vk::ImageLayout::eUndefined, vk::ImageLayout::eDepthAttachmentOptimal,
-                  Stage::eLateFragmentTests, Access::eDepthStencilAttachmentWrite,
-                  Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
-                  Access::eDepthStencilAttachmentRead | Access::eDepthStencilAttachmentWrite);
+    // The bins are the pass's own, cleared as it begins.
+    frame.use(cmd, bins_, ImageUse::kDepthAttachment, Contents::kDiscard);
     const ColorTarget color{.image = &frame.targets().color};
     begin_rendering(cmd, frame.extent().size(), {&color, 1},
                     DepthTarget{.image = &bins_,

@@ -96,13 +96,11 @@ class DepthPeeling : public Technique {
     frame.read_back(counters_);
     passes_ = record_peels(frame, max_passes_, reuse_, passes_, counters_.host,
                            [&](uint32_t i, vk::CommandBuffer cmd) {
-                             if (i == 0) clear(cmd);
+                             if (i == 0) clear(frame, cmd);
                              record_peel(frame, cmd, i);
                            });
     frame.composite("composite", final_, sets_[0]->set(), [&](vk::CommandBuffer cmd) {
-      image_barrier(cmd, accumulation_, vk::ImageLayout::eColorAttachmentOptimal, kShaderReadLayout,
-                    Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite,
-                    Stage::eFragmentShader, Access::eShaderSampledRead);
+      frame.use(cmd, accumulation_, ImageUse::kSampled);
     });
   }
 
@@ -112,30 +110,21 @@ class DepthPeeling : public Technique {
 
  private:
   // Clears the counters and the "previous layer" depth to 0 (nothing peeled yet).
-  void clear(vk::CommandBuffer cmd) {
+  void clear(FrameRecorder& frame, vk::CommandBuffer cmd) {
     clear_counters(cmd, counters_.device, Stage::eFragmentShader);
-    image_barrier(cmd, depth_[1], vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
-                  Stage::eFragmentShader | Stage::eLateFragmentTests, {}, Stage::eTransfer,
-                  Access::eTransferWrite);
+    frame.use(cmd, depth_[1], ImageUse::kTransferDst);
     cmd.clearDepthStencilImage(
         *depth_[1], vk::ImageLayout::eTransferDstOptimal, vk::ClearDepthStencilValue{0.0f, 0},
         vk::ImageSubresourceRange{vk::ImageAspectFlagBits::eDepth, 0, 1, 0, 1});
-    image_barrier(cmd, depth_[1], vk::ImageLayout::eTransferDstOptimal, kSampledDepthLayout,
-                  Stage::eTransfer, Access::eTransferWrite, Stage::eFragmentShader,
-                  Access::eShaderSampledRead);
+    frame.use(cmd, depth_[1], ImageUse::kSampled);
   }
 
-  void record_peel(const FrameRecorder& frame, vk::CommandBuffer cmd, uint32_t i) {
+  void record_peel(FrameRecorder& frame, vk::CommandBuffer cmd, uint32_t i) {
     const Image& depth = depth_[i % 2];
     const vk::DescriptorSet set = sets_[i % 2]->set();
     // Pass 0 takes the cleared depth_[0]; later passes the one read as "previous" two passes ago.
-    image_barrier(cmd, depth, i == 0 ? vk::ImageLayout::eUndefined : kSampledDepthLayout,
-                  vk::ImageLayout::eDepthAttachmentOptimal, Stage::eFragmentShader, {},
-                  Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
-                  Access::eDepthStencilAttachmentWrite | Access::eDepthStencilAttachmentRead);
-    image_barrier(cmd, layer_, vk::ImageLayout::eUndefined,
-                  vk::ImageLayout::eColorAttachmentOptimal, Stage::eFragmentShader, {},
-                  Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite);
+    frame.use(cmd, depth, ImageUse::kDepthAttachment);
+    frame.use(cmd, layer_, ImageUse::kColorAttachment, Contents::kDiscard);
     const ColorTarget layer{.image = &layer_, .load = vk::AttachmentLoadOp::eClear};
     begin_rendering(cmd, frame.extent().size(), {&layer, 1},
                     DepthTarget{.image = &depth,
@@ -146,18 +135,10 @@ class DepthPeeling : public Technique {
                            nullptr);
     frame.scene().draw(cmd, *peel_.layout, true);
     cmd.endRendering();
-    image_barrier(cmd, depth, vk::ImageLayout::eDepthAttachmentOptimal, kSampledDepthLayout,
-                  Stage::eLateFragmentTests, Access::eDepthStencilAttachmentWrite,
-                  Stage::eFragmentShader, Access::eShaderSampledRead);
-    image_barrier(cmd, layer_, vk::ImageLayout::eColorAttachmentOptimal, kShaderReadLayout,
-                  Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite,
-                  Stage::eFragmentShader, Access::eShaderSampledRead);
-    if (i == 0)
-      image_barrier(cmd, accumulation_, vk::ImageLayout::eUndefined,
-                    vk::ImageLayout::eColorAttachmentOptimal, Stage::eFragmentShader, {},
-                    Stage::eColorAttachmentOutput,
-                    Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
-    const shaderio::PeelParams params{.pass = i};  // for the blend pass's counter
+    frame.use(cmd, depth, ImageUse::kSampled);
+    frame.use(cmd, layer_, ImageUse::kSampled);
+    frame.use(cmd, accumulation_, ImageUse::kColorAttachment);  // cleared by pass 0, then loaded
+    const shaderio::PeelParams params{.pass = i};               // for the blend pass's counter
     update_uniform(cmd, params_, &params, sizeof(params), Stage::eFragmentShader);
     const ColorTarget acc{
         .image = &accumulation_,

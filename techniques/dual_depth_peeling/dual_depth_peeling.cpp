@@ -95,8 +95,8 @@ class DualDepthPeeling : public Technique {
                            [&](uint32_t i, vk::CommandBuffer cmd) { record_peel(frame, cmd, i); });
     if (passes_ == 0) return;
     frame.composite("composite", final_, sets_[0]->set(), [&](vk::CommandBuffer cmd) {
-      to_sampled(cmd, front_);
-      to_sampled(cmd, back_);
+      frame.use(cmd, front_, ImageUse::kSampled);
+      frame.use(cmd, back_, ImageUse::kSampled);
     });
   }
 
@@ -108,26 +108,13 @@ class DualDepthPeeling : public Technique {
   }
 
  private:
-  void to_sampled(vk::CommandBuffer cmd, const Image& image) {
-    image_barrier(cmd, image, vk::ImageLayout::eColorAttachmentOptimal, kShaderReadLayout,
-                  Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite,
-                  Stage::eFragmentShader, Access::eShaderSampledRead);
-  }
-
-  void record_peel(const FrameRecorder& frame, vk::CommandBuffer cmd, uint32_t i) {
+  void record_peel(FrameRecorder& frame, vk::CommandBuffer cmd, uint32_t i) {
     const Image& write = minmax_[(i + 1) % 2];
     const shaderio::PeelParams params{.pass = i};  // for the shader's counter
     update_uniform(cmd, params_, &params, sizeof(params), Stage::eFragmentShader);
-    image_barrier(cmd, write, i == 0 ? vk::ImageLayout::eUndefined : kShaderReadLayout,
-                  vk::ImageLayout::eColorAttachmentOptimal, Stage::eFragmentShader, {},
-                  Stage::eColorAttachmentOutput,
-                  Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
-    if (i == 0)
-      for (const Image* acc : {&front_, &back_})
-        image_barrier(cmd, *acc, vk::ImageLayout::eUndefined,
-                      vk::ImageLayout::eColorAttachmentOptimal, Stage::eFragmentShader, {},
-                      Stage::eColorAttachmentOutput,
-                      Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
+    frame.use(cmd, write, ImageUse::kColorAttachment);
+    // Cleared by pass 0, then loaded.
+    for (const Image* acc : {&front_, &back_}) frame.use(cmd, *acc, ImageUse::kColorAttachment);
     const auto acc_load = i == 0 ? vk::AttachmentLoadOp::eClear : vk::AttachmentLoadOp::eLoad;
     const ColorTarget targets[] = {
         {.image = &write,
@@ -141,7 +128,7 @@ class DualDepthPeeling : public Technique {
                            sets_[i % 2]->set(), nullptr);
     frame.scene().draw(cmd, *peel_.layout, true);
     cmd.endRendering();
-    to_sampled(cmd, write);
+    frame.use(cmd, write, ImageUse::kSampled);
   }
 
   shaderio::PeelCounters read_counters() const { return counters_.read<shaderio::PeelCounters>(); }

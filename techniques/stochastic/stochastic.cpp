@@ -97,10 +97,7 @@ class Stochastic : public Technique {
     frame.pass(
         "depth",
         [&](vk::CommandBuffer cmd) {
-          image_barrier(cmd, depth_, vk::ImageLayout::eUndefined,
-                        vk::ImageLayout::eDepthAttachmentOptimal, Stage::eLateFragmentTests, {},
-                        Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
-                        Access::eDepthStencilAttachmentWrite | Access::eDepthStencilAttachmentRead);
+          frame.use(cmd, depth_, ImageUse::kDepthAttachment, Contents::kDiscard);
           begin_rendering(cmd, frame.extent().size(), {},
                           DepthTarget{.image = &depth_,
                                       .load = vk::AttachmentLoadOp::eClear,
@@ -109,16 +106,12 @@ class Stochastic : public Technique {
         },
         OpaqueDepth::kSampled);
     frame.pass("accumulate", [&](vk::CommandBuffer cmd) {
-      image_barrier(cmd, accum_, vk::ImageLayout::eUndefined,
-                    vk::ImageLayout::eColorAttachmentOptimal, Stage::eFragmentShader, {},
-                    Stage::eColorAttachmentOutput,
-                    Access::eColorAttachmentWrite | Access::eColorAttachmentRead);
+      frame.use(cmd, depth_, ImageUse::kDepthAttachment);  // tested, as the depth pass left it
+      frame.use(cmd, accum_, ImageUse::kColorAttachment, Contents::kDiscard);
       const ColorTarget accum = cleared(accum_);
       begin_rendering(cmd, frame.extent().size(), {&accum, 1}, DepthTarget{.image = &depth_});
       draw(cmd, accumulate_);
-      image_barrier(cmd, accum_, vk::ImageLayout::eColorAttachmentOptimal, kShaderReadLayout,
-                    Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite,
-                    Stage::eFragmentShader, Access::eShaderSampledRead);
+      frame.use(cmd, accum_, ImageUse::kSampled);
     });
     frame.composite("composite", composite_, set_->set());
   }
