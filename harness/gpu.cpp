@@ -222,36 +222,36 @@ Gpu::Gpu(const GpuOptions& options) {
       physical_.getFeatures2<vk::PhysicalDeviceFeatures2, InterlockFeatures>()
           .get<InterlockFeatures>()
           .fragmentShaderPixelInterlock;
+  // Turns a feature on where the device has it; says whether it did.
+  const auto take = [](VkBool32& feature, bool supported) {
+    feature = supported;
+    return supported;
+  };
+  auto& interlock = enable.get<InterlockFeatures>().fragmentShaderPixelInterlock;
   for (const Feature f : options.features) {
     bool on = false;
     switch (f) {  // a Vulkan feature bit per Feature: the one place they meet
       case Feature::kPixelInterlock:
-        on = pixel_interlock;
-        enable.get<InterlockFeatures>().fragmentShaderPixelInterlock = on;
+        on = take(interlock, pixel_interlock);
         break;
       case Feature::kBufferInt64Atomics:
-        on = s12.shaderBufferInt64Atomics && s10.shaderInt64;
-        e10.shaderInt64 = e12.shaderBufferInt64Atomics = on;
+        on = take(e12.shaderBufferInt64Atomics, s12.shaderBufferInt64Atomics && s10.shaderInt64);
+        e10.shaderInt64 = on;
         break;
       case Feature::kBufferDeviceAddress:
-        on = s12.bufferDeviceAddress;
-        e12.bufferDeviceAddress = on;
+        on = take(e12.bufferDeviceAddress, s12.bufferDeviceAddress);
         break;
       case Feature::kIndependentBlend:
-        on = s10.independentBlend;
-        e10.independentBlend = on;
+        on = take(e10.independentBlend, s10.independentBlend);
         break;
       case Feature::kLogicOp:
-        on = s10.logicOp;
-        e10.logicOp = on;
+        on = take(e10.logicOp, s10.logicOp);
         break;
       case Feature::kSampleRateShading:
-        on = s10.sampleRateShading;
-        e10.sampleRateShading = on;
+        on = take(e10.sampleRateShading, s10.sampleRateShading);
         break;
       case Feature::kOcclusionQueryPrecise:
-        on = s10.occlusionQueryPrecise;
-        e10.occlusionQueryPrecise = on;
+        on = take(e10.occlusionQueryPrecise, s10.occlusionQueryPrecise);
         break;
     }
     if (on) enabled_ |= 1u << unsigned(f);

@@ -10,45 +10,44 @@
 
 namespace oit {
 
+namespace {
+// A feature the Gpu enables (GpuOptions::features): present where it did.
+DeviceFeature enabled_feature(std::string name, Feature feature) {
+  return {std::move(name), [feature](const Gpu& gpu) { return gpu.enabled(feature); }, feature};
+}
+}  // namespace
+
 DeviceFeature fragment_shader_interlock() {
-  return {"fragment shader interlock (VK_EXT_fragment_shader_interlock)",
-          [](const Gpu& gpu) { return gpu.enabled(Feature::kPixelInterlock); },
-          Feature::kPixelInterlock};
+  return enabled_feature("fragment shader interlock (VK_EXT_fragment_shader_interlock)",
+                         Feature::kPixelInterlock);
 }
 
 DeviceFeature buffer_int64_atomics() {
-  return {"64-bit buffer atomics (shaderBufferInt64Atomics)",
-          [](const Gpu& gpu) { return gpu.enabled(Feature::kBufferInt64Atomics); },
-          Feature::kBufferInt64Atomics};
+  return enabled_feature("64-bit buffer atomics (shaderBufferInt64Atomics)",
+                         Feature::kBufferInt64Atomics);
 }
 
 DeviceFeature buffer_device_address() {
-  return {"buffer device addresses (bufferDeviceAddress)",
-          [](const Gpu& gpu) { return gpu.enabled(Feature::kBufferDeviceAddress); },
-          Feature::kBufferDeviceAddress};
+  return enabled_feature("buffer device addresses (bufferDeviceAddress)",
+                         Feature::kBufferDeviceAddress);
 }
 
 DeviceFeature independent_blend() {
-  return {"independent blending per color target (independentBlend)",
-          [](const Gpu& gpu) { return gpu.enabled(Feature::kIndependentBlend); },
-          Feature::kIndependentBlend};
+  return enabled_feature("independent blending per color target (independentBlend)",
+                         Feature::kIndependentBlend);
 }
 
 DeviceFeature logic_op() {
-  return {"logic operations on color targets (logicOp)",
-          [](const Gpu& gpu) { return gpu.enabled(Feature::kLogicOp); }, Feature::kLogicOp};
+  return enabled_feature("logic operations on color targets (logicOp)", Feature::kLogicOp);
 }
 
 DeviceFeature sample_rate_shading() {
-  return {"per-sample shading (sampleRateShading)",
-          [](const Gpu& gpu) { return gpu.enabled(Feature::kSampleRateShading); },
-          Feature::kSampleRateShading};
+  return enabled_feature("per-sample shading (sampleRateShading)", Feature::kSampleRateShading);
 }
 
 DeviceFeature occlusion_query_precise() {
-  return {"precise occlusion queries (occlusionQueryPrecise)",
-          [](const Gpu& gpu) { return gpu.enabled(Feature::kOcclusionQueryPrecise); },
-          Feature::kOcclusionQueryPrecise};
+  return enabled_feature("precise occlusion queries (occlusionQueryPrecise)",
+                         Feature::kOcclusionQueryPrecise);
 }
 
 DeviceFeature subgroup_ballot_arithmetic() {
